@@ -1,0 +1,111 @@
+# ffraster: a software rasteriser that reproduces OpenGL 1.x fixed-function
+# rendering. GNU make; no configure step. `make help` lists the targets.
+
+.DEFAULT_GOAL := all
+BUILD   ?= build
+PREFIX  ?= /usr/local
+CC      ?= cc
+
+# Determinism (spec/fixed-function.md section 8): no contraction into FMA, no
+# fast-math, SSE arithmetic on x86 (the x86-64 default).
+CFLAGS  ?= -O2 -g
+WARN    := -Wall -Wextra -Wpedantic $(if $(CI),-Werror,)
+ALL_CFLAGS = -std=c11 $(CFLAGS) $(WARN) -ffp-contract=off -Iinclude $(SAN)
+LDLIBS  := -lm
+
+# Third-party flags come from the deps step (scripts/deps.sh), which installs
+# what is missing; make builds $(BUILD)/config.mk first and re-reads it.
+NO_DEPS_GOALS := clean help
+ifneq ($(filter-out $(NO_DEPS_GOALS),$(or $(MAKECMDGOALS),all)),)
+include $(BUILD)/config.mk
+endif
+
+$(BUILD)/config.mk: scripts/deps.sh
+	@sh scripts/deps.sh $@
+
+.PHONY: all deps test check check-asan demo clean install help
+
+all: $(BUILD)/generator
+
+deps: $(BUILD)/config.mk
+	@echo "deps: all libraries present (flags in $(BUILD)/config.mk)"
+
+# ---- the library -----------------------------------------------------------
+LIB_SRC := $(wildcard src/math/*.c src/pipeline/*.c src/scene/*.c src/shapes/*.c src/io/*.c)
+LIB_OBJ := $(LIB_SRC:%.c=$(BUILD)/%.o)
+LIB     := $(BUILD)/libffraster.a
+LIB_LIBS = $(XML_LIBS) $(STB_LIBS) $(LDLIBS)
+
+$(BUILD)/%.o: %.c | $(BUILD)/config.mk
+	@mkdir -p $(dir $@)
+	$(CC) $(ALL_CFLAGS) $(XML_CFLAGS) $(STB_CFLAGS) -MMD -MP -c $< -o $@
+
+$(LIB): $(LIB_OBJ)
+	@rm -f $@
+	$(AR) rcs $@ $^
+
+# ---- programs --------------------------------------------------------------
+$(BUILD)/generator: $(BUILD)/src/cli/generator.o $(LIB)
+	$(CC) $(ALL_CFLAGS) $^ $(LIB_LIBS) -o $@
+
+# ---- tests -----------------------------------------------------------------
+TEST_SRC  := $(wildcard tests/test_*.c)
+TEST_BIN  := $(TEST_SRC:tests/%.c=$(BUILD)/tests/%)
+TEST_HELP := $(BUILD)/tests/testutil.o
+
+$(BUILD)/tests/%.o: tests/%.c | $(BUILD)/config.mk
+	@mkdir -p $(dir $@)
+	$(CC) $(ALL_CFLAGS) -Isrc $(CMOCKA_CFLAGS) $(STB_CFLAGS) -MMD -MP -c $< -o $@
+
+$(BUILD)/tests/test_%: $(BUILD)/tests/test_%.o $(TEST_HELP) $(LIB)
+	$(CC) $(ALL_CFLAGS) $^ $(CMOCKA_LIBS) $(LIB_LIBS) -o $@
+
+# Tests find the peers' files through FF_SHARED (default ../shared).
+FF_SHARED ?= $(abspath ../shared)
+export FF_SHARED
+
+test check: $(TEST_BIN) $(BUILD)/generator
+	@failed=0; for t in $(TEST_BIN); do \
+	    echo "== $$t"; \
+	    FF_BUILD=$(BUILD) ./$$t || failed=$$((failed + 1)); \
+	done; \
+	if [ $$failed -ne 0 ]; then echo "test: $$failed test program(s) failed"; exit 1; fi; \
+	echo "test: all test programs passed"
+
+# The whole suite again under AddressSanitizer and UndefinedBehaviorSanitizer,
+# in a build folder of its own.
+check-asan:
+	$(MAKE) BUILD=$(BUILD)/asan SAN="-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all" CFLAGS="-O1 -g" test
+
+# ---- demo ------------------------------------------------------------------
+DEMO_MODELS := plane_2_3 box_2_3 sphere_1_10_10 cone_1_2_4_3 torus_1_0.3_24_12 teapot_10
+demo: $(BUILD)/generator
+	@mkdir -p $(BUILD)/demo
+	$(BUILD)/generator plane 2 3 $(BUILD)/demo/plane_2_3.3d
+	$(BUILD)/generator box 2 3 $(BUILD)/demo/box_2_3.3d
+	$(BUILD)/generator sphere 1 10 10 $(BUILD)/demo/sphere_1_10_10.3d
+	$(BUILD)/generator cone 1 2 4 3 $(BUILD)/demo/cone_1_2_4_3.3d
+	$(BUILD)/generator cylinder 1 2 16 4 $(BUILD)/demo/cylinder_1_2_16_4.3d
+	$(BUILD)/generator torus 1 0.3 24 12 $(BUILD)/demo/torus_1_0.3_24_12.3d
+	$(BUILD)/generator ring 1.2 2 64 $(BUILD)/demo/ring_1.2_2_64.3d
+	$(BUILD)/generator patch scenes/teapot.patch 10 $(BUILD)/demo/teapot_10.3d
+	@echo "demo: render-frame does not exist yet; the generator wrote every primitive to $(BUILD)/demo/"
+
+# ---- install, clean --------------------------------------------------------
+install: all
+	install -d $(DESTDIR)$(PREFIX)/bin
+	install -m 755 $(BUILD)/generator $(DESTDIR)$(PREFIX)/bin/
+
+clean:
+	rm -rf $(BUILD)
+
+help:
+	@echo "make            build build/generator (and the library)"
+	@echo "make demo       build the default scene (see README)"
+	@echo "make test       run every test (unit tests, conformance against Mesa)"
+	@echo "make check-asan the test suite under ASan and UBSan"
+	@echo "make deps       check (and as root install) the Debian packages needed"
+	@echo "make install PREFIX=/usr/local"
+	@echo "make clean"
+
+-include $(LIB_OBJ:.o=.d) $(TEST_BIN:=.d)

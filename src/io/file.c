@@ -1,0 +1,108 @@
+/*
+** file.c: whole-file reads and atomic writes (see ff_file.h).
+*/
+#define _POSIX_C_SOURCE 200809L
+#include "ff_file.h"
+
+#include <errno.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+int ff_out_open(ff_out *out, const char *path, ff_error *err)
+{
+    memset(out, 0, sizeof *out);
+    size_t n = strlen(path);
+    if (n == 0 || n + 16 > sizeof out->temp)
+        return ff_fail(err, "%s: output path is empty or too long", path);
+    memcpy(out->target, path, n + 1);
+    struct stat st;
+    if (stat(path, &st) == 0 && !S_ISREG(st.st_mode)) {
+        if (S_ISDIR(st.st_mode))
+            return ff_fail(err, "%s: is a folder, not a file", path);
+        out->fp = fopen(path, "wb");
+        if (!out->fp)
+            return ff_fail(err, "%s: cannot open output file: %s", path, strerror(errno));
+        return 0;
+    }
+    /* The temporary name sits beside the target: "dir/.name.tmp-XXXXXX". */
+    const char *slash = strrchr(path, '/');
+    size_t dirlen = slash ? (size_t)(slash - path) + 1 : 0;
+    snprintf(out->temp, sizeof out->temp, "%.*s.%s.tmp-XXXXXX",
+             (int)dirlen, path, path + dirlen);
+    int fd = mkstemp(out->temp);
+    if (fd < 0)
+        return ff_fail(err, "%s: cannot create output file: %s", path, strerror(errno));
+    out->fp = fdopen(fd, "wb");
+    if (!out->fp) {
+        int e = errno;
+        close(fd);
+        unlink(out->temp);
+        return ff_fail(err, "%s: cannot open output file: %s", path, strerror(e));
+    }
+    return 0;
+}
+
+int ff_out_commit(ff_out *out, ff_error *err)
+{
+    FILE *fp = out->fp;
+    out->fp = NULL;
+    int failed = ferror(fp) != 0;
+    int e = errno;
+    /* fflush reports a full disk; fclose must run in any case. */
+    if (fflush(fp) != 0) { failed = 1; e = errno; }
+    if (fclose(fp) != 0 && !failed) { failed = 1; e = errno; }
+    int direct = out->temp[0] == '\0';
+    if (!failed && !direct && rename(out->temp, out->target) != 0) { failed = 1; e = errno; }
+    if (failed) {
+        if (!direct) unlink(out->temp);
+        return ff_fail(err, "%s: cannot write output file: %s", out->target, strerror(e));
+    }
+    return 0;
+}
+
+void ff_out_abort(ff_out *out)
+{
+    if (out->fp) {
+        fclose(out->fp);
+        out->fp = NULL;
+        if (out->temp[0]) unlink(out->temp);
+    }
+}
+
+int ff_read_file(const char *path, size_t max_size, char **data, size_t *size,
+                 ff_error *err)
+{
+    *data = NULL;
+    *size = 0;
+    FILE *fp = fopen(path, "rb");
+    if (!fp)
+        return ff_fail(err, "%s: cannot open: %s", path, strerror(errno));
+    if (fseek(fp, 0, SEEK_END) != 0) {
+        fclose(fp);
+        return ff_fail(err, "%s: cannot read: not a regular file", path);
+    }
+    long len = ftell(fp);
+    if (len < 0 || (unsigned long)len > max_size) {
+        fclose(fp);
+        return ff_fail(err, "%s: file too large (%ld bytes, limit %zu)", path, len, max_size);
+    }
+    rewind(fp);
+    char *buf = malloc((size_t)len + 1);
+    if (!buf) {
+        fclose(fp);
+        return ff_fail(err, "%s: out of memory reading %ld bytes", path, len);
+    }
+    size_t got = fread(buf, 1, (size_t)len, fp);
+    int bad = ferror(fp);
+    fclose(fp);
+    if (bad || got != (size_t)len) {
+        free(buf);
+        return ff_fail(err, "%s: read error", path);
+    }
+    buf[got] = '\0';
+    *data = buf;
+    *size = got;
+    return 0;
+}

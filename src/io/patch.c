@@ -1,0 +1,178 @@
+/*
+** patch.c: the Bezier patch file reader (format in ff_patch.h).
+**
+** Strict like the `.3d` reader: every line must hold exactly the numbers the
+** format puts there, each index must name an existing control point, and
+** counts must fit in the bytes that follow before anything is allocated.
+*/
+#include "ff_patch.h"
+#include "ff_file.h"
+
+#include <errno.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+typedef struct reader {
+    const char *p, *end, *name;
+    long line;
+} reader;
+
+static int next_line(reader *r, const char **b, const char **e)
+{
+    /* Skips blank lines: several published copies of teapot.patch have them. */
+    for (;;) {
+        if (r->p >= r->end) return 0;
+        const char *s = r->p;
+        const char *nl = memchr(s, '\n', (size_t)(r->end - s));
+        const char *t = nl ? nl : r->end;
+        r->p = nl ? nl + 1 : r->end;
+        r->line++;
+        const char *q = s;
+        while (q < t && (*q == ' ' || *q == '\t' || *q == '\r')) q++;
+        if (q < t) {
+            *b = s;
+            *e = t;
+            return 1;
+        }
+    }
+}
+
+/* Splits a line at commas and white space into exactly `want` numbers. */
+static int parse_line(reader *r, const char *b, const char *e, double *out, int want,
+                      int integers, ff_error *err)
+{
+    int n = 0;
+    const char *p = b;
+    for (;;) {
+        while (p < e && (*p == ' ' || *p == '\t' || *p == '\r')) p++;
+        if (p >= e) break;
+        if (n > 0) {
+            if (*p != ',')
+                return ff_fail_at(err, r->name, r->line, "expected ',' between numbers");
+            p++;
+            while (p < e && (*p == ' ' || *p == '\t' || *p == '\r')) p++;
+        }
+        const char *s = p;
+        while (p < e && *p != ',' && *p != ' ' && *p != '\t' && *p != '\r') p++;
+        char tok[64];
+        size_t len = (size_t)(p - s);
+        if (len == 0)
+            return ff_fail_at(err, r->name, r->line, "missing number after ','");
+        if (len >= sizeof tok)
+            return ff_fail_at(err, r->name, r->line, "'%.20s...' is not a number", s);
+        if (n == want)
+            return ff_fail_at(err, r->name, r->line, "expected %d numbers, found more", want);
+        memcpy(tok, s, len);
+        tok[len] = '\0';
+        char *stop;
+        double v = integers ? (double)strtoul(tok, &stop, 10) : strtod(tok, &stop);
+        if (stop == tok || *stop != '\0' || (integers && (tok[0] < '0' || tok[0] > '9')))
+            return ff_fail_at(err, r->name, r->line, "'%s' is not a %s", tok,
+                              integers ? "whole number" : "number");
+        if (!isfinite(v) || (!integers && !isfinite((float)v)))
+            return ff_fail_at(err, r->name, r->line, "'%s' is not a finite number", tok);
+        out[n++] = v;
+    }
+    if (n != want)
+        return ff_fail_at(err, r->name, r->line, "expected %d numbers, found %d", want, n);
+    return 0;
+}
+
+static int read_count(reader *r, const char *what, double limit, size_t min_bytes_each,
+                      size_t *out, ff_error *err)
+{
+    const char *b, *e;
+    double v;
+    if (!next_line(r, &b, &e))
+        return ff_fail_at(err, r->name, r->line + 1, "file ends early: expected the %s", what);
+    if (parse_line(r, b, e, &v, 1, 1, err) != 0) return -1;
+    if (v > limit)
+        return ff_fail_at(err, r->name, r->line, "%s %.0f exceeds the limit of %.0f",
+                          what, v, limit);
+    size_t rest = (size_t)(r->end - r->p);
+    if (v > (double)(rest / min_bytes_each))
+        return ff_fail_at(err, r->name, r->line, "%s %.0f is more than the file can hold",
+                          what, v);
+    *out = (size_t)v;
+    return 0;
+}
+
+void ff_patch_free(ff_patch_set *ps)
+{
+    free(ps->indices);
+    free(ps->points);
+    memset(ps, 0, sizeof *ps);
+}
+
+int ff_patch_read_buffer(ff_patch_set *ps, const char *data, size_t size, const char *name,
+                         ff_error *err)
+{
+    memset(ps, 0, sizeof *ps);
+    reader r = { data, data + size, name, 0 };
+    const char *b, *e;
+    double v[16];
+    long first_patch_line = 0;
+
+    /* 16 indices take at least 31 bytes ("0,0,...,0\n"); a point at least 6. */
+    if (read_count(&r, "patch count", FF_PATCH_MAX_PATCHES, 31, &ps->patch_count, err))
+        return -1;
+    if (ps->patch_count == 0)
+        return ff_fail_at(err, name, r.line, "the file has no patches");
+    ps->indices = malloc(ps->patch_count * 16 * sizeof *ps->indices);
+    if (!ps->indices) goto oom;
+    for (size_t i = 0; i < ps->patch_count; i++) {
+        if (!next_line(&r, &b, &e)) {
+            ff_fail_at(err, name, r.line + 1, "file ends early: expected patch %zu of %zu",
+                       i + 1, ps->patch_count);
+            goto fail;
+        }
+        if (i == 0) first_patch_line = r.line;
+        if (parse_line(&r, b, e, v, 16, 1, err)) goto fail;
+        for (int k = 0; k < 16; k++) ps->indices[16 * i + k] = v[k] > 4e9 ? 4000000000u
+                                                                          : (unsigned)v[k];
+    }
+    if (read_count(&r, "control point count", FF_PATCH_MAX_POINTS, 6, &ps->point_count, err))
+        goto fail;
+    ps->points = malloc((ps->point_count ? ps->point_count : 1) * 3 * sizeof *ps->points);
+    if (!ps->points) goto oom;
+    for (size_t i = 0; i < ps->point_count; i++) {
+        if (!next_line(&r, &b, &e)) {
+            ff_fail_at(err, name, r.line + 1,
+                       "file ends early: expected control point %zu of %zu", i + 1,
+                       ps->point_count);
+            goto fail;
+        }
+        if (parse_line(&r, b, e, v, 3, 0, err)) goto fail;
+        for (int k = 0; k < 3; k++) ps->points[3 * i + k] = (float)v[k];
+    }
+    if (next_line(&r, &b, &e)) {
+        ff_fail_at(err, name, r.line, "unexpected data after the last control point");
+        goto fail;
+    }
+    for (size_t i = 0; i < 16 * ps->patch_count; i++)
+        if (ps->indices[i] >= ps->point_count) {
+            ff_fail_at(err, name, first_patch_line + (long)(i / 16),
+                       "control point index %u is out of range (the file has %zu points)",
+                       ps->indices[i], ps->point_count);
+            goto fail;
+        }
+    return 0;
+oom:
+    ff_fail(err, "%s: out of memory", name);
+fail:
+    ff_patch_free(ps);
+    return -1;
+}
+
+int ff_patch_read_file(ff_patch_set *ps, const char *path, ff_error *err)
+{
+    char *data;
+    size_t size;
+    memset(ps, 0, sizeof *ps);
+    if (ff_read_file(path, (size_t)1 << 30, &data, &size, err) != 0)
+        return -1;
+    int rc = ff_patch_read_buffer(ps, data, size, path, err);
+    free(data);
+    return rc;
+}

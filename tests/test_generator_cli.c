@@ -1,0 +1,130 @@
+/*
+** test_generator_cli.c: the generator command line: exit codes, messages,
+** and that a failing run creates no file and leaves an existing one alone.
+*/
+#define _POSIX_C_SOURCE 200809L
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/wait.h>
+#include <cmocka.h>
+
+#include "ff_mesh.h"
+#include "testutil.h"
+
+static char dir[64];
+static char out_path[128];
+
+/* Runs the generator with `args` (output file appended), capturing stderr.
+** Returns the exit status. */
+static int run(const char *args, char *stderr_text, size_t size)
+{
+    char cmd[1024], errfile[160];
+    snprintf(errfile, sizeof errfile, "%s/stderr.txt", dir);
+    snprintf(cmd, sizeof cmd, "%s %s %s 2>%s >/dev/null", tu_build("generator"), args, out_path,
+             errfile);
+    int st = system(cmd);
+    FILE *fp = fopen(errfile, "r");
+    size_t n = fp ? fread(stderr_text, 1, size - 1, fp) : 0;
+    if (fp) fclose(fp);
+    stderr_text[n] = '\0';
+    return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+}
+
+static int setup(void **state)
+{
+    (void)state;
+    tu_tmpdir(dir, sizeof dir);
+    snprintf(out_path, sizeof out_path, "%s/out.3d", dir);
+    return 0;
+}
+
+static int teardown(void **state)
+{
+    (void)state;
+    tu_rmdir(dir);
+    return 0;
+}
+
+static void test_good_runs(void **state)
+{
+    (void)state;
+    static const struct { const char *args; size_t count; } ok[] = {
+        { "plane 2 3", 54 }, { "box 2 3", 324 }, { "box 1 2 3", 36 }, { "box 1 2 3 2", 144 },
+        { "sphere 1 8 8", 336 }, { "cone 1 2 4 3", 72 }, { "cylinder 1 2 8 2", 144 },
+        { "torus 4 3 100 2", 1200 }, { "ring 1 2 10", 120 },
+    };
+    char text[2048];
+    for (size_t i = 0; i < sizeof ok / sizeof ok[0]; i++) {
+        assert_int_equal(run(ok[i].args, text, sizeof text), 0);
+        assert_string_equal(text, "");
+        ff_mesh m;
+        ff_error err;
+        assert_int_equal(ff_mesh_read_file(&m, out_path, &err), 0);
+        assert_int_equal(m.count, ok[i].count);
+        ff_mesh_free(&m);
+    }
+    /* The teapot, with the older "bezier" spelling too. */
+    char args[1024];
+    snprintf(args, sizeof args, "bezier %s 10", tu_shared("peers/world-2023-2025/teapot.patch"));
+    assert_int_equal(run(args, text, sizeof text), 0);
+}
+
+static void test_bad_runs(void **state)
+{
+    (void)state;
+    static const struct { const char *args; int status; const char *message; } bad[] = {
+        { "sphere 1 x 8", 1, "generator: sphere: slices 'x' is not a whole number\n" },
+        { "sphere -1 8 8", 1, "generator: sphere: radius must be positive, got -1\n" },
+        { "sphere 1 8 1", 1, "generator: sphere stacks must be a whole number from 2 to 4096, "
+                             "got 1\n" },
+        { "sphere 1e999 8 8", 1, "generator: sphere: radius '1e999' is not a number\n" },
+        { "plane 2 0", 1, "generator: plane: divisions must be from 1 to 4096, got 0\n" },
+        { "cone 1 2 4", 2, "generator: cone: wrong number of arguments (3); see --help\n" },
+        { "cube 1 2", 2, "generator: unknown shape 'cube' (try --help)\n" },
+        { "patch /nonexistent.patch 10", 1,
+          "generator: /nonexistent.patch: cannot open: No such file or directory\n" },
+        { "ring 2 1 8", 1, "generator: ring outer radius (1) must be larger than the inner "
+                           "radius (2)\n" },
+    };
+    char text[2048];
+    for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
+        remove(out_path);
+        print_message("generator %s\n", bad[i].args);
+        assert_int_equal(run(bad[i].args, text, sizeof text), bad[i].status);
+        assert_string_equal(text, bad[i].message);
+        assert_false(tu_file_exists(out_path));
+    }
+    /* A failing run leaves an existing output file as it was. */
+    FILE *fp = fopen(out_path, "w");
+    fputs("keep me\n", fp);
+    fclose(fp);
+    assert_int_equal(run("sphere 1 8 0", text, sizeof text), 1);
+    fp = fopen(out_path, "r");
+    char line[32] = "";
+    assert_non_null(fgets(line, sizeof line, fp));
+    fclose(fp);
+    assert_string_equal(line, "keep me\n");
+}
+
+static void test_help(void **state)
+{
+    (void)state;
+    char cmd[512];
+    snprintf(cmd, sizeof cmd, "%s --help | grep -q 'usage: generator SHAPE'", tu_build("generator"));
+    assert_int_equal(system(cmd), 0);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_good_runs),
+        cmocka_unit_test(test_bad_runs),
+        cmocka_unit_test(test_help),
+    };
+    return cmocka_run_group_tests_name("generator_cli", tests, setup, teardown);
+}

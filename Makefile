@@ -23,7 +23,7 @@ endif
 $(BUILD)/config.mk: scripts/deps.sh
 	@sh scripts/deps.sh $@
 
-.PHONY: all deps test check check-asan demo clean install help
+.PHONY: all deps test check check-asan conformance demo clean install help
 
 all: $(BUILD)/generator
 
@@ -60,15 +60,32 @@ $(BUILD)/tests/%.o: tests/%.c | $(BUILD)/config.mk
 $(BUILD)/tests/test_%: $(BUILD)/tests/test_%.o $(TEST_HELP) $(LIB)
 	$(CC) $(ALL_CFLAGS) $^ $(CMOCKA_LIBS) $(LIB_LIBS) -o $@
 
+# The conformance program: our pipeline against Mesa through OSMesa.
+CONF_SRC := $(wildcard tests/conformance/*.c)
+CONF_OBJ := $(CONF_SRC:%.c=$(BUILD)/%.o)
+CONFORMANCE := $(BUILD)/conformance
+
+$(BUILD)/tests/conformance/%.o: tests/conformance/%.c | $(BUILD)/config.mk
+	@mkdir -p $(dir $@)
+	$(CC) $(ALL_CFLAGS) -Isrc $(OSMESA_CFLAGS) $(STB_CFLAGS) -MMD -MP -c $< -o $@
+
+$(CONFORMANCE): $(CONF_OBJ) $(LIB)
+	$(CC) $(ALL_CFLAGS) $^ $(OSMESA_LIBS) $(LIB_LIBS) -o $@
+
+conformance: $(CONFORMANCE)
+	./$(CONFORMANCE) --out $(BUILD)/conformance-out
+
 # Tests find the peers' files through FF_SHARED (default ../shared).
 FF_SHARED ?= $(abspath ../shared)
 export FF_SHARED
 
-test check: $(TEST_BIN) $(BUILD)/generator
+test check: $(TEST_BIN) $(BUILD)/generator $(CONFORMANCE)
 	@failed=0; for t in $(TEST_BIN); do \
 	    echo "== $$t"; \
 	    FF_BUILD=$(BUILD) ./$$t || failed=$$((failed + 1)); \
 	done; \
+	echo "== $(CONFORMANCE) (against Mesa llvmpipe)"; \
+	ASAN_OPTIONS=detect_leaks=0 ./$(CONFORMANCE) --quiet --out $(BUILD)/conformance-out || failed=$$((failed + 1)); \
 	if [ $$failed -ne 0 ]; then echo "test: $$failed test program(s) failed"; exit 1; fi; \
 	echo "test: all test programs passed"
 
@@ -108,4 +125,4 @@ help:
 	@echo "make install PREFIX=/usr/local"
 	@echo "make clean"
 
--include $(LIB_OBJ:.o=.d) $(TEST_BIN:=.d)
+-include $(LIB_OBJ:.o=.d) $(TEST_BIN:=.d) $(CONF_OBJ:.o=.d)

@@ -6,8 +6,8 @@
 # Debian machine, CI); otherwise the script stops and prints the command.
 set -eu
 out=$1
-modules="libxml-2.0 stb cmocka osmesa"
-packages="pkg-config libxml2-dev libstb-dev libcmocka-dev libosmesa6-dev"
+modules="libxml-2.0 stb cmocka osmesa glu"
+packages="pkg-config libxml2-dev libstb-dev libcmocka-dev libosmesa6-dev libglu1-mesa-dev"
 
 missing() {
     command -v pkg-config >/dev/null 2>&1 || { echo "pkg-config"; return; }
@@ -45,7 +45,7 @@ stb_cflags=$(pkg-config --cflags stb | sed 's/-I/-isystem /g')
     echo "CMOCKA_CFLAGS := $(pkg-config --cflags cmocka)"
     echo "CMOCKA_LIBS := $(pkg-config --libs cmocka)"
     echo "OSMESA_CFLAGS := $(pkg-config --cflags osmesa)"
-    echo "OSMESA_LIBS := $(pkg-config --libs osmesa)"
+    echo "OSMESA_LIBS := $(pkg-config --libs osmesa glu)"
     echo "OSMESA_VERSION := $(pkg-config --modversion osmesa)"
 } > "$out.tmp"
 mv "$out.tmp" "$out"

@@ -1,0 +1,132 @@
+/*
+** ff.h: the drawing interface, a small fixed-function OpenGL 1.x.
+**
+** A render context owns a framebuffer (8-bit RGBA colour, 24-bit depth),
+** the modelview and projection matrix stacks, 8 lights, the material, the
+** current colour, texture objects and a few switches. Calls mean what the
+** GL calls of the same name mean (OpenGL 2.1, compatibility features), for
+** the subset that spec/render-contract.md fixes; the maths of every stage is
+** in spec/fixed-function.md, cited as FF §n in the sources.
+**
+** The pipeline, one file per stage under src/pipeline/:
+**   vertex.c   transform to eye and clip space, per-vertex lighting (light.c)
+**   clip.c     homogeneous clipping against the six view-volume planes
+**   setup.c    divide, viewport, 1/256-pixel snapping, edge functions, planes
+**   raster.c   2x2 pixel quads covered by a set-up triangle, in a rectangle
+**   fragment.c interpolation, texturing (texture.c), depth test, 8-bit colour
+**   line.c     line segments (axes, wireframe)
+**
+** There is no global state: everything lives in the context, and two
+** contexts never share anything. Calls that can fail return -1 and fill an
+** ff_error; the others cannot fail (bad enum values are ignored, as GL
+** ignores a call that raises GL_INVALID_ENUM).
+*/
+#ifndef FF_H
+#define FF_H
+
+#include <stddef.h>
+#include <stdint.h>
+#include "ff_error.h"
+#include "ff_math.h"
+
+typedef struct ff_context ff_context;
+
+#define FF_MAX_LIGHTS 8
+#define FF_MAX_SIZE 16384        /* largest framebuffer side, in pixels */
+#define FF_MAX_TEXTURE_SIZE 16384
+#define FF_MATRIX_STACK_DEPTH 64
+
+typedef enum { FF_MODELVIEW, FF_PROJECTION } ff_matrix_mode;
+
+typedef enum {
+    FF_LIGHTING, FF_CULL_FACE, FF_DEPTH_TEST, FF_TEXTURE_2D, FF_NORMALIZE,
+    FF_LIGHT0 /* FF_LIGHT0 + i for light i */
+} ff_cap;
+
+typedef enum {
+    FF_AMBIENT, FF_DIFFUSE, FF_SPECULAR, FF_EMISSION, FF_SHININESS,   /* material */
+    FF_POSITION, FF_SPOT_DIRECTION, FF_SPOT_EXPONENT, FF_SPOT_CUTOFF,  /* light */
+    FF_CONSTANT_ATTENUATION, FF_LINEAR_ATTENUATION, FF_QUADRATIC_ATTENUATION
+} ff_param;
+
+typedef enum {
+    FF_NEAREST, FF_LINEAR,
+    FF_NEAREST_MIPMAP_NEAREST, FF_LINEAR_MIPMAP_NEAREST,
+    FF_NEAREST_MIPMAP_LINEAR, FF_LINEAR_MIPMAP_LINEAR
+} ff_filter;
+
+typedef enum { FF_REPEAT, FF_CLAMP_TO_EDGE } ff_wrap;
+typedef enum { FF_MODULATE, FF_REPLACE } ff_tex_env;
+typedef enum { FF_FILL, FF_LINE } ff_polygon_mode;
+
+/* ---- context and framebuffer ------------------------------------------ */
+
+/* A context with a width x height framebuffer, in the GL default state plus
+** glViewport(0, 0, width, height). */
+int ff_context_create(ff_context **ctx, int width, int height, ff_error *err);
+void ff_context_destroy(ff_context *ctx);
+int ff_context_width(const ff_context *ctx);
+int ff_context_height(const ff_context *ctx);
+
+void ff_clear_color(ff_context *ctx, float r, float g, float b, float a);
+/* Clears colour and depth (to 1.0). */
+void ff_clear(ff_context *ctx);
+
+/* Copies the colour buffer out as 8-bit RGB, rows top to bottom (the first
+** row is the top of the picture, as in an image file). */
+void ff_read_rgb(const ff_context *ctx, uint8_t *rgb);
+
+/* ---- matrices (post-multiplying, as GL) -------------------------------- */
+
+void ff_matrix_mode_set(ff_context *ctx, ff_matrix_mode mode);
+void ff_load_identity(ff_context *ctx);
+int ff_push_matrix(ff_context *ctx, ff_error *err);   /* fails when the stack is full */
+int ff_pop_matrix(ff_context *ctx, ff_error *err);    /* fails when it is empty */
+void ff_mult_matrix(ff_context *ctx, const float m[16]);
+void ff_translate(ff_context *ctx, float x, float y, float z);
+void ff_rotate(ff_context *ctx, float degrees, float x, float y, float z);
+void ff_scale(ff_context *ctx, float x, float y, float z);
+void ff_perspective(ff_context *ctx, double fovy, double aspect, double znear, double zfar);
+void ff_look_at(ff_context *ctx, double ex, double ey, double ez, double cx, double cy,
+                double cz, double ux, double uy, double uz);
+/* The current matrix of a stack (for tests and the scene walk). */
+const ff_mat4 *ff_get_matrix(const ff_context *ctx, ff_matrix_mode mode);
+
+/* ---- state ------------------------------------------------------------- */
+
+void ff_enable(ff_context *ctx, ff_cap cap, int on);
+/* glLightfv: POSITION and SPOT_DIRECTION are taken through the modelview
+** matrix current at the time of the call. */
+void ff_light(ff_context *ctx, int light, ff_param pname, const float *values);
+void ff_light_model_ambient(ff_context *ctx, const float rgba[4]);
+/* glMaterialfv on GL_FRONT_AND_BACK. */
+void ff_material(ff_context *ctx, ff_param pname, const float *values);
+void ff_color(ff_context *ctx, float r, float g, float b, float a);
+void ff_polygon_mode_set(ff_context *ctx, ff_polygon_mode mode);
+
+/* ---- textures ---------------------------------------------------------- */
+
+/* Makes a texture from 8-bit RGBA texels, rows bottom (t = 0) to top, as
+** glTexImage2D takes them, and its full mipmap chain as Mesa's
+** glGenerateMipmap makes it. Any size from 1 x 1 up. Returns its id (> 0) in
+** *id. Defaults: REPEAT, LINEAR_MIPMAP_LINEAR, LINEAR (the contract's). */
+int ff_texture_create(ff_context *ctx, int width, int height, const uint8_t *rgba,
+                      unsigned *id, ff_error *err);
+/* 0 unbinds. */
+void ff_bind_texture(ff_context *ctx, unsigned id);
+void ff_tex_wrap(ff_context *ctx, ff_wrap s, ff_wrap t);
+void ff_tex_filter(ff_context *ctx, ff_filter min, ff_filter mag);
+void ff_tex_env_mode(ff_context *ctx, ff_tex_env mode);
+
+/* ---- drawing ----------------------------------------------------------- */
+
+/* GL_TRIANGLES: count vertices (a multiple of 3; a remainder is ignored),
+** positions xyz, and optionally normals xyz and texture coordinates st
+** (NULL: the current normal (0,0,1) and texture coordinate (0,0)). */
+void ff_draw_triangles(ff_context *ctx, size_t count, const float *pos, const float *nrm,
+                       const float *uv);
+/* GL_LINES (pairs) or GL_LINE_LOOP, width 1. Lines pass through the same
+** vertex stage as triangles (lit if lighting is on, with the current normal). */
+void ff_draw_lines(ff_context *ctx, size_t count, const float *pos, int loop);
+
+#endif

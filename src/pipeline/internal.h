@@ -1,0 +1,201 @@
+/*
+** internal.h: the render context and the records that flow between the
+** pipeline's stages (not a public header).
+**
+**   ff_draw_triangles (context.c)
+**     -> vertex.c:   ff_vertex_run      object space -> ff_clipvert
+**     -> clip.c:     ff_clip_triangle   ff_clipvert[3] -> polygon of <= 9
+**     -> setup.c:    ff_setup_triangle  window space -> ff_tri (self-contained)
+**     -> raster.c:   ff_raster_triangle ff_tri x rectangle -> 2x2 quads
+**     -> fragment.c: ff_fragment_quad   quad -> texels, depth test, pixels
+*/
+#ifndef FF_PIPELINE_INTERNAL_H
+#define FF_PIPELINE_INTERNAL_H
+
+#include <math.h>
+#include <stdint.h>
+#include "ff.h"
+
+/* ---- state ------------------------------------------------------------- */
+
+typedef struct ff_light_state {
+    int enabled;
+    float ambient[4], diffuse[4], specular[4];
+    float position[4];          /* eye coordinates (MV * P at ff_light time) */
+    float spot_direction[3];    /* eye coordinates (M3 * d) */
+    float spot_exponent, spot_cutoff;
+    float attenuation[3];       /* constant, linear, quadratic */
+} ff_light_state;
+
+typedef struct ff_material_state {
+    float ambient[4], diffuse[4], specular[4], emission[4];
+    float shininess;
+} ff_material_state;
+
+typedef struct ff_mip_level {
+    int width, height;
+    uint8_t *texels;            /* RGBA, rows bottom (t = 0) to top */
+} ff_mip_level;
+
+#define FF_MAX_MIP_LEVELS 15    /* 16384 = 2^14 gives 15 levels */
+
+typedef struct ff_texture {
+    int level_count;
+    ff_mip_level level[FF_MAX_MIP_LEVELS];
+    ff_wrap wrap_s, wrap_t;
+    ff_filter min_filter, mag_filter;
+} ff_texture;
+
+typedef struct ff_matrix_stack {
+    int depth;                  /* index of the current matrix */
+    ff_mat4 m[FF_MATRIX_STACK_DEPTH];
+} ff_matrix_stack;
+
+struct ff_context {
+    int width, height;
+    uint32_t *color;            /* RGBA8 (R in the low byte), rows top to bottom */
+    uint32_t *depth;            /* 24-bit depth values, rows top to bottom */
+    float clear_color[4];
+
+    ff_matrix_stack stack[2];   /* FF_MODELVIEW, FF_PROJECTION */
+    ff_matrix_mode matrix_mode;
+
+    int lighting, cull_face, depth_test, texture_2d, normalize;
+    ff_light_state light[FF_MAX_LIGHTS];
+    float light_model_ambient[4];
+    ff_material_state material;
+    float current_color[4];
+    ff_polygon_mode polygon_mode;
+
+    ff_texture **textures;      /* id i is textures[i - 1] */
+    unsigned texture_count, texture_cap;
+    unsigned bound_texture;     /* 0: none */
+    ff_tex_env tex_env;
+};
+
+/* ---- vertex stage (vertex.c, light.c) ------------------------------------ */
+
+/* A vertex after transformation and lighting: what clipping interpolates. */
+typedef struct ff_clipvert {
+    float clip[4];              /* clip-space position */
+    float color[4];             /* RGBA in [0,1] */
+    float tex[2];               /* s, t */
+} ff_clipvert;
+
+/* Everything the vertex stage needs for one draw call, computed once. */
+typedef struct ff_vertex_state {
+    ff_mat4 modelview, mvp;     /* mvp = projection * modelview, in float */
+    float normal_matrix[9];
+    int lighting, normalize;
+    const ff_context *ctx;
+} ff_vertex_state;
+
+void ff_vertex_begin(const ff_context *ctx, ff_vertex_state *vs);
+void ff_vertex_run(const ff_vertex_state *vs, const float pos[3], const float *nrm,
+                   const float *uv, ff_clipvert *out);
+
+/* The GL lighting equation (FF §2) at eye position `eye` with unit (or, with
+** normalisation off, as-transformed) normal `n`; writes clamped RGBA. */
+void ff_light_vertex(const ff_context *ctx, const float eye[3], const float n[3],
+                     float rgba[4]);
+
+/* ---- clipping (clip.c) ------------------------------------------------------ */
+
+#define FF_CLIP_MAX_VERTS 9     /* a triangle cut by 6 planes */
+
+/* Clips a triangle; returns the vertex count of the polygon left (0, or 3 to
+** 9), in the triangle's winding. Returns FF_CLIP_INSIDE, with out untouched,
+** when the triangle lies wholly inside and needs no clipping. */
+#define FF_CLIP_INSIDE (-1)
+int ff_clip_triangle(const ff_clipvert *in[3], ff_clipvert out[FF_CLIP_MAX_VERTS]);
+
+/* Clips a segment; returns 0 if nothing is left, else writes both ends. */
+int ff_clip_line(const ff_clipvert *a, const ff_clipvert *b, ff_clipvert out[2]);
+
+/* ---- triangle set-up (setup.c) ---------------------------------------------- */
+
+/* An attribute plane: value(fx, fy) = v0 + dx * fx + dy * fy at the centre of
+** framebuffer pixel (fx, fy) (rows from the top), as llvmpipe's planes. */
+typedef struct ff_plane {
+    float v0, dx, dy;
+} ff_plane;
+
+enum { FF_ATTR_Q, FF_ATTR_R, FF_ATTR_G, FF_ATTR_B, FF_ATTR_A, FF_ATTR_S, FF_ATTR_T,
+       FF_ATTR_COUNT };
+
+/* A set-up triangle: a self-contained record that a rasteriser for any
+** rectangle of the framebuffer (a tile) can consume on its own. Coordinates
+** are in framebuffer pixels with rows counted from the top (fy), the layout
+** of the colour and depth buffers; the flip from GL's bottom-up rows is done
+** once, here in set-up. */
+typedef struct ff_tri {
+    int x0, y0, x1, y1;         /* pixel bounding box, [x0, x1) x [y0, y1) */
+    /* Edge k: E_k(fx, fy) = ex[k] * fx + ey[k] * fy + e0[k]; a pixel is
+    ** covered iff E_k >= 0 for all three (the fill rule's ties are folded
+    ** into e0). Exact in int64. */
+    int64_t ex[3], ey[3], e0[3];
+    /* Perspective-correct attributes: planes of q = 1/w and of a * q. */
+    ff_plane attr[FF_ATTR_COUNT];
+    ff_plane z;                 /* screen-linear window depth */
+    const ff_texture *texture;  /* NULL: untextured */
+    ff_tex_env tex_env;
+    int depth_test;
+} ff_tri;
+
+/* Divides, maps to the window, snaps, culls, and fills `tri`. Returns 0 if
+** nothing is to be drawn (zero area after snapping, culled, or outside). */
+int ff_setup_triangle(const ff_context *ctx, const ff_clipvert *v0, const ff_clipvert *v1,
+                      const ff_clipvert *v2, ff_tri *tri);
+
+/* Window-space (GL orientation) position of a clipped vertex: FF §4. */
+void ff_window_position(const ff_context *ctx, const ff_clipvert *v, float out[3]);
+
+/* ---- rasterisation (raster.c) ----------------------------------------------- */
+
+/* The framebuffer rectangle a rasteriser may touch, [x0,x1) x [y0,y1) in
+** framebuffer pixels (rows from the top). x0 and y0 are even. */
+typedef struct ff_rect {
+    int x0, y0, x1, y1;
+} ff_rect;
+
+/* Called for each 2x2 quad with at least one covered pixel. (fx, fy) is its
+** top-left pixel (both even); bit k of mask is pixel k in the order
+** top-left, top-right, bottom-left, bottom-right. */
+typedef void (*ff_quad_fn)(void *user, const ff_tri *tri, int fx, int fy, unsigned mask);
+
+void ff_raster_triangle(const ff_tri *tri, const ff_rect *rect, ff_quad_fn fn, void *user);
+
+/* ---- fragments (fragment.c, texture.c) ---------------------------------------- */
+
+typedef struct ff_fragment_target {
+    int width, height;
+    uint32_t *color, *depth;
+} ff_fragment_target;
+
+/* The ff_quad_fn that shades and writes pixels into an ff_fragment_target. */
+void ff_fragment_quad(void *target, const ff_tri *tri, int fx, int fy, unsigned mask);
+
+/* Texture sampling for one 2x2 quad: s and t at the four pixel centres
+** (for the level of detail), RGBA8 results for the pixels in mask. */
+void ff_texture_sample_quad(const ff_texture *tex, const float s[4], const float t[4],
+                            unsigned mask, uint8_t out[4][4]);
+
+/* Builds level 0 (copied) and the mipmap chain. */
+int ff_texture_init(ff_texture *tex, int width, int height, const uint8_t *rgba,
+                    ff_error *err);
+void ff_texture_release(ff_texture *tex);
+
+/* ---- lines (line.c) ------------------------------------------------------------- */
+
+void ff_line_draw(const ff_context *ctx, const ff_clipvert *a, const ff_clipvert *b);
+
+/* ---- colour conversion (FF §7) ------------------------------------------------- */
+
+/* 255 c rounded half to even, after clamping to [0,1] (NaN gives 0). */
+static inline uint32_t ff_unorm8(float c)
+{
+    c = c > 0.0f ? (c < 1.0f ? c : 1.0f) : 0.0f;
+    return (uint32_t)rintf(c * 255.0f);
+}
+
+#endif

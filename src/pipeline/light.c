@@ -1,0 +1,92 @@
+/*
+** light.c: the GL 2.1 lighting equation, per vertex in eye space
+** (GL §2.14.1; FF §2). With local viewer off, one colour, one-sided:
+**
+**   c = e_m + a_m * a_lm + sum_i att_i * spot_i * (a_m * a_i
+**                          + max(n.L_i, 0) * d_m * d_i
+**                          + f_i * max(n.h_i, 0)^sh * s_m * s_i)
+**
+** L_i is the unit vector from the vertex to light i (or the light's own
+** direction when w = 0); h_i = norm(L_i + (0,0,1)); f_i = 1 iff n.L_i > 0.
+** Each channel is clamped to [0,1]; alpha is the diffuse alpha.
+**
+** Known deviation from Mesa: with shininess 0, 0^0 = 1 here as the
+** specification says; Mesa computes (n.L)^(n.L) instead when the light is a
+** spot or is attenuated (its ffvertex_prog.c), so such highlights are up to
+** 20 % brighter here than in Mesa (FF §2 "Mesa quirk").
+*/
+#include "internal.h"
+
+static float dot3(const float a[3], const float b[3])
+{
+    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+
+/* Normalises into out; returns the original length. */
+static float normalize3(const float v[3], float out[3])
+{
+    float len = sqrtf(dot3(v, v));
+    float inv = len > 0 ? 1.0f / len : 0.0f;
+    for (int k = 0; k < 3; k++) out[k] = v[k] * inv;
+    return len;
+}
+
+/* x^y for the spot and specular exponents, with 0^0 = 1. Computed in double
+** and rounded once, so that it does not depend on a libm's powf. */
+static float power(float x, float y)
+{
+    if (y == 0.0f) return 1.0f;
+    return (float)pow((double)x, (double)y);
+}
+
+void ff_light_vertex(const ff_context *ctx, const float V[3], const float n[3], float rgba[4])
+{
+    const ff_material_state *m = &ctx->material;
+    float c[3];
+    for (int k = 0; k < 3; k++) c[k] = m->emission[k] + m->ambient[k] * ctx->light_model_ambient[k];
+
+    for (int i = 0; i < FF_MAX_LIGHTS; i++) {
+        const ff_light_state *l = &ctx->light[i];
+        if (!l->enabled) continue;
+        float L[3], att = 1.0f;
+        if (l->position[3] != 0.0f) {
+            /* Positional: from the vertex to the light, with attenuation. */
+            float d[3];
+            for (int k = 0; k < 3; k++) d[k] = l->position[k] / l->position[3] - V[k];
+            float dist = normalize3(d, L);
+            att = 1.0f / (l->attenuation[0] + l->attenuation[1] * dist +
+                          l->attenuation[2] * dist * dist);
+        } else {
+            normalize3(l->position, L);
+        }
+        float spot = 1.0f;
+        if (l->spot_cutoff != 180.0f) {
+            /* The cone test uses -L against the spot direction; outside the
+            ** cone the light adds nothing, ambient included (FF §2). The
+            ** cutoff's cosine is taken in double, rounded once. */
+            float s[3];
+            normalize3(l->spot_direction, s);
+            const float t = -dot3(L, s);
+            const float cos_cut = (float)cos((double)l->spot_cutoff * 3.14159265358979323846 / 180.0);
+            spot = t >= cos_cut ? power(t, l->spot_exponent) : 0.0f;
+        }
+        const float k = att * spot;
+        if (k == 0.0f) continue;
+        const float ndotl = dot3(n, L);
+        float diff = ndotl > 0.0f ? ndotl : 0.0f;
+        float spec = 0.0f;
+        if (ndotl > 0.0f) {
+            const float hv[3] = { L[0], L[1], L[2] + 1.0f };
+            float h[3];
+            normalize3(hv, h);
+            const float ndoth = dot3(n, h);
+            spec = power(ndoth > 0.0f ? ndoth : 0.0f, m->shininess);
+        }
+        for (int ch = 0; ch < 3; ch++)
+            c[ch] += k * (m->ambient[ch] * l->ambient[ch] + diff * m->diffuse[ch] * l->diffuse[ch] +
+                          spec * m->specular[ch] * l->specular[ch]);
+    }
+    for (int ch = 0; ch < 3; ch++) rgba[ch] = c[ch] < 0 ? 0 : (c[ch] > 1 ? 1 : c[ch]);
+    const float a = m->diffuse[3];
+    rgba[3] = a < 0 ? 0 : (a > 1 ? 1 : a);
+}

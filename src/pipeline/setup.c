@@ -1,0 +1,161 @@
+/*
+** setup.c: triangle set-up (FF §4, §5). From three clipped vertices to an
+** ff_tri record that holds everything a rasteriser needs, so that any
+** rectangle of the framebuffer can be rasterised from it alone.
+**
+** 1. Divide and map to the window: x_d = x_c * (1/w_c) (Mesa multiplies by
+**    the reciprocal), x_w = (W/2) x_d + W/2, y_w likewise, z_w = z_d/2 + 1/2.
+** 2. Snap to 1/256 pixel, as llvmpipe does (lp_setup_tri.c): the pixel centre
+**    offset is subtracted first, X = round((x_w - 1/2) * 256) with ties to
+**    even, so that pixel (i, j) is sampled at the integer point (256 i, 256 j).
+** 3. The signed area (x2) of the snapped triangle, exact in int64, gives its
+**    facing: > 0 is counter-clockwise (y up), the front. Zero draws nothing.
+** 4. Edge functions E_k for the counter-clockwise edges v_k -> v_k+1. A pixel
+**    is covered iff every E_k > 0, or E_k = 0 on a left edge (dY < 0) or a
+**    bottom edge (dY = 0, dX > 0). This is llvmpipe's rule seen through the
+**    window's y flip; the GL spec only asks that shared edges draw once.
+**    Ties are folded in by subtracting 1 from E_k of the other edges, so the
+**    rasteriser tests E_k >= 0 and nothing else.
+** 5. Attribute planes from the float (unsnapped) window positions, as
+**    llvmpipe builds them: for perspective correction, planes of q = 1/w and
+**    of a * q for each attribute; depth is screen-linear.
+*/
+#include "internal.h"
+
+#include <math.h>
+
+void ff_window_position(const ff_context *ctx, const ff_clipvert *v, float out[3])
+{
+    const float inv_w = 1.0f / v->clip[3];
+    const float hw = (float)ctx->width * 0.5f, hh = (float)ctx->height * 0.5f;
+    out[0] = hw * (v->clip[0] * inv_w) + hw;
+    out[1] = hh * (v->clip[1] * inv_w) + hh;
+    out[2] = 0.5f * (v->clip[2] * inv_w) + 0.5f;
+}
+
+/* The same, with y in framebuffer rows (down from the top): Mesa draws into
+** a window buffer through a viewport whose y scale is negative, so llvmpipe
+** snaps and interpolates in this orientation. */
+static void framebuffer_position(const ff_context *ctx, const ff_clipvert *v, float out[3])
+{
+    const float inv_w = 1.0f / v->clip[3];
+    const float hw = (float)ctx->width * 0.5f, hh = (float)ctx->height * 0.5f;
+    out[0] = hw * (v->clip[0] * inv_w) + hw;
+    out[1] = -hh * (v->clip[1] * inv_w) + hh;
+    out[2] = 0.5f * (v->clip[2] * inv_w) + 0.5f;
+}
+
+/* llvmpipe's plane (lp_state_setup.c): with d01 = v0 - v1 and d20 = v2 - v0,
+**   dadx = (da01 dy20 - dy01 da20) / area,  dady = (da20 dx01 - dx20 da01) / area,
+**   a0 = a_v0 - (dadx x0c + dady y0c),
+** where (x0c, y0c) is vertex 0 minus the pixel-centre offset, so that the
+** plane is evaluated at integer pixel coordinates. */
+static void make_plane(const float a[3], const float geo[7], ff_plane *p)
+{
+    const float dx01 = geo[0], dy01 = geo[1], dx20 = geo[2], dy20 = geo[3];
+    const float x0c = geo[4], y0c = geo[5], inv_area = geo[6];
+    const float da01 = a[0] - a[1], da20 = a[2] - a[0];
+    p->dx = (da01 * dy20 - dy01 * da20) * inv_area;
+    p->dy = (da20 * dx01 - dx20 * da01) * inv_area;
+    p->v0 = a[0] - (p->dx * x0c + p->dy * y0c);
+}
+
+/* Smallest pixel index i with 256 i >= X, and largest with 256 i <= X. */
+static int64_t ceil_div256(int64_t x) { return -((-x) >> 8); }
+static int64_t floor_div256(int64_t x) { return x >> 8; }
+
+int ff_setup_triangle(const ff_context *ctx, const ff_clipvert *v0, const ff_clipvert *v1,
+                      const ff_clipvert *v2, ff_tri *tri)
+{
+    const ff_clipvert *v[3] = { v0, v1, v2 };
+    float win[3][3];
+    int64_t X[3], Y[3];
+    const int H = ctx->height;
+    for (int k = 0; k < 3; k++) {
+        framebuffer_position(ctx, v[k], win[k]);
+        const float sx = (win[k][0] - 0.5f) * 256.0f, sy = (win[k][1] - 0.5f) * 256.0f;
+        /* Clipping keeps positions within the window; anything else (NaN
+        ** from a degenerate w) is dropped here. */
+        if (!(fabsf(sx) < 1e9f && fabsf(sy) < 1e9f)) return 0;
+        X[k] = (int64_t)rintf(sx);      /* ties to even, as cvtps2dq */
+        /* Snapped in framebuffer rows, then turned exactly to GL's y-up. */
+        Y[k] = (int64_t)(H - 1) * 256 - (int64_t)rintf(sy);
+    }
+    int64_t area2 = (X[1] - X[0]) * (Y[2] - Y[0]) - (X[2] - X[0]) * (Y[1] - Y[0]);
+    if (area2 == 0) return 0;
+    int order[3] = { 0, 1, 2 };
+    if (area2 < 0) {
+        if (ctx->cull_face) return 0;           /* glCullFace(GL_BACK) */
+        order[1] = 2;                           /* draw it, wound the other way */
+        order[2] = 1;
+    }
+
+    /* Edges, in GL pixel coordinates (i, j), then turned into framebuffer
+    ** rows fy = H - 1 - j. */
+    for (int k = 0; k < 3; k++) {
+        const int a = order[k], b = order[(k + 1) % 3];
+        const int64_t dX = X[b] - X[a], dY = Y[b] - Y[a];
+        /* E(i, j) = dX (256 j - Y_a) - dY (256 i - X_a) = A i + B j + C */
+        const int64_t A = -256 * dY, B = 256 * dX;
+        int64_t C = dY * X[a] - dX * Y[a];
+        const int inclusive = dY < 0 || (dY == 0 && dX > 0);   /* left or bottom */
+        if (!inclusive) C -= 1;
+        tri->ex[k] = A;
+        tri->ey[k] = -B;
+        tri->e0[k] = C + B * (H - 1);
+    }
+
+    /* Bounding box of the sample points inside the snapped triangle. */
+    int64_t minX = X[0], maxX = X[0], minY = Y[0], maxY = Y[0];
+    for (int k = 1; k < 3; k++) {
+        if (X[k] < minX) minX = X[k];
+        if (X[k] > maxX) maxX = X[k];
+        if (Y[k] < minY) minY = Y[k];
+        if (Y[k] > maxY) maxY = Y[k];
+    }
+    int64_t i0 = ceil_div256(minX), i1 = floor_div256(maxX) + 1;
+    int64_t j0 = ceil_div256(minY), j1 = floor_div256(maxY) + 1;
+    if (i0 < 0) i0 = 0;
+    if (j0 < 0) j0 = 0;
+    if (i1 > ctx->width) i1 = ctx->width;
+    if (j1 > H) j1 = H;
+    if (i0 >= i1 || j0 >= j1) return 0;
+    tri->x0 = (int)i0;
+    tri->x1 = (int)i1;
+    tri->y0 = H - (int)j1;          /* GL rows [j0, j1) are framebuffer rows (H-j1, H-j0] */
+    tri->y1 = H - (int)j0;
+
+    /* Attribute planes over the float positions (framebuffer orientation),
+    ** in the possibly reordered winding. */
+    const int a = order[0], b = order[1], c = order[2];
+    float geo[7];
+    geo[0] = win[a][0] - win[b][0];                 /* dx01 */
+    geo[1] = win[a][1] - win[b][1];                 /* dy01 */
+    geo[2] = win[c][0] - win[a][0];                 /* dx20 */
+    geo[3] = win[c][1] - win[a][1];                 /* dy20 */
+    geo[4] = win[a][0] - 0.5f;                      /* x0c */
+    geo[5] = win[a][1] - 0.5f;                      /* y0c */
+    float area = geo[0] * geo[3] - geo[2] * geo[1];
+    if (area == 0.0f) return 0;     /* collinear in float: no plane (sub-ulp sliver) */
+    geo[6] = 1.0f / area;
+    const ff_clipvert *va = v[a], *vb = v[b], *vc = v[c];
+    const float q[3] = { 1.0f / va->clip[3], 1.0f / vb->clip[3], 1.0f / vc->clip[3] };
+    make_plane(q, geo, &tri->attr[FF_ATTR_Q]);
+    for (int ch = 0; ch < 4; ch++) {
+        const float val[3] = { va->color[ch] * q[0], vb->color[ch] * q[1], vc->color[ch] * q[2] };
+        make_plane(val, geo, &tri->attr[FF_ATTR_R + ch]);
+    }
+    for (int ch = 0; ch < 2; ch++) {
+        const float val[3] = { va->tex[ch] * q[0], vb->tex[ch] * q[1], vc->tex[ch] * q[2] };
+        make_plane(val, geo, &tri->attr[FF_ATTR_S + ch]);
+    }
+    const float z[3] = { win[a][2], win[b][2], win[c][2] };
+    make_plane(z, geo, &tri->z);
+
+    tri->texture = NULL;
+    if (ctx->texture_2d && ctx->bound_texture)
+        tri->texture = ctx->textures[ctx->bound_texture - 1];
+    tri->tex_env = ctx->tex_env;
+    tri->depth_test = ctx->depth_test;
+    return 1;
+}

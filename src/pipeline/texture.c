@@ -1,0 +1,199 @@
+/*
+** texture.c: texture objects, their mipmap chain, and sampling (GL §3.8,
+** FF §6).
+**
+** Filtering follows llvmpipe's 8-bit path (lp_bld_sample_aos.c), which the
+** GL spec leaves free: texel coordinates go to fixed point with 8 fraction
+** bits, u8 = round(u * 256) - 128, so i0 = u8 >> 8 and the weight is u8 & 255;
+** each linear step rounds as lerp(a, b, w) = a + ((b - a) w + 128) >> 8 (half
+** up), first along s, then along t, then between mipmap levels with an 8-bit
+** weight. The mipmap chain is made, as Mesa's glGenerateMipmap makes it, by a
+** bilinear clamp-to-edge blit of each level into the next through that same
+** filter: an exact 2x2 average for even sizes, not for odd ones.
+**
+** Level of detail, once per 2x2 quad, as llvmpipe computes it: derivatives in
+** texel units from the quad's top-left pixel to its right and lower
+** neighbours, rho^2 = max(ux^2 + vx^2, uy^2 + vy^2), and
+** lambda = fastlog2(rho^2) / 2 with fastlog2(m 2^e) = e + m - 1 (exact at
+** powers of two, up to 0.043 off between them).
+*/
+#include "internal.h"
+
+#include <stdlib.h>
+#include <string.h>
+
+/* a + ((b - a) w + 128) >> 8 for w in [0, 255], with a floor shift. The
+** offset keeps the shifted value positive, so the shift is portable C. */
+static inline int lerp8(int a, int b, int w)
+{
+    return a + ((((b - a) * w + 128 + (255 << 8)) >> 8) - 255);
+}
+
+static inline int wrap_index(int i, int size, ff_wrap mode)
+{
+    if (mode == FF_CLAMP_TO_EDGE) return i < 0 ? 0 : (i >= size ? size - 1 : i);
+    i %= size;
+    return i < 0 ? i + size : i;
+}
+
+/* The texel-space coordinate of s on a level of `size` texels. */
+static inline float texel_coord(float s, int size, ff_wrap mode)
+{
+    if (mode == FF_REPEAT) {
+        s -= floorf(s);                 /* GL §3.8.7: s' = s - floor(s) */
+    } else {
+        s = s > 0.0f ? (s < 1.0f ? s : 1.0f) : 0.0f;
+    }
+    return s * (float)size;
+}
+
+static const uint8_t *texel(const ff_mip_level *l, int i, int j)
+{
+    return l->texels + 4 * ((size_t)j * (size_t)l->width + (size_t)i);
+}
+
+/* Fixed-point coordinate: u scaled by 256 and rounded to an integer, then
+** the half-texel offset subtracted in fixed point (-128). The rounding is
+** measured on llvmpipe: stretching a 2x1 texture over 512 pixels, its weights
+** are round(alpha * 256), not floor (511 of 512 pixels; floor gets 56 %).
+** u >= 0 here: REPEAT has taken the fraction, CLAMP clamped. */
+static inline int fixed_coord(float u)
+{
+    float f = u * 256.0f;
+    if (f > 1e9f) f = 1e9f;
+    return (int)rintf(f) - 128;
+}
+
+static void sample_nearest(const ff_mip_level *l, ff_wrap ws, ff_wrap wt, float s, float t,
+                           uint8_t out[4])
+{
+    const float u = texel_coord(s, l->width, ws), v = texel_coord(t, l->height, wt);
+    const int i = wrap_index((int)floorf(u), l->width, ws);
+    const int j = wrap_index((int)floorf(v), l->height, wt);
+    memcpy(out, texel(l, i, j), 4);
+}
+
+static void sample_linear(const ff_mip_level *l, ff_wrap ws, ff_wrap wt, float s, float t,
+                          uint8_t out[4])
+{
+    const int u8 = fixed_coord(texel_coord(s, l->width, ws));
+    const int v8 = fixed_coord(texel_coord(t, l->height, wt));
+    const int i0 = u8 >> 8, j0 = v8 >> 8;      /* arithmetic: floor for negatives */
+    const int wu = u8 & 255, wv = v8 & 255;
+    const int ia = wrap_index(i0, l->width, ws), ib = wrap_index(i0 + 1, l->width, ws);
+    const int ja = wrap_index(j0, l->height, wt), jb = wrap_index(j0 + 1, l->height, wt);
+    const uint8_t *t00 = texel(l, ia, ja), *t10 = texel(l, ib, ja);
+    const uint8_t *t01 = texel(l, ia, jb), *t11 = texel(l, ib, jb);
+    for (int ch = 0; ch < 4; ch++) {
+        const int lo = lerp8(t00[ch], t10[ch], wu), hi = lerp8(t01[ch], t11[ch], wu);
+        out[ch] = (uint8_t)lerp8(lo, hi, wv);
+    }
+}
+
+static void sample_level(const ff_texture *tex, int level, int linear, float s, float t,
+                         uint8_t out[4])
+{
+    const ff_mip_level *l = &tex->level[level];
+    if (linear) sample_linear(l, tex->wrap_s, tex->wrap_t, s, t, out);
+    else sample_nearest(l, tex->wrap_s, tex->wrap_t, s, t, out);
+}
+
+/* fastlog2(x) = e + m - 1 for x = m 2^e, 1 <= m < 2 (llvmpipe's lp_build_fast_log2). */
+static float fast_log2(float x)
+{
+    if (!(x > 0.0f)) return -1000.0f;
+    if (x > 3.0e38f) return 128.0f;
+    int e;
+    const float m = frexpf(x, &e);      /* x = m 2^e with 1/2 <= m < 1 */
+    return (float)(e - 1) + (2.0f * m - 1.0f);
+}
+
+void ff_texture_sample_quad(const ff_texture *tex, const float s[4], const float t[4],
+                            unsigned mask, uint8_t out[4][4])
+{
+    const float w0 = (float)tex->level[0].width, h0 = (float)tex->level[0].height;
+    /* Derivatives in image orientation: x = TR - TL, y = BL - TL. */
+    const float ux = (s[1] - s[0]) * w0, vx = (t[1] - t[0]) * h0;
+    const float uy = (s[2] - s[0]) * w0, vy = (t[2] - t[0]) * h0;
+    const float rx = ux * ux + vx * vx, ry = uy * uy + vy * vy;
+    const float lambda = 0.5f * fast_log2(rx > ry ? rx : ry);
+
+    const int qmax = tex->level_count - 1;
+    int level_a = 0, level_b = -1, linear = tex->mag_filter == FF_LINEAR;
+    int blend = 0;
+    if (lambda > 0.0f) {                        /* minification (c = 0) */
+        const ff_filter f = tex->min_filter;
+        linear = f == FF_LINEAR || f == FF_LINEAR_MIPMAP_NEAREST || f == FF_LINEAR_MIPMAP_LINEAR;
+        if (f == FF_NEAREST_MIPMAP_NEAREST || f == FF_LINEAR_MIPMAP_NEAREST) {
+            /* GL §3.8.8: d = ceil(lambda + 1/2) - 1, clamped to the chain. */
+            int d = (int)ceilf(lambda + 0.5f) - 1;
+            level_a = d > qmax ? qmax : d;
+        } else if (f == FF_NEAREST_MIPMAP_LINEAR || f == FF_LINEAR_MIPMAP_LINEAR) {
+            if (lambda >= (float)qmax) {
+                level_a = qmax;
+            } else {
+                const float fl = floorf(lambda);
+                level_a = (int)fl;
+                level_b = level_a + 1;
+                blend = (int)((lambda - fl) * 256.0f);     /* 8-bit weight */
+            }
+        }
+    }
+    for (int k = 0; k < 4; k++) {
+        if (!(mask & (1u << k))) continue;
+        sample_level(tex, level_a, linear, s[k], t[k], out[k]);
+        if (level_b >= 0 && blend > 0) {
+            uint8_t other[4];
+            sample_level(tex, level_b, linear, s[k], t[k], other);
+            for (int ch = 0; ch < 4; ch++) out[k][ch] = (uint8_t)lerp8(out[k][ch], other[ch], blend);
+        }
+    }
+}
+
+int ff_texture_init(ff_texture *tex, int width, int height, const uint8_t *rgba,
+                    ff_error *err)
+{
+    memset(tex, 0, sizeof *tex);
+    if (width < 1 || height < 1 || width > FF_MAX_TEXTURE_SIZE || height > FF_MAX_TEXTURE_SIZE)
+        return ff_fail(err, "texture size %dx%d is outside 1x1 to %dx%d", width, height,
+                       FF_MAX_TEXTURE_SIZE, FF_MAX_TEXTURE_SIZE);
+    tex->wrap_s = tex->wrap_t = FF_REPEAT;
+    tex->min_filter = FF_LINEAR_MIPMAP_LINEAR;
+    tex->mag_filter = FF_LINEAR;
+    int w = width, h = height;
+    for (int L = 0; L < FF_MAX_MIP_LEVELS; L++) {
+        ff_mip_level *l = &tex->level[L];
+        l->width = w;
+        l->height = h;
+        l->texels = malloc((size_t)w * (size_t)h * 4);
+        if (!l->texels) {
+            ff_texture_release(tex);
+            return ff_fail(err, "out of memory for a %dx%d texture", width, height);
+        }
+        tex->level_count = L + 1;
+        if (L == 0) {
+            memcpy(l->texels, rgba, (size_t)w * (size_t)h * 4);
+        } else {
+            /* glGenerateMipmap as Mesa does it: texel (i, j) of the new level
+            ** samples the previous one at ((i + 1/2) / w, (j + 1/2) / h),
+            ** bilinear, clamped to the edge. */
+            const ff_mip_level *prev = &tex->level[L - 1];
+            for (int j = 0; j < h; j++)
+                for (int i = 0; i < w; i++) {
+                    const float s = ((float)i + 0.5f) / (float)w, t = ((float)j + 0.5f) / (float)h;
+                    sample_linear(prev, FF_CLAMP_TO_EDGE, FF_CLAMP_TO_EDGE, s, t,
+                                  l->texels + 4 * ((size_t)j * (size_t)w + (size_t)i));
+                }
+        }
+        if (w == 1 && h == 1) break;
+        w = w > 1 ? w / 2 : 1;
+        h = h > 1 ? h / 2 : 1;
+    }
+    return 0;
+}
+
+void ff_texture_release(ff_texture *tex)
+{
+    for (int L = 0; L < tex->level_count; L++) free(tex->level[L].texels);
+    tex->level_count = 0;
+}

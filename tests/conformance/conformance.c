@@ -1,0 +1,180 @@
+/*
+** conformance: renders every case on our pipeline and on Mesa (OSMesa) at
+** several sizes and compares the frames under render-contract §10: a frame
+** matches when at least 99.9 % of its pixels are within 2/255 of Mesa's on
+** every channel and the mean absolute error is below 0.5/255.
+**
+** usage: conformance [--sizes WxH,...] [--case NAME] [--out DIR] [--quiet] [--save-all]
+** Mesa's driver comes from GALLIUM_DRIVER (default llvmpipe, the pixel
+** reference). For each case and size it prints the share of pixels within 0,
+** 1 and 2 of 255, the largest difference, the mean error, and the number of
+** pixels covered in one frame but not the other (background is black);
+** failing cases (every case with --save-all) get ours/mesa/difference PNGs in DIR. Exit status 1 if any
+** case fails, other than the known deviations from the GL spec.
+*/
+#define _POSIX_C_SOURCE 200809L
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <stb_image_write.h>
+
+#include "cases.h"
+#include "ff.h"
+#include "ff_gl.h"
+#include "osmesa_backend.h"
+
+/* The Mesa build the reference figures were taken with (Debian 12). */
+#define PINNED_MESA "Mesa 22.3.6"
+
+typedef struct compare_stats {
+    double within[3];       /* share of pixels with max channel difference <= 0, 1, 2 */
+    int max_diff;
+    double mean;            /* mean absolute difference over all channels, in 1/255 */
+    long coverage;          /* pixels black in one frame and not in the other */
+} compare_stats;
+
+static void compare(const uint8_t *a, const uint8_t *b, int w, int h, compare_stats *st,
+                    uint8_t *diff)
+{
+    long n = (long)w * h, within[3] = { 0, 0, 0 }, sum = 0, cov = 0;
+    int maxd = 0;
+    for (long i = 0; i < n; i++) {
+        int m = 0;
+        for (int c = 0; c < 3; c++) {
+            int d = abs((int)a[3 * i + c] - (int)b[3 * i + c]);
+            sum += d;
+            if (d > m) m = d;
+            if (diff) diff[3 * i + c] = (uint8_t)(d * 32 > 255 ? 255 : d * 32);
+        }
+        for (int k = 0; k < 3; k++)
+            if (m <= k) within[k]++;
+        if (m > maxd) maxd = m;
+        int bg_a = !a[3 * i] && !a[3 * i + 1] && !a[3 * i + 2];
+        int bg_b = !b[3 * i] && !b[3 * i + 1] && !b[3 * i + 2];
+        if (bg_a != bg_b) cov++;
+    }
+    for (int k = 0; k < 3; k++) st->within[k] = 100.0 * (double)within[k] / (double)n;
+    st->max_diff = maxd;
+    st->mean = (double)sum / (3.0 * (double)n);
+    st->coverage = cov;
+}
+
+static int matches(const compare_stats *st)
+{
+    return st->within[2] >= 99.9 && st->mean < 0.5;
+}
+
+static int render_ours(const conformance_case *c, int w, int h, uint8_t *rgb)
+{
+    ff_context *ctx;
+    ff_error err;
+    if (ff_context_create(&ctx, w, h, &err) != 0) {
+        fprintf(stderr, "conformance: %s\n", err.msg);
+        return -1;
+    }
+    ff_gl gl;
+    ff_gl_ours(&gl, ctx);
+    c->draw(&gl);
+    gl.read_rgb(gl.self, rgb);
+    ff_context_destroy(ctx);
+    return 0;
+}
+
+static int render_mesa(const conformance_case *c, int w, int h, uint8_t *rgb)
+{
+    ff_gl gl;
+    osmesa_backend *b = osmesa_backend_create(w, h, &gl);
+    if (!b) return -1;
+    c->draw(&gl);
+    gl.read_rgb(gl.self, rgb);
+    osmesa_backend_destroy(b);
+    return 0;
+}
+
+static void write_png(const char *dir, const char *name, int w, int h, const char *what,
+                      const uint8_t *rgb)
+{
+    char path[1024];
+    snprintf(path, sizeof path, "%s/%s_%dx%d_%s.png", dir, name, w, h, what);
+    if (!stbi_write_png(path, w, h, 3, rgb, w * 3))
+        fprintf(stderr, "conformance: cannot write %s\n", path);
+}
+
+int main(int argc, char **argv)
+{
+    const char *sizes = "64x64,160x120,257x131";
+    const char *only = NULL, *out_dir = "build/conformance-out";
+    int quiet = 0, save_all = 0;
+    for (int i = 1; i < argc; i++) {
+        if (!strcmp(argv[i], "--sizes") && i + 1 < argc) sizes = argv[++i];
+        else if (!strcmp(argv[i], "--case") && i + 1 < argc) only = argv[++i];
+        else if (!strcmp(argv[i], "--out") && i + 1 < argc) out_dir = argv[++i];
+        else if (!strcmp(argv[i], "--quiet")) quiet = 1;
+        else if (!strcmp(argv[i], "--save-all")) save_all = 1;
+        else {
+            fprintf(stderr, "usage: conformance [--sizes WxH,...] [--case NAME] [--out DIR] "
+                            "[--quiet] [--save-all]\n");
+            return 2;
+        }
+    }
+    mkdir(out_dir, 0777);
+
+    /* A first context, to name the driver. */
+    ff_gl probe;
+    osmesa_backend *pb = osmesa_backend_create(8, 8, &probe);
+    if (!pb) return 1;
+    const char *renderer = osmesa_backend_renderer(), *version = osmesa_backend_version();
+    printf("reference: %s, OpenGL %s\n", renderer, version);
+    if (!strstr(version, PINNED_MESA))
+        printf("warning: the reference figures were taken with %s; this is %s\n", PINNED_MESA,
+               version);
+    osmesa_backend_destroy(pb);
+
+    printf("%-24s %-8s %8s %8s %8s %4s %6s %5s  %s\n", "case", "size", "=0", "<=1", "<=2",
+           "max", "mean", "cov", "result");
+    int failed = 0, passed = 0, deviations = 0;
+    char *list = strdup(sizes);
+    for (int ci = 0; ci < conformance_case_count; ci++) {
+        const conformance_case *c = &conformance_cases[ci];
+        if (only && strcmp(only, c->name)) continue;
+        char *save = NULL, *copy = strdup(list);
+        for (char *tok = strtok_r(copy, ",", &save); tok; tok = strtok_r(NULL, ",", &save)) {
+            int w, h;
+            if (sscanf(tok, "%dx%d", &w, &h) != 2 || w < 1 || h < 1) {
+                fprintf(stderr, "conformance: bad size '%s'\n", tok);
+                return 2;
+            }
+            size_t n = (size_t)w * (size_t)h * 3;
+            uint8_t *ours = malloc(n), *mesa = malloc(n), *diff = malloc(n);
+            if (render_ours(c, w, h, ours) || render_mesa(c, w, h, mesa)) return 1;
+            compare_stats st;
+            compare(ours, mesa, w, h, &st, diff);
+            const int ok = matches(&st);
+            const char *result = ok ? "match" : (c->flags & CASE_KNOWN_DEVIATION) ? "deviation" : "FAIL";
+            if (!quiet || !ok)
+                printf("%-24s %-8s %7.3f%% %7.3f%% %7.3f%% %4d %6.3f %5ld  %s\n", c->name, tok,
+                       st.within[0], st.within[1], st.within[2], st.max_diff, st.mean,
+                       st.coverage, result);
+            if (!ok || save_all) {
+                write_png(out_dir, c->name, w, h, "ours", ours);
+                write_png(out_dir, c->name, w, h, "mesa", mesa);
+                write_png(out_dir, c->name, w, h, "diff", diff);
+            }
+            if (ok) passed++;
+            else if (c->flags & CASE_KNOWN_DEVIATION) deviations++;
+            else failed++;
+            free(ours);
+            free(mesa);
+            free(diff);
+        }
+        free(copy);
+        if ((c->flags & CASE_KNOWN_DEVIATION) && c->note && !quiet)
+            printf("%-24s known deviation: %s\n", "", c->note);
+    }
+    free(list);
+    printf("conformance: %d passed, %d failed, %d known deviations (images of failures in %s)\n",
+           passed, failed, deviations, out_dir);
+    printf("%d passed, %d failed\n", passed + deviations, failed);
+    return failed ? 1 : 0;
+}

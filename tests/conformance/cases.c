@@ -91,7 +91,7 @@ static uint8_t *pattern(int w, int h)
     for (int y = 0; y < h; y++)
         for (int x = 0; x < w; x++) {
             uint8_t *t = p + 4 * ((size_t)y * (size_t)w + (size_t)x);
-            unsigned hsh = (unsigned)(x * 73856093) ^ (unsigned)(y * 19349663);
+            unsigned hsh = ((unsigned)x * 73856093u) ^ ((unsigned)y * 19349663u);
             int check = ((x / 4) + (y / 4)) & 1;
             t[0] = (uint8_t)(check ? 230 : 30);
             t[1] = (uint8_t)(w > 1 ? 255 * x / (w - 1) : 128);

@@ -1,0 +1,344 @@
+/*
+** test_raster.c: coverage (fill rule, exactly-once on shared edges, tiling),
+** degenerate triangles, perspective-correct interpolation against the
+** analytic value, and depth ordering (fixed-function.md sections 4 and 5).
+*/
+#define _DEFAULT_SOURCE
+#include <math.h>
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <stdlib.h>
+#include <string.h>
+#include <cmocka.h>
+
+#include "pipeline/internal.h"
+
+enum { W = 32, H = 32 };
+
+static ff_context *ctx;
+static int counts[W * H];
+
+static int setup(void **state)
+{
+    (void)state;
+    ff_error err;
+    return ff_context_create(&ctx, W, H, &err);
+}
+
+static int teardown(void **state)
+{
+    (void)state;
+    ff_context_destroy(ctx);
+    return 0;
+}
+
+/* A clip-space vertex that lands on window position (x, y), y up. */
+static ff_clipvert at(float x, float y)
+{
+    ff_clipvert v;
+    memset(&v, 0, sizeof v);
+    v.clip[0] = (x - W / 2.0f) / (W / 2.0f);
+    v.clip[1] = (y - H / 2.0f) / (H / 2.0f);
+    v.clip[3] = 1;
+    return v;
+}
+
+static void count_quad(void *user, const ff_tri *tri, int fx, int fy, unsigned mask)
+{
+    (void)user;
+    (void)tri;
+    for (int k = 0; k < 4; k++)
+        if (mask & (1u << k)) counts[(fy + (k >> 1)) * W + fx + (k & 1)]++;
+}
+
+/* Rasterises the window-space triangle into counts; returns its pixels. */
+static int raster(float x0, float y0, float x1, float y1, float x2, float y2)
+{
+    ff_clipvert a = at(x0, y0), b = at(x1, y1), c = at(x2, y2);
+    ff_tri tri;
+    if (!ff_setup_triangle(ctx, &a, &b, &c, &tri)) return 0;
+    int before = 0, after = 0;
+    for (int i = 0; i < W * H; i++) before += counts[i];
+    ff_rect all = { 0, 0, W, H };
+    ff_raster_triangle(&tri, &all, count_quad, NULL);
+    for (int i = 0; i < W * H; i++) after += counts[i];
+    return after - before;
+}
+
+/* Count at GL pixel (i, j), row j from the bottom. */
+static int count_at(int i, int j) { return counts[(H - 1 - j) * W + i]; }
+
+static void test_square_ties(void **state)
+{
+    (void)state;
+    /* FF §4 [M]: the square [1.5, 5.5]^2 as two triangles covers x, y = 1..4,
+    ** each pixel once: left and bottom edges in, right and top out. */
+    memset(counts, 0, sizeof counts);
+    raster(1.5f, 1.5f, 5.5f, 1.5f, 5.5f, 5.5f);
+    raster(1.5f, 1.5f, 5.5f, 5.5f, 1.5f, 5.5f);
+    for (int j = 0; j < H; j++)
+        for (int i = 0; i < W; i++)
+            assert_int_equal(count_at(i, j), (i >= 1 && i <= 4 && j >= 1 && j <= 4) ? 1 : 0);
+}
+
+static void test_right_triangle_ties(void **state)
+{
+    (void)state;
+    /* Legs on x = 1.5 and y = 1.5 keep their pixels; the hypotenuse
+    ** x + y = 11, which passes through pixel centres, loses them. */
+    memset(counts, 0, sizeof counts);
+    assert_int_equal(raster(1.5f, 1.5f, 9.5f, 1.5f, 1.5f, 9.5f), 36);
+    for (int j = 0; j < H; j++)
+        for (int i = 0; i < W; i++)
+            assert_int_equal(count_at(i, j), (i >= 1 && j >= 1 && i + j <= 9) ? 1 : 0);
+}
+
+static void test_snapping_tie(void **state)
+{
+    (void)state;
+    /* FF §4 [M]: a left edge at x = 2.5 + d covers column 2 iff d <= 1/512:
+    ** the snapped position rounds half to even. */
+    memset(counts, 0, sizeof counts);
+    raster(2.5f + 1.0f / 512, 1, 8, 1, 2.5f + 1.0f / 512, 8);
+    assert_int_equal(count_at(2, 4), 1);
+    memset(counts, 0, sizeof counts);
+    raster(2.5f + 1.5f / 512, 1, 8, 1, 2.5f + 1.5f / 512, 8);
+    assert_int_equal(count_at(2, 4), 0);
+}
+
+static uint32_t lcg(uint32_t *s)
+{
+    *s = *s * 1664525u + 1013904223u;
+    return *s >> 8;
+}
+
+static void test_mesh_covers_each_pixel_once(void **state)
+{
+    (void)state;
+    /* A jittered grid that covers more than the window, in both diagonal
+    ** orientations: every pixel is drawn exactly once. */
+    enum { N = 9 };
+    float gx[N + 1][N + 1], gy[N + 1][N + 1];
+    uint32_t seed = 12345;
+    for (int j = 0; j <= N; j++)
+        for (int i = 0; i <= N; i++) {
+            float jx = (i > 0 && i < N) ? ((float)(lcg(&seed) % 1000) / 1000.0f - 0.5f) * 2.2f : 0;
+            float jy = (j > 0 && j < N) ? ((float)(lcg(&seed) % 1000) / 1000.0f - 0.5f) * 2.2f : 0;
+            /* Quarter-pixel positions hit the tie rules often. */
+            gx[j][i] = roundf((-2.0f + (float)i * (W + 4.0f) / N + jx) * 4) / 4;
+            gy[j][i] = roundf((-2.0f + (float)j * (H + 4.0f) / N + jy) * 4) / 4;
+        }
+    memset(counts, 0, sizeof counts);
+    for (int j = 0; j < N; j++)
+        for (int i = 0; i < N; i++) {
+            const float ax = gx[j][i], ay = gy[j][i], bx = gx[j][i + 1], by = gy[j][i + 1];
+            const float cx = gx[j + 1][i + 1], cy = gy[j + 1][i + 1], dx = gx[j + 1][i], dy = gy[j + 1][i];
+            if ((i + j) & 1) {
+                raster(ax, ay, bx, by, cx, cy);
+                raster(ax, ay, cx, cy, dx, dy);
+            } else {
+                raster(ax, ay, bx, by, dx, dy);
+                raster(bx, by, cx, cy, dx, dy);
+            }
+        }
+    for (int p = 0; p < W * H; p++) assert_int_equal(counts[p], 1);
+    /* A fan of 13 triangles around an interior point: again once each. */
+    memset(counts, 0, sizeof counts);
+    const float cx = 13.25f, cy = 17.5f;
+    float px[13], py[13];
+    for (int k = 0; k < 13; k++) {
+        const double a = 2 * M_PI * k / 13;
+        px[k] = cx + (float)(40 * cos(a));
+        py[k] = cy + (float)(40 * sin(a));
+    }
+    for (int k = 0; k < 13; k++) raster(cx, cy, px[k], py[k], px[(k + 1) % 13], py[(k + 1) % 13]);
+    for (int p = 0; p < W * H; p++) assert_int_equal(counts[p], 1);
+}
+
+static void test_tiles_cover_the_same(void **state)
+{
+    (void)state;
+    /* Rasterising in 4 tiles of odd sizes gives exactly the whole. */
+    ff_clipvert a = at(-3.3f, 2.1f), b = at(29.7f, 5.9f), c = at(7.1f, 31.4f);
+    ff_tri tri;
+    assert_int_equal(ff_setup_triangle(ctx, &a, &b, &c, &tri), 1);
+    memset(counts, 0, sizeof counts);
+    ff_rect all = { 0, 0, W, H };
+    ff_raster_triangle(&tri, &all, count_quad, NULL);
+    int whole[W * H];
+    memcpy(whole, counts, sizeof whole);
+    memset(counts, 0, sizeof counts);
+    const ff_rect tiles[4] = { { 0, 0, 14, 10 }, { 14, 0, W, 10 }, { 0, 10, 14, H }, { 14, 10, W, H } };
+    for (int t = 0; t < 4; t++) ff_raster_triangle(&tri, &tiles[t], count_quad, NULL);
+    assert_memory_equal(whole, counts, sizeof whole);
+}
+
+static void test_degenerate_and_tiny(void **state)
+{
+    (void)state;
+    memset(counts, 0, sizeof counts);
+    /* Collinear: no area, nothing drawn. */
+    assert_int_equal(raster(1, 1, 5, 5, 9, 9), 0);
+    /* Sub-pixel, containing no pixel centre. */
+    assert_int_equal(raster(3.6f, 3.6f, 3.9f, 3.6f, 3.6f, 3.9f), 0);
+    /* Sub-pixel around one centre (4.5, 4.5): exactly that pixel. */
+    assert_int_equal(raster(4.3f, 4.3f, 4.8f, 4.4f, 4.4f, 4.8f), 1);
+    assert_int_equal(count_at(4, 4), 1);
+    /* Clockwise (a back face) is culled when culling is on, and covers the
+    ** same pixels as its counter-clockwise twin when it is off. */
+    ff_enable(ctx, FF_CULL_FACE, 1);
+    assert_int_equal(raster(1, 1, 1, 9, 9, 1), 0);
+    ff_enable(ctx, FF_CULL_FACE, 0);
+    memset(counts, 0, sizeof counts);
+    int cw = raster(1.2f, 1.7f, 1.9f, 9.3f, 9.1f, 1.4f);
+    int cw_counts[W * H];
+    memcpy(cw_counts, counts, sizeof counts);
+    memset(counts, 0, sizeof counts);
+    int ccw = raster(1.2f, 1.7f, 9.1f, 1.4f, 1.9f, 9.3f);
+    assert_int_equal(cw, ccw);
+    assert_memory_equal(cw_counts, counts, sizeof counts);
+}
+
+/* ---- through the whole pipeline ------------------------------------------ */
+
+static void look_down_a_floor(ff_context *c, int w, int h)
+{
+    ff_matrix_mode_set(c, FF_PROJECTION);
+    ff_load_identity(c);
+    ff_perspective(c, 60, (double)w / h, 1, 100);
+    ff_matrix_mode_set(c, FF_MODELVIEW);
+    ff_load_identity(c);
+}
+
+static void test_perspective_correct(void **state)
+{
+    (void)state;
+    /* A floor y = -1 from z = -2 to z = -10 (eye space), with colour red
+    ** = its depth fraction (-z - 2) / 8 at each vertex. Perspective-correct
+    ** interpolation gives, at each pixel, the value on the floor point that
+    ** the pixel's ray hits; screen-linear interpolation would be off by up
+    ** to about 0.3 here. */
+    enum { S = 64 };
+    ff_context *c;
+    ff_error err;
+    assert_int_equal(ff_context_create(&c, S, S, &err), 0);
+    look_down_a_floor(c, S, S);
+    const float pos[] = { -4, -1, -2, 4, -1, -2, 4, -1, -10, -4, -1, -2, 4, -1, -10, -4, -1, -10 };
+    float z_of[6];
+    for (int i = 0; i < 6; i++) z_of[i] = (-pos[3 * i + 2] - 2) / 8;
+    /* Vertex colours through ff_draw_triangles need lighting off and a
+    ** per-vertex colour: draw each triangle with the colour in texcoords
+    ** instead, read back through a 256x1 ramp texture (nearest, replace). */
+    uint8_t ramp[256 * 4];
+    for (int i = 0; i < 256; i++) {
+        ramp[4 * i] = (uint8_t)i;
+        ramp[4 * i + 1] = ramp[4 * i + 2] = 0;
+        ramp[4 * i + 3] = 255;
+    }
+    unsigned id;
+    assert_int_equal(ff_texture_create(c, 256, 1, ramp, &id, &err), 0);
+    ff_bind_texture(c, id);
+    ff_tex_filter(c, FF_NEAREST, FF_NEAREST);
+    ff_tex_wrap(c, FF_CLAMP_TO_EDGE, FF_CLAMP_TO_EDGE);
+    ff_tex_env_mode(c, FF_REPLACE);
+    ff_enable(c, FF_TEXTURE_2D, 1);
+    float uv[12];
+    for (int i = 0; i < 6; i++) {
+        uv[2 * i] = z_of[i];
+        uv[2 * i + 1] = 0.5f;
+    }
+    ff_draw_triangles(c, 6, pos, NULL, uv);
+    uint8_t rgb[S * S * 3];
+    ff_read_rgb(c, rgb);
+    const double g = 1 / tan(M_PI / 6);     /* cot(fovy / 2) */
+    int checked = 0;
+    double worst = 0;
+    for (int fy = 0; fy < S; fy++)
+        for (int fx = 0; fx < S; fx++) {
+            /* The ray through the pixel centre, in eye space. */
+            const double xd = (fx + 0.5) / S * 2 - 1, yd = 1 - (fy + 0.5) / S * 2;
+            if (yd >= -0.02) continue;                  /* above the horizon */
+            const double t = -1 / (yd / g);             /* ray (xd/g, yd/g, -1) * t hits y = -1 */
+            const double z = -t, x = t * xd / g;
+            if (-z < 2.05 || -z > 9.95 || fabs(x) > 3.95) continue;     /* off the floor's edge */
+            const double expect = (-z - 2) / 8 * 256;   /* texel index, continuous */
+            const double got = rgb[3 * (fy * S + fx)];
+            const double d = fabs(got + 0.5 - expect);
+            if (d > worst) worst = d;
+            checked++;
+        }
+    print_message("perspective: %d pixels, worst |texel - analytic| = %.3f\n", checked, worst);
+    assert_true(checked > 500);
+    assert_true(worst <= 0.51 + 0.01);      /* nearest texel: within half a texel */
+    ff_context_destroy(c);
+}
+
+static void test_depth_ordering(void **state)
+{
+    (void)state;
+    ff_context *c;
+    ff_error err;
+    assert_int_equal(ff_context_create(&c, 8, 8, &err), 0);
+    ff_enable(c, FF_DEPTH_TEST, 1);
+    /* Identity matrices: positions are clip coordinates, z in [-1, 1]. */
+    const float near_tri[] = { -1, -1, -0.5f, 3, -1, -0.5f, -1, 3, -0.5f };
+    const float far_tri[] = { -1, -1, 0.5f, 3, -1, 0.5f, -1, 3, 0.5f };
+    uint8_t rgb[8 * 8 * 3];
+    /* Far then near, and near then far: near wins both ways. */
+    ff_color(c, 1, 0, 0, 1);
+    ff_draw_triangles(c, 3, far_tri, NULL, NULL);
+    ff_color(c, 0, 1, 0, 1);
+    ff_draw_triangles(c, 3, near_tri, NULL, NULL);
+    ff_read_rgb(c, rgb);
+    assert_int_equal(rgb[3 * 27 + 1], 255);
+    ff_clear(c);
+    ff_color(c, 0, 1, 0, 1);
+    ff_draw_triangles(c, 3, near_tri, NULL, NULL);
+    ff_color(c, 1, 0, 0, 1);
+    ff_draw_triangles(c, 3, far_tri, NULL, NULL);
+    ff_read_rgb(c, rgb);
+    assert_int_equal(rgb[3 * 27 + 1], 255);
+    assert_int_equal(rgb[3 * 27], 0);
+    /* The same depth again: GL_LESS keeps the first. */
+    ff_color(c, 0, 0, 1, 1);
+    ff_draw_triangles(c, 3, near_tri, NULL, NULL);
+    ff_read_rgb(c, rgb);
+    assert_int_equal(rgb[3 * 27 + 1], 255);
+    /* z_w = 1 (on the far plane) fails against the cleared depth 1.0. */
+    ff_clear(c);
+    const float at_far[] = { -1, -1, 1, 3, -1, 1, -1, 3, 1 };
+    ff_draw_triangles(c, 3, at_far, NULL, NULL);
+    ff_read_rgb(c, rgb);
+    for (int i = 0; i < 8 * 8 * 3; i++) assert_int_equal(rgb[i], 0);
+    ff_context_destroy(c);
+}
+
+static void test_unorm8_rounding(void **state)
+{
+    (void)state;
+    /* FF §7: 255 c rounded half to even; 0.5 -> 128 (127.5 is a tie). */
+    assert_int_equal(ff_unorm8(0.5f), 128);
+    assert_int_equal(ff_unorm8(1.5f / 255), 2);
+    assert_int_equal(ff_unorm8(2.5f / 255), 2);
+    assert_int_equal(ff_unorm8(-0.1f), 0);
+    assert_int_equal(ff_unorm8(7.0f), 255);
+    assert_int_equal(ff_unorm8(NAN), 0);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_square_ties),
+        cmocka_unit_test(test_right_triangle_ties),
+        cmocka_unit_test(test_snapping_tie),
+        cmocka_unit_test(test_mesh_covers_each_pixel_once),
+        cmocka_unit_test(test_tiles_cover_the_same),
+        cmocka_unit_test(test_degenerate_and_tiny),
+        cmocka_unit_test(test_perspective_correct),
+        cmocka_unit_test(test_depth_ordering),
+        cmocka_unit_test(test_unorm8_rounding),
+    };
+    return cmocka_run_group_tests_name("raster", tests, setup, teardown);
+}

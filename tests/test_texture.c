@@ -1,0 +1,201 @@
+/*
+** test_texture.c: mipmap generation, wrapping, filtering and level of detail
+** (fixed-function.md section 6), with the values measured on llvmpipe where
+** the spec records them.
+*/
+#include <math.h>
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <stdlib.h>
+#include <string.h>
+#include <cmocka.h>
+
+#include "pipeline/internal.h"
+
+/* A texture whose red channel is given, rows bottom to top. */
+static void make(ff_texture *t, int w, int h, const int *red)
+{
+    uint8_t *p = calloc((size_t)w * (size_t)h, 4);
+    for (int i = 0; i < w * h; i++) {
+        p[4 * i] = (uint8_t)red[i];
+        p[4 * i + 3] = 255;
+    }
+    ff_error err;
+    assert_int_equal(ff_texture_init(t, w, h, p, &err), 0);
+    free(p);
+}
+
+static int red_at(const ff_texture *t, int level, int i, int j)
+{
+    const ff_mip_level *l = &t->level[level];
+    return l->texels[4 * (j * l->width + i)];
+}
+
+static void test_mipmap_odd_sizes(void **state)
+{
+    (void)state;
+    ff_texture t;
+    /* 5x5 with R = 10 (5y + x) to 2x2: samples at 0.75 and 3.25 give
+    ** 46 71 / 171 196 on llvmpipe (45 70 / 170 195 exactly, rounded up). */
+    int r55[25];
+    for (int i = 0; i < 25; i++) r55[i] = 10 * i;
+    make(&t, 5, 5, r55);
+    assert_int_equal(t.level[1].width, 2);
+    assert_int_equal(red_at(&t, 1, 0, 0), 46);
+    assert_int_equal(red_at(&t, 1, 1, 0), 71);
+    assert_int_equal(red_at(&t, 1, 0, 1), 171);
+    assert_int_equal(red_at(&t, 1, 1, 1), 196);
+    ff_texture_release(&t);
+    /* 7x1 ramp 0, 40, ..., 240 to 3x1: 27 120 213. */
+    int r71[7] = { 0, 40, 80, 120, 160, 200, 240 };
+    make(&t, 7, 1, r71);
+    assert_int_equal(red_at(&t, 1, 0, 0), 27);
+    assert_int_equal(red_at(&t, 1, 1, 0), 120);
+    assert_int_equal(red_at(&t, 1, 2, 0), 213);
+    ff_texture_release(&t);
+    /* 3x3: the centre texel (40), and a corner's 255 does not leak in. */
+    int r33[9] = { 0, 10, 20, 30, 40, 50, 60, 70, 80 };
+    make(&t, 3, 3, r33);
+    assert_int_equal(red_at(&t, 1, 0, 0), 40);
+    ff_texture_release(&t);
+    int corner[9] = { 255, 0, 0, 0, 0, 0, 0, 0, 0 };
+    make(&t, 3, 3, corner);
+    assert_int_equal(red_at(&t, 1, 0, 0), 0);
+    ff_texture_release(&t);
+    /* Even sizes: an exact 2x2 box, rounded up at .25 and .5. */
+    int r22[4] = { 0, 0, 0, 1 };
+    make(&t, 2, 2, r22);
+    assert_int_equal(red_at(&t, 1, 0, 0), 1);
+    ff_texture_release(&t);
+}
+
+static void test_chain_sizes(void **state)
+{
+    (void)state;
+    ff_texture t;
+    int *z = calloc(37 * 23, sizeof *z);
+    make(&t, 37, 23, z);
+    static const int w[] = { 37, 18, 9, 4, 2, 1 }, h[] = { 23, 11, 5, 2, 1, 1 };
+    assert_int_equal(t.level_count, 6);
+    for (int L = 0; L < 6; L++) {
+        assert_int_equal(t.level[L].width, w[L]);
+        assert_int_equal(t.level[L].height, h[L]);
+    }
+    ff_texture_release(&t);
+    make(&t, 1, 16, z);
+    assert_int_equal(t.level_count, 5);
+    assert_int_equal(t.level[4].width, 1);
+    assert_int_equal(t.level[4].height, 1);
+    ff_texture_release(&t);
+    free(z);
+}
+
+/* Bilinear sample of level 0 at (s, 0.5): the quad's coordinates equal, so
+** the level of detail is magnification. */
+static int sample(const ff_texture *t, float s)
+{
+    const float S[4] = { s, s, s, s }, T[4] = { 0.5f, 0.5f, 0.5f, 0.5f };
+    uint8_t out[4][4];
+    ff_texture_sample_quad(t, S, T, 0xF, out);
+    return out[0][0];
+}
+
+static void test_wrap_and_bilinear(void **state)
+{
+    (void)state;
+    ff_texture t;
+    int row[4] = { 0, 100, 200, 250 };
+    make(&t, 4, 1, row);
+    /* FF §6 [M]: s = 1 is the average of the last and the first texel. */
+    assert_int_equal(sample(&t, 1.0f), 125);
+    /* Texel centres give the texels. */
+    assert_int_equal(sample(&t, 0.375f), 100);
+    /* REPEAT: -0.7 and 1.3 sample like 0.3; -0.25 like 0.75. */
+    assert_int_equal(sample(&t, -0.7f), sample(&t, 0.3f));
+    assert_int_equal(sample(&t, 1.3f), sample(&t, 0.3f));
+    assert_int_equal(sample(&t, -0.25f), sample(&t, 0.75f));
+    assert_int_equal(sample(&t, -1000.25f), sample(&t, 0.75f));
+    /* CLAMP_TO_EDGE: beyond the edge is the edge texel. */
+    t.wrap_s = FF_CLAMP_TO_EDGE;
+    assert_int_equal(sample(&t, 1.0f), 250);
+    assert_int_equal(sample(&t, -3.0f), 0);
+    /* NEAREST: the texel the coordinate falls in. */
+    t.mag_filter = FF_NEAREST;
+    t.wrap_s = FF_REPEAT;
+    assert_int_equal(sample(&t, 0.49f), 100);
+    assert_int_equal(sample(&t, 0.51f), 200);
+    assert_int_equal(sample(&t, -0.01f), 250);
+    ff_texture_release(&t);
+}
+
+/* Sample a quad whose s changes by ds per pixel along x and dt along y. */
+static int sample_lod(const ff_texture *t, float ds_x, float dt_x, float ds_y, float dt_y)
+{
+    const float s0 = 0.3f, t0 = 0.6f;
+    const float S[4] = { s0, s0 + ds_x, s0 + ds_y, s0 + ds_x + ds_y };
+    const float T[4] = { t0, t0 + dt_x, t0 + dt_y, t0 + dt_x + dt_y };
+    uint8_t out[4][4];
+    ff_texture_sample_quad(t, S, T, 0x1, out);
+    return out[0][0];
+}
+
+static void test_level_of_detail(void **state)
+{
+    (void)state;
+    /* A 64x64 checker of single texels: level 0 alternates 0 / 255, every
+    ** level above is a flat 128 (127.5 rounded up). */
+    ff_texture t;
+    int *c = malloc(64 * 64 * sizeof *c);
+    for (int j = 0; j < 64; j++)
+        for (int i = 0; i < 64; i++) c[j * 64 + i] = ((i + j) & 1) ? 255 : 0;
+    make(&t, 64, 64, c);
+    free(c);
+    assert_int_equal(red_at(&t, 1, 0, 0), 128);
+    const float texel = 1.0f / 64;
+    /* Two texels per pixel along x: lambda = 1, level 1 only: 128. */
+    assert_int_equal(sample_lod(&t, 2 * texel, 0, 0, texel), 128);
+    /* The same footprint turned 45 degrees gives the same lambda. */
+    const float d = (float)(2 * texel / sqrt(2.0));
+    assert_int_equal(sample_lod(&t, d, d, -d / 2, d / 2), 128);
+    /* Magnified (half a texel per pixel): level 0, bilinear, at s = 0.3 ->
+    ** u = 19.2 between a 0 and a 255 texel. Not 128. */
+    const int mag = sample_lod(&t, texel / 2, 0, 0, texel / 2);
+    assert_true(mag != 128);
+    /* lambda = 1/2 (rho^2 = 2, fastlog2 exact there): halfway between the
+    ** level-0 value and 128, blended with an 8-bit weight of 128. */
+    const float r2 = (float)(sqrt(2.0) * texel);
+    const int half = sample_lod(&t, r2, 0, 0, texel);
+    const int level0 = sample_lod(&t, 1e-9f, 0, 0, 1e-9f);
+    const int expect = level0 + ((((128 - level0) * 128 + 128 + (255 << 8)) >> 8) - 255);
+    assert_int_equal(half, expect);
+    /* Far beyond the chain: the last level. */
+    assert_int_equal(sample_lod(&t, 1000 * texel, 0, 0, 1000 * texel), 128);
+    ff_texture_release(&t);
+}
+
+static void test_limits(void **state)
+{
+    (void)state;
+    ff_texture t;
+    ff_error err;
+    uint8_t px[4] = { 0 };
+    assert_int_equal(ff_texture_init(&t, 0, 4, px, &err), -1);
+    assert_string_equal(err.msg, "texture size 0x4 is outside 1x1 to 16384x16384");
+    assert_int_equal(ff_texture_init(&t, 1, 1, px, &err), 0);
+    assert_int_equal(t.level_count, 1);
+    ff_texture_release(&t);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_mipmap_odd_sizes),
+        cmocka_unit_test(test_chain_sizes),
+        cmocka_unit_test(test_wrap_and_bilinear),
+        cmocka_unit_test(test_level_of_detail),
+        cmocka_unit_test(test_limits),
+    };
+    return cmocka_run_group_tests_name("texture", tests, NULL, NULL);
+}

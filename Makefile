@@ -25,7 +25,7 @@ $(BUILD)/config.mk: scripts/deps.sh
 
 .PHONY: all deps test check check-asan conformance demo clean install help
 
-all: $(BUILD)/generator
+all: $(BUILD)/generator $(BUILD)/render-frame
 
 deps: $(BUILD)/config.mk
 	@echo "deps: all libraries present (flags in $(BUILD)/config.mk)"
@@ -46,6 +46,9 @@ $(LIB): $(LIB_OBJ)
 
 # ---- programs --------------------------------------------------------------
 $(BUILD)/generator: $(BUILD)/src/cli/generator.o $(LIB)
+	$(CC) $(ALL_CFLAGS) $^ $(LIB_LIBS) -o $@
+
+$(BUILD)/render-frame: $(BUILD)/src/cli/render_frame.o $(LIB)
 	$(CC) $(ALL_CFLAGS) $^ $(LIB_LIBS) -o $@
 
 # ---- tests -----------------------------------------------------------------
@@ -75,11 +78,18 @@ $(CONFORMANCE): $(CONF_OBJ) $(LIB)
 conformance: $(CONFORMANCE)
 	./$(CONFORMANCE) --out $(BUILD)/conformance-out
 
+$(BUILD)/compare-shot: $(BUILD)/tests/peers/compare_shot.o $(LIB)
+	$(CC) $(ALL_CFLAGS) $^ $(LIB_LIBS) -o $@
+
+$(BUILD)/tests/peers/%.o: tests/peers/%.c | $(BUILD)/config.mk
+	@mkdir -p $(dir $@)
+	$(CC) $(ALL_CFLAGS) -MMD -MP -c $< -o $@
+
 # Tests find the peers' files through FF_SHARED (default ../shared).
 FF_SHARED ?= $(abspath ../shared)
 export FF_SHARED
 
-test check: $(TEST_BIN) $(BUILD)/generator $(CONFORMANCE)
+test check: $(TEST_BIN) $(BUILD)/generator $(BUILD)/render-frame $(CONFORMANCE)
 	@failed=0; for t in $(TEST_BIN); do \
 	    echo "== $$t"; \
 	    FF_BUILD=$(BUILD) ./$$t || failed=$$((failed + 1)); \

@@ -57,17 +57,30 @@ static void test_good_runs(void **state)
         { "plane 2 3", 54 }, { "box 2 3", 324 }, { "box 1 2 3", 36 }, { "box 1 2 3 2", 144 },
         { "sphere 1 8 8", 336 }, { "cone 1 2 4 3", 72 }, { "cylinder 1 2 8 2", 144 },
         { "torus 4 3 100 2", 1200 }, { "ring 1 2 10", 120 },
+        { "sphere 8 8 1", 336 },    /* the 2021/22 order: slices stacks radius */
     };
     char text[2048];
     for (size_t i = 0; i < sizeof ok / sizeof ok[0]; i++) {
         assert_int_equal(run(ok[i].args, text, sizeof text), 0);
-        assert_string_equal(text, "");
+        if (strcmp(ok[i].args, "sphere 8 8 1") != 0) assert_string_equal(text, "");
         ff_mesh m;
         ff_error err;
         assert_int_equal(ff_mesh_read_file(&m, out_path, &err), 0);
         assert_int_equal(m.count, ok[i].count);
         ff_mesh_free(&m);
     }
+    /* "sphere 8 8 1" is the same sphere as "sphere 1 8 8", and says so. */
+    assert_int_equal(run("sphere 8 8 1", text, sizeof text), 0);
+    assert_string_equal(text, "generator: note: sphere 8 8 1 read as 8 slices, 8 stacks, "
+                              "radius 1 (the 2021/22 order)\n");
+    ff_mesh a, b;
+    ff_error err;
+    assert_int_equal(ff_mesh_read_file(&a, out_path, &err), 0);
+    assert_int_equal(run("sphere 1 8 8", text, sizeof text), 0);
+    assert_int_equal(ff_mesh_read_file(&b, out_path, &err), 0);
+    assert_memory_equal(a.pos, b.pos, a.count * 3 * sizeof(float));
+    ff_mesh_free(&a);
+    ff_mesh_free(&b);
     /* The teapot, with the older "bezier" spelling too. */
     char args[1024];
     snprintf(args, sizeof args, "bezier %s 10", tu_shared("peers/world-2023-2025/teapot.patch"));

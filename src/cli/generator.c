@@ -25,6 +25,8 @@ static const char usage[] =
     "  box      LENGTH DIVISIONS               cube centred at the origin\n"
     "  box      X Y Z [DIVISIONS]              box of the given sizes (default 1 division)\n"
     "  sphere   RADIUS SLICES STACKS           sphere centred at the origin\n"
+    "           (\"sphere 8 8 1\", the 2021/22 order SLICES STACKS RADIUS, is\n"
+    "           read that way when RADIUS SLICES STACKS cannot be meant)\n"
     "  cone     RADIUS HEIGHT SLICES STACKS    base on y=0, apex at y=HEIGHT\n"
     "  cylinder RADIUS HEIGHT SLICES STACKS    base on y=0, top at y=HEIGHT\n"
     "  torus    RADIUS TUBE SLICES STACKS      in the xz plane\n"
@@ -124,6 +126,29 @@ int main(int argc, char **argv)
         fprintf(stderr, "generator: %s: wrong number of arguments (%d); see --help\n", shape,
                 nargs);
         return 2;
+    }
+    /* The 2021/22 test files were made with "generator sphere 8 8 1", slices
+    ** stacks radius (the 2022/23 copies of the same tests say sphere 1 8 8).
+    ** That order is read only when the standard one cannot be meant: two
+    ** whole numbers of 3 or more slices and 2 or more stacks, then a radius
+    ** that is not a whole number of stacks >= 2. */
+    char *legacy[3];
+    if (!strcmp(shape, "sphere") && nargs == 3) {
+        char *end1, *end2, *end3;
+        long a = strtol(args[0], &end1, 10), b = strtol(args[1], &end2, 10);
+        double r = strtod(args[2], &end3);
+        long c = strtol(args[2], &end3, 10);
+        int third_is_stacks = *end3 == '\0' && c >= 2;
+        if (!*end1 && !*end2 && a >= 3 && b >= 2 && a <= FF_SHAPE_MAX_DIVISIONS &&
+            b <= FF_SHAPE_MAX_DIVISIONS && r > 0 && !third_is_stacks) {
+            fprintf(stderr, "generator: note: sphere %s %s %s read as %s slices, %s stacks, "
+                            "radius %s (the 2021/22 order)\n", args[0], args[1], args[2],
+                    args[0], args[1], args[2]);
+            legacy[0] = args[2];
+            legacy[1] = args[0];
+            legacy[2] = args[1];
+            args = legacy;
+        }
     }
     double sz[4] = { 0 };
     int cnt[4] = { 0 };

@@ -1,0 +1,36 @@
+/*
+** ff_image.h: images in and out.
+**
+** In: any file stb_image reads (PNG, JPEG, BMP, TGA, ...), as 8-bit RGBA.
+** The header is read first and sizes over FF_IMAGE_MAX_SIDE per side or
+** FF_IMAGE_MAX_PIXELS in all are refused before decoding.
+** Out: 8-bit RGB as PNG or binary PPM (P6), chosen by the file name's
+** extension (.ppm or .pnm for PPM, anything else PNG); "-" writes PPM to
+** standard output. Files are written whole or not at all (ff_file.h).
+*/
+#ifndef FF_IMAGE_H
+#define FF_IMAGE_H
+
+#include <stdint.h>
+#include <stdio.h>
+#include "ff_error.h"
+
+#define FF_IMAGE_MAX_SIDE 16384
+#define FF_IMAGE_MAX_PIXELS (64u * 1024u * 1024u)
+
+/* Loads an image as RGBA with its rows bottom to top: the first row of the
+** file (the top of the picture) ends up last, at t = 1, as glTexImage2D
+** wants it (render-contract section 5). Free *rgba with free(). */
+int ff_image_load_texture(const char *path, int *width, int *height, uint8_t **rgba,
+                          ff_error *err);
+
+/* Reads an image as RGB, rows top to bottom, as in the file (for tests and
+** comparisons). */
+int ff_image_load_rgb(const char *path, int *width, int *height, uint8_t **rgb, ff_error *err);
+
+/* Writes rows top to bottom. */
+int ff_image_write(const char *path, const uint8_t *rgb, int width, int height, ff_error *err);
+/* Appends one binary PPM to an open stream (a frame of a "-o -" sequence). */
+int ff_image_write_ppm_stream(FILE *fp, const uint8_t *rgb, int width, int height);
+
+#endif

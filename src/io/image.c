@@ -1,0 +1,118 @@
+/*
+** image.c: texture files in (stb_image), frames out (stb_image_write, PPM).
+** See ff_image.h.
+*/
+#include "ff_image.h"
+#include "ff_file.h"
+
+#include <stdlib.h>
+#include <string.h>
+#include <stb_image.h>
+#include <stb_image_write.h>
+
+static int check_size(const char *path, int w, int h, ff_error *err)
+{
+    if (w < 1 || h < 1 || w > FF_IMAGE_MAX_SIDE || h > FF_IMAGE_MAX_SIDE ||
+        (uint64_t)w * (uint64_t)h > FF_IMAGE_MAX_PIXELS)
+        return ff_fail(err, "%s: image size %dx%d is outside the limits (%d per side, %u "
+                       "pixels)", path, w, h, FF_IMAGE_MAX_SIDE, FF_IMAGE_MAX_PIXELS);
+    return 0;
+}
+
+/* Decodes to `channels` channels after checking the header's size. */
+static int load(const char *path, int channels, int *w, int *h, uint8_t **out, ff_error *err)
+{
+    *out = NULL;
+    FILE *fp = fopen(path, "rb");
+    if (!fp) return ff_fail(err, "%s: cannot open image", path);
+    int comp;
+    if (!stbi_info_from_file(fp, w, h, &comp)) {
+        const char *why = stbi_failure_reason();
+        fclose(fp);
+        return ff_fail(err, "%s: not an image stb_image can read (%s)", path,
+                       why ? why : "unknown format");
+    }
+    if (check_size(path, *w, *h, err) != 0) {
+        fclose(fp);
+        return -1;
+    }
+    int w2, h2;
+    uint8_t *px = stbi_load_from_file(fp, &w2, &h2, &comp, channels);
+    fclose(fp);
+    if (!px) {
+        const char *why = stbi_failure_reason();
+        return ff_fail(err, "%s: cannot decode image (%s)", path, why ? why : "corrupt");
+    }
+    *out = px;
+    return 0;
+}
+
+int ff_image_load_texture(const char *path, int *width, int *height, uint8_t **rgba,
+                          ff_error *err)
+{
+    uint8_t *px;
+    if (load(path, 4, width, height, &px, err) != 0) return -1;
+    /* Flip: the file's first row becomes the last (t = 1). */
+    const size_t row = (size_t)*width * 4;
+    uint8_t *flipped = malloc(row * (size_t)*height);
+    if (!flipped) {
+        stbi_image_free(px);
+        return ff_fail(err, "%s: out of memory for a %dx%d texture", path, *width, *height);
+    }
+    for (int y = 0; y < *height; y++)
+        memcpy(flipped + row * (size_t)(*height - 1 - y), px + row * (size_t)y, row);
+    stbi_image_free(px);
+    *rgba = flipped;
+    return 0;
+}
+
+int ff_image_load_rgb(const char *path, int *width, int *height, uint8_t **rgb, ff_error *err)
+{
+    uint8_t *px;
+    if (load(path, 3, width, height, &px, err) != 0) return -1;
+    const size_t n = (size_t)*width * (size_t)*height * 3;
+    *rgb = malloc(n);
+    if (!*rgb) {
+        stbi_image_free(px);
+        return ff_fail(err, "%s: out of memory", path);
+    }
+    memcpy(*rgb, px, n);
+    stbi_image_free(px);
+    return 0;
+}
+
+int ff_image_write_ppm_stream(FILE *fp, const uint8_t *rgb, int width, int height)
+{
+    if (fprintf(fp, "P6\n%d %d\n255\n", width, height) < 0) return -1;
+    const size_t n = (size_t)width * (size_t)height * 3;
+    return fwrite(rgb, 1, n, fp) == n ? 0 : -1;
+}
+
+static void to_file(void *context, void *data, int size)
+{
+    fwrite(data, 1, (size_t)size, (FILE *)context);
+}
+
+static int is_ppm_name(const char *path)
+{
+    const char *dot = strrchr(path, '.');
+    return dot && (!strcmp(dot, ".ppm") || !strcmp(dot, ".PPM") || !strcmp(dot, ".pnm"));
+}
+
+int ff_image_write(const char *path, const uint8_t *rgb, int width, int height, ff_error *err)
+{
+    if (!strcmp(path, "-")) {
+        if (ff_image_write_ppm_stream(stdout, rgb, width, height) != 0 || fflush(stdout) != 0)
+            return ff_fail(err, "standard output: write error");
+        return 0;
+    }
+    ff_out out;
+    if (ff_out_open(&out, path, err) != 0) return -1;
+    if (is_ppm_name(path)) {
+        ff_image_write_ppm_stream(out.fp, rgb, width, height);
+    } else if (!stbi_write_png_to_func(to_file, out.fp, width, height, 3, rgb, width * 3)) {
+        ff_out_abort(&out);
+        return ff_fail(err, "%s: cannot encode PNG", path);
+    }
+    return ff_out_commit(&out, err);
+}

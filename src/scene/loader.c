@@ -1,0 +1,585 @@
+/*
+** loader.c: reading a scene file: the XML parse, the helpers both dialect
+** readers use, and loading each model and texture once (see ff_scene.h).
+**
+** libxml2 is asked for no network access and no DTD loading, and a document
+** with a DOCTYPE is refused outright: scenes need neither, and it closes the
+** door on external entities and entity-expansion bombs.
+*/
+#define _POSIX_C_SOURCE 200809L
+#include "loader.h"
+
+#include <errno.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+#include <libxml/parser.h>
+
+#include "ff.h"
+#include "ff_file.h"
+#include "ff_image.h"
+
+/* ---- messages ----------------------------------------------------------- */
+
+static long line_of(const xmlNode *node) { return node ? xmlGetLineNo(node) : 0; }
+
+static void format_at(loader *ld, const xmlNode *node, char *buf, size_t size,
+                      const char *fmt, va_list ap)
+{
+    int n = node ? snprintf(buf, size, "%s:%ld: <%s>: ", ld->path, line_of(node),
+                            (const char *)node->name)
+                 : snprintf(buf, size, "%s: ", ld->path);
+    if (n < 0) n = 0;
+    if ((size_t)n < size) vsnprintf(buf + n, size - (size_t)n, fmt, ap);
+}
+
+int ld_fail(loader *ld, const xmlNode *node, const char *fmt, ...)
+{
+    if (ld->err) {
+        va_list ap;
+        va_start(ap, fmt);
+        format_at(ld, node, ld->err->msg, sizeof ld->err->msg, fmt, ap);
+        va_end(ap);
+    }
+    return -1;
+}
+
+void ld_warn(loader *ld, const xmlNode *node, const char *fmt, ...)
+{
+    char buf[1024];
+    va_list ap;
+    va_start(ap, fmt);
+    format_at(ld, node, buf, sizeof buf, fmt, ap);
+    va_end(ap);
+    ff_scene *s = ld->scene;
+    char **w = realloc(s->warnings, (s->warning_count + 1) * sizeof *w);
+    if (!w) return;
+    s->warnings = w;
+    s->warnings[s->warning_count] = strdup(buf);
+    if (s->warnings[s->warning_count]) s->warning_count++;
+}
+
+/* ---- elements and attributes --------------------------------------------- */
+
+int ld_is(const xmlNode *node, const char *name)
+{
+    return node && node->type == XML_ELEMENT_NODE &&
+           xmlStrcasecmp(node->name, (const xmlChar *)name) == 0;
+}
+
+const xmlNode *ld_next(loader *ld, const xmlNode *n)
+{
+    for (; n; n = n->next) {
+        if (n->type == XML_ELEMENT_NODE) return n;
+        if (n->type == XML_TEXT_NODE && n->content) {
+            const char *c = (const char *)n->content;
+            while (*c == ' ' || *c == '\t' || *c == '\r' || *c == '\n') c++;
+            if (*c) ld_warn(ld, n->parent, "text '%.20s' inside the element is ignored", c);
+        }
+    }
+    return NULL;
+}
+
+char *ld_attr(const xmlNode *node, const char *name)
+{
+    for (const xmlAttr *a = node->properties; a; a = a->next)
+        if (xmlStrcasecmp(a->name, (const xmlChar *)name) == 0)
+            return (char *)xmlNodeListGetString(node->doc, a->children, 1);
+    return NULL;
+}
+
+int ld_has(const xmlNode *node, const char *name)
+{
+    for (const xmlAttr *a = node->properties; a; a = a->next)
+        if (xmlStrcasecmp(a->name, (const xmlChar *)name) == 0) return 1;
+    return 0;
+}
+
+int ld_number(loader *ld, const xmlNode *node, const char *const *names, int required,
+              double def, double *out)
+{
+    for (int i = 0; names[i]; i++) {
+        char *v = ld_attr(node, names[i]);
+        if (!v) continue;
+        char *end;
+        errno = 0;
+        const double d = strtod(v, &end);
+        while (*end == ' ' || *end == '\t') end++;
+        const int bad = end == v || *end != '\0';
+        if (bad || !isfinite(d) || !isfinite((float)d)) {
+            ld_fail(ld, node, "attribute '%s' is not a %snumber: '%s'", names[i],
+                    bad ? "" : "finite ", v);
+            xmlFree(v);
+            return -1;
+        }
+        xmlFree(v);
+        *out = d;
+        return 0;
+    }
+    if (required) return ld_fail(ld, node, "missing attribute '%s'", names[0]);
+    *out = def;
+    return 0;
+}
+
+int ld_number1(loader *ld, const xmlNode *node, const char *name, int required, double def,
+               double *out)
+{
+    const char *names[2] = { name, NULL };
+    return ld_number(ld, node, names, required, def, out);
+}
+
+int ld_bool(loader *ld, const xmlNode *node, const char *name, int def, int *out)
+{
+    char *v = ld_attr(node, name);
+    *out = def;
+    if (!v) return 0;
+    static const char *yes[] = { "true", "yes", "1", NULL }, *no[] = { "false", "no", "0", NULL };
+    int found = 0;
+    for (int i = 0; yes[i]; i++)
+        if (!xmlStrcasecmp((const xmlChar *)v, (const xmlChar *)yes[i])) { *out = 1; found = 1; }
+    for (int i = 0; no[i]; i++)
+        if (!xmlStrcasecmp((const xmlChar *)v, (const xmlChar *)no[i])) { *out = 0; found = 1; }
+    if (!found) {
+        ld_fail(ld, node, "attribute '%s' must be true or false, got '%s'", name, v);
+        xmlFree(v);
+        return -1;
+    }
+    xmlFree(v);
+    return 0;
+}
+
+void ld_known_attrs(loader *ld, const xmlNode *node, const char *const *known)
+{
+    for (const xmlAttr *a = node->properties; a; a = a->next) {
+        int ok = 0;
+        for (int i = 0; known[i] && !ok; i++)
+            ok = xmlStrcasecmp(a->name, (const xmlChar *)known[i]) == 0;
+        if (!ok) ld_warn(ld, node, "unknown attribute '%s' ignored", (const char *)a->name);
+    }
+}
+
+void *ld_push(loader *ld, void **array, size_t *count, size_t sz)
+{
+    void *grown = realloc(*array, (*count + 1) * sz);
+    if (!grown) {
+        ld_fail(ld, NULL, "out of memory");
+        return NULL;
+    }
+    *array = grown;
+    void *item = (char *)grown + *count * sz;
+    memset(item, 0, sz);
+    (*count)++;
+    return item;
+}
+
+int ld_light_slot(loader *ld, const xmlNode *node)
+{
+    if (ld->total_lights >= FF_MAX_LIGHTS)
+        return ld_fail(ld, node, "more than %d lights (GL_LIGHT0 to GL_LIGHT%d)",
+                       FF_MAX_LIGHTS, FF_MAX_LIGHTS - 1);
+    ld->total_lights++;
+    return 0;
+}
+
+void ld_light_defaults(ff_light_desc *l)
+{
+    memset(l, 0, sizeof *l);
+    l->ambient[3] = 1;
+    for (int k = 0; k < 4; k++) l->diffuse[k] = l->specular[k] = 1;
+    l->attenuation[0] = 1;
+    l->cutoff = 180;
+}
+
+/* ---- transforms ------------------------------------------------------------ */
+
+int ld_rotate(loader *ld, const xmlNode *node, const char *const axis[3], ff_transform *t)
+{
+    const char *ax[3][3] = { { axis[0], "x", NULL }, { axis[1], "y", NULL }, { axis[2], "z", NULL } };
+    double a[3];
+    for (int k = 0; k < 3; k++)
+        if (ld_number(ld, node, ax[k], 0, 0, &a[k])) return -1;
+    if (a[0] == 0 && a[1] == 0 && a[2] == 0)
+        return ld_fail(ld, node, "the rotation axis is zero");
+    t->line = line_of(node);
+    for (int k = 0; k < 3; k++) t->v[k + 1] = (float)a[k];
+    if (ld_has(node, "time")) {
+        if (ld_has(node, "angle")) ld_warn(ld, node, "both 'time' and 'angle': 'angle' ignored");
+        if (ld_number1(ld, node, "time", 1, 0, &t->period)) return -1;
+        if (!(t->period > 0))
+            return ld_fail(ld, node, "attribute 'time' must be positive, got %g", t->period);
+        t->kind = FF_XF_TIMED_ROTATE;
+        return 0;
+    }
+    double angle;
+    if (ld_number1(ld, node, "angle", 0, 0, &angle)) return -1;
+    t->kind = FF_XF_ROTATE;
+    t->v[0] = (float)angle;
+    return 0;
+}
+
+int ld_translate(loader *ld, const xmlNode *node, ff_transform *t)
+{
+    t->line = line_of(node);
+    if (!ld_has(node, "time")) {
+        t->kind = FF_XF_TRANSLATE;
+        const char *const names[3] = { "x", "y", "z" };
+        for (int k = 0; k < 3; k++) {
+            double v;
+            if (ld_number1(ld, node, names[k], 0, 0, &v)) return -1;
+            t->v[k] = (float)v;
+        }
+        LD_EACH(ld, c, node) return ld_fail(ld, c, "points need a 'time' on their <translate>");
+        return 0;
+    }
+    t->kind = FF_XF_CURVE;
+    if (ld_number1(ld, node, "time", 1, 0, &t->period)) return -1;
+    if (!(t->period > 0))
+        return ld_fail(ld, node, "attribute 'time' must be positive, got %g", t->period);
+    if (ld_bool(ld, node, "align", 0, &t->align) || ld_bool(ld, node, "draw", 0, &t->draw_path))
+        return -1;
+    if (ld_has(node, "x") || ld_has(node, "y") || ld_has(node, "z"))
+        ld_warn(ld, node, "x, y and z are ignored on a timed translate (the points define it)");
+    size_t n = 0;
+    LD_EACH(ld, c, node) {
+        if (!ld_is(c, "point")) return ld_fail(ld, c, "unexpected element inside <translate>");
+        n++;
+    }
+    if (n < 4)
+        return ld_fail(ld, node, "a timed translate needs at least 4 points, got %zu", n);
+    t->points = malloc(n * 3 * sizeof *t->points);
+    if (!t->points) return ld_fail(ld, node, "out of memory");
+    static const char *known[] = { "x", "y", "z", NULL };
+    LD_EACH(ld, c, node) {
+        ld_known_attrs(ld, c, known);
+        for (int k = 0; k < 3; k++) {
+            double v;
+            if (ld_number1(ld, c, known[k], 0, 0, &v)) return -1;
+            t->points[3 * t->point_count + (size_t)k] = (float)v;
+        }
+        t->point_count++;
+    }
+    return 0;
+}
+
+int ld_scale(loader *ld, const xmlNode *node, ff_transform *t)
+{
+    t->line = line_of(node);
+    t->kind = FF_XF_SCALE;
+    const char *const names[3] = { "x", "y", "z" };
+    for (int k = 0; k < 3; k++) {
+        double v;
+        if (ld_number1(ld, node, names[k], 0, 1, &v)) return -1;   /* missing: 1 */
+        t->v[k] = (float)v;
+    }
+    return 0;
+}
+
+int ld_one_of_each(loader *ld, const ff_group *g)
+{
+    static const char *names[] = { "translate", "rotate", "scale", "rotate", "translate" };
+    int seen[3] = { 0, 0, 0 };
+    for (size_t i = 0; i < g->transform_count; i++) {
+        const ff_xf_kind k = g->transforms[i].kind;
+        const int slot = k == FF_XF_TRANSLATE || k == FF_XF_CURVE ? 0
+                       : k == FF_XF_ROTATE || k == FF_XF_TIMED_ROTATE ? 1 : 2;
+        if (seen[slot]++)
+            return ff_fail_at(ld->err, ld->path, g->transforms[i].line,
+                              "<%s>: a second <%s> in one group; the dialect allows one "
+                              "transform of each kind", names[k], names[k]);
+    }
+    return 0;
+}
+
+/* ---- files ------------------------------------------------------------------ */
+
+/* The first existing path among: scene folder + file, file, search + file. */
+static int resolve(loader *ld, const char *file, char *out, size_t size)
+{
+    if (file[0] != '/' && ld->dir[0]) {
+        snprintf(out, size, "%s/%s", ld->dir, file);
+        if (access(out, R_OK) == 0) return 0;
+    }
+    snprintf(out, size, "%s", file);
+    if (access(out, R_OK) == 0) return 0;
+    if (file[0] != '/' && ld->opt && ld->opt->search_dir) {
+        snprintf(out, size, "%s/%s", ld->opt->search_dir, file);
+        if (access(out, R_OK) == 0) return 0;
+    }
+    return -1;
+}
+
+static void where_looked(loader *ld, const char *file, char *buf, size_t size)
+{
+    int n = snprintf(buf, size, "looked in '%s'", ld->dir[0] ? ld->dir : ".");
+    if (ld->dir[0] && n >= 0 && (size_t)n < size) n += snprintf(buf + n, size - (size_t)n, " and '.'");
+    if (ld->opt && ld->opt->search_dir && n >= 0 && (size_t)n < size)
+        snprintf(buf + n, size - (size_t)n, " and '%s'", ld->opt->search_dir);
+    (void)file;
+}
+
+int ld_mesh(loader *ld, const xmlNode *node, const char *file, size_t *index)
+{
+    char path[4096], looked[1024];
+    if (resolve(ld, file, path, sizeof path) != 0) {
+        where_looked(ld, file, looked, sizeof looked);
+        return ld_fail(ld, node, "model file '%s' not found (%s)", file, looked);
+    }
+    ff_scene *s = ld->scene;
+    for (size_t i = 0; i < s->mesh_count; i++)
+        if (!strcmp(s->mesh_paths[i], path)) {
+            *index = i;
+            return 0;
+        }
+    ff_mesh m;
+    ff_error e;
+    if (ff_mesh_read_file(&m, path, &e) != 0) return ld_fail(ld, node, "%s", e.msg);
+    ff_mesh *grown = realloc(s->meshes, (s->mesh_count + 1) * sizeof *grown);
+    char **names = grown ? realloc(s->mesh_paths, (s->mesh_count + 1) * sizeof *names) : NULL;
+    if (grown) s->meshes = grown;
+    if (names) s->mesh_paths = names;
+    char *copy = strdup(path);
+    if (!grown || !names || !copy) {
+        free(copy);
+        ff_mesh_free(&m);
+        return ld_fail(ld, node, "out of memory");
+    }
+    s->meshes[s->mesh_count] = m;
+    s->mesh_paths[s->mesh_count] = copy;
+    *index = s->mesh_count++;
+    return 0;
+}
+
+int ld_texture(loader *ld, const xmlNode *node, const char *file, long *index)
+{
+    char path[4096], looked[1024];
+    if (resolve(ld, file, path, sizeof path) != 0) {
+        where_looked(ld, file, looked, sizeof looked);
+        return ld_fail(ld, node, "texture file '%s' not found (%s)", file, looked);
+    }
+    ff_scene *s = ld->scene;
+    for (size_t i = 0; i < s->texture_count; i++)
+        if (!strcmp(s->textures[i].path, path)) {
+            *index = (long)i;
+            return 0;
+        }
+    ff_texture_image img;
+    ff_error e;
+    if (ff_image_load_texture(path, &img.width, &img.height, &img.rgba, &e) != 0)
+        return ld_fail(ld, node, "%s", e.msg);
+    img.path = strdup(path);
+    ff_texture_image *grown = realloc(s->textures, (s->texture_count + 1) * sizeof *grown);
+    if (!grown || !img.path) {
+        free(img.rgba);
+        free(img.path);
+        return ld_fail(ld, node, "out of memory");
+    }
+    s->textures = grown;
+    s->textures[s->texture_count] = img;
+    *index = (long)s->texture_count++;
+    return 0;
+}
+
+/* ---- the document ----------------------------------------------------------------- */
+
+static void free_group(ff_group *g)
+{
+    for (size_t i = 0; i < g->transform_count; i++) free(g->transforms[i].points);
+    free(g->transforms);
+    free(g->models);
+    for (size_t i = 0; i < g->child_count; i++) free_group(&g->children[i]);
+    free(g->children);
+    free(g->lights);
+    free(g->name);
+}
+
+void ff_scene_free(ff_scene *s)
+{
+    free_group(&s->root);
+    free(s->lights);
+    for (size_t i = 0; i < s->mesh_count; i++) {
+        ff_mesh_free(&s->meshes[i]);
+        free(s->mesh_paths[i]);
+    }
+    free(s->meshes);
+    free(s->mesh_paths);
+    for (size_t i = 0; i < s->texture_count; i++) {
+        free(s->textures[i].rgba);
+        free(s->textures[i].path);
+    }
+    free(s->textures);
+    for (size_t i = 0; i < s->warning_count; i++) free(s->warnings[i]);
+    free(s->warnings);
+    free(s->path);
+    memset(s, 0, sizeof *s);
+}
+
+static void count_group(const ff_scene *s, const ff_group *g, size_t *models, size_t *tris)
+{
+    for (size_t i = 0; i < g->model_count; i++) {
+        (*models)++;
+        *tris += s->meshes[g->models[i].mesh].count / 3;
+    }
+    for (size_t i = 0; i < g->child_count; i++) count_group(s, &g->children[i], models, tris);
+}
+
+void ff_scene_count(const ff_scene *s, size_t *models, size_t *triangles)
+{
+    *models = *triangles = 0;
+    count_group(s, &s->root, models, triangles);
+}
+
+/* --lenient repairs, before libxml2's own recovery, the two faults that the
+** assignment's hand-written files have: attribute values without quotes
+** (angle=-90) and typographic quotes (“...”) around values. Comments are
+** left alone. Each repair is a warning with its line. Returns a new buffer. */
+static char *lenient_repair(loader *ld, const char *in, size_t n, size_t *out_n)
+{
+    char *out = malloc(3 * n + 1);      /* a quote pair per character at most */
+    if (!out) return NULL;
+    size_t o = 0;
+    long line = 1, warned_line = 0;
+    int in_tag = 0;
+    for (size_t i = 0; i < n; i++) {
+        const char c = in[i];
+        if (c == '\n') line++;
+        if (!in_tag && c == '<' && i + 3 < n && !memcmp(in + i, "<!--", 4)) {
+            const char *end = strstr(in + i + 4, "-->");
+            const size_t len = end ? (size_t)(end - (in + i)) + 3 : n - i;
+            for (size_t k = 0; k < len; k++) line += in[i + k] == '\n';
+            line -= c == '\n';
+            memcpy(out + o, in + i, len);
+            o += len;
+            i += len - 1;
+            continue;
+        }
+        if (c == '<') in_tag = 1;
+        else if (c == '>') in_tag = 0;
+        /* U+201C and U+201D, E2 80 9C / E2 80 9D in UTF-8. */
+        if (in_tag && (unsigned char)c == 0xE2 && i + 2 < n && (unsigned char)in[i + 1] == 0x80 &&
+            ((unsigned char)in[i + 2] == 0x9C || (unsigned char)in[i + 2] == 0x9D)) {
+            out[o++] = '"';
+            i += 2;
+            if (warned_line != line) ld_warn(ld, NULL, "line %ld: typographic quotes read as '\"'", line);
+            warned_line = line;
+            continue;
+        }
+        out[o++] = c;
+        if (in_tag && c == '=') {
+            size_t j = i + 1;
+            while (j < n && (in[j] == ' ' || in[j] == '\t')) out[o++] = in[j++];
+            if (j < n && in[j] != '"' && in[j] != '\'' && (unsigned char)in[j] != 0xE2 &&
+                in[j] != '>' && in[j] != '\n') {
+                out[o++] = '"';
+                while (j < n && in[j] != ' ' && in[j] != '\t' && in[j] != '\n' && in[j] != '\r' &&
+                       in[j] != '>' && !(in[j] == '/' && j + 1 < n && in[j + 1] == '>'))
+                    out[o++] = in[j++];
+                out[o++] = '"';
+                if (warned_line != line) ld_warn(ld, NULL, "line %ld: quoted an attribute value", line);
+                warned_line = line;
+            }
+            i = j - 1;
+        }
+    }
+    out[o] = '\0';
+    *out_n = o;
+    return out;
+}
+
+int ff_scene_load_buffer(ff_scene *s, const char *data, size_t size, const char *path,
+                         const ff_load_options *opt, ff_error *err)
+{
+    memset(s, 0, sizeof *s);
+    s->axes = -1;
+    s->skybox_texture = -1;
+    s->path = strdup(path);
+    loader ld = { s, path, NULL, opt, err, 0 };
+    const char *slash = strrchr(path, '/');
+    ld.dir = slash ? strndup(path, (size_t)(slash - path)) : strdup("");
+    if (!s->path || !ld.dir) {
+        free(ld.dir);
+        ff_scene_free(s);
+        return ff_fail(err, "%s: out of memory", path);
+    }
+    if (size > (size_t)1 << 30) {
+        free(ld.dir);
+        ff_scene_free(s);
+        return ff_fail(err, "%s: scene file too large", path);
+    }
+
+    /* No network, no DTD, no entity substitution; errors kept, not printed. */
+    int options = XML_PARSE_NONET | XML_PARSE_NOERROR | XML_PARSE_NOWARNING | XML_PARSE_BIG_LINES;
+    char *repaired = NULL;
+    if (opt && opt->lenient) {
+        options |= XML_PARSE_RECOVER;
+        repaired = lenient_repair(&ld, data, size, &size);
+        if (!repaired) {
+            free(ld.dir);
+            ff_scene_free(s);
+            return ff_fail(err, "%s: out of memory", path);
+        }
+        data = repaired;
+    }
+    xmlParserCtxtPtr ctxt = xmlNewParserCtxt();
+    xmlDocPtr doc = ctxt ? xmlCtxtReadMemory(ctxt, data, (int)size, path, NULL, options) : NULL;
+    const xmlError *xe = ctxt ? xmlCtxtGetLastError(ctxt) : NULL;
+    int rc = -1;
+    if (!doc || (xe && xe->level >= XML_ERR_ERROR && !(opt && opt->lenient))) {
+        if (xe && xe->message) {
+            char msg[512];
+            snprintf(msg, sizeof msg, "%s", xe->message);
+            size_t n = strlen(msg);
+            while (n && (msg[n - 1] == '\n' || msg[n - 1] == ' ')) msg[--n] = '\0';
+            ff_fail(err, "%s:%d: not well-formed XML: %s%s", path, xe->line, msg,
+                    opt && opt->lenient ? "" : " (--lenient tries to recover)");
+        } else {
+            ff_fail(err, "%s: cannot parse the XML", path);
+        }
+        goto done;
+    }
+    if (xe && xe->level >= XML_ERR_ERROR) {
+        char msg[512];
+        snprintf(msg, sizeof msg, "%s", xe->message ? xe->message : "error");
+        size_t n = strlen(msg);
+        while (n && (msg[n - 1] == '\n' || msg[n - 1] == ' ')) msg[--n] = '\0';
+        ld_warn(&ld, NULL, "line %d: not well-formed XML, recovered (--lenient): %s", xe->line, msg);
+    }
+    if (doc->intSubset || doc->extSubset) {
+        ff_fail(err, "%s: a DOCTYPE declaration is not allowed in a scene file", path);
+        goto done;
+    }
+    const xmlNode *root = xmlDocGetRootElement(doc);
+    if (!root) {
+        ff_fail(err, "%s: the file has no root element", path);
+        goto done;
+    }
+    if (ld_is(root, "world")) {
+        s->dialect = FF_DIALECT_WORLD;
+        rc = ff_load_world(&ld, root);
+    } else if (ld_is(root, "scene")) {
+        s->dialect = FF_DIALECT_SCENE;
+        rc = ff_load_scene(&ld, root);
+    } else {
+        ld_fail(&ld, root, "the root element must be <world> or <scene>");
+    }
+done:
+    free(repaired);
+    if (doc) xmlFreeDoc(doc);
+    if (ctxt) xmlFreeParserCtxt(ctxt);
+    free(ld.dir);
+    if (rc != 0) ff_scene_free(s);
+    return rc;
+}
+
+int ff_scene_load(ff_scene *s, const char *path, const ff_load_options *opt, ff_error *err)
+{
+    char *data;
+    size_t size;
+    memset(s, 0, sizeof *s);
+    if (ff_read_file(path, (size_t)1 << 30, &data, &size, err) != 0) return -1;
+    int rc = ff_scene_load_buffer(s, data, size, path, opt, err);
+    free(data);
+    return rc;
+}

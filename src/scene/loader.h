@@ -1,0 +1,79 @@
+/*
+** loader.h: what the two dialect readers share (internal to src/scene/).
+**
+** Every message has the form "FILE:LINE: <element>: what is wrong". Element
+** and attribute names are matched without regard to case, as the files in
+** the wild spell them every way (posx/posX, x/X, True/true).
+*/
+#ifndef FF_SCENE_LOADER_H
+#define FF_SCENE_LOADER_H
+
+#include <libxml/tree.h>
+#include "ff_scene.h"
+
+typedef struct loader {
+    ff_scene *scene;
+    const char *path;               /* the scene file, for messages */
+    char *dir;                      /* its folder, "" for the current one */
+    const ff_load_options *opt;
+    ff_error *err;
+    size_t total_lights;
+} loader;
+
+int ld_fail(loader *ld, const xmlNode *node, const char *fmt, ...)
+    __attribute__((format(printf, 3, 4)));
+void ld_warn(loader *ld, const xmlNode *node, const char *fmt, ...)
+    __attribute__((format(printf, 3, 4)));
+
+/* Is node an element called name (any case)? */
+int ld_is(const xmlNode *node, const char *name);
+/* The next element child from `from` on (NULL at the end); text other than
+** white space is warned about. */
+const xmlNode *ld_next(loader *ld, const xmlNode *from);
+#define LD_EACH(ld, child, parent) \
+    for (const xmlNode *child = ld_next(ld, (parent)->children); child; \
+         child = ld_next(ld, child->next))
+
+/* The value of attribute `name` (any case), or NULL; freed by the caller
+** with xmlFree. */
+char *ld_attr(const xmlNode *node, const char *name);
+int ld_has(const xmlNode *node, const char *name);
+
+/* Number attributes. The first of the names present is read; if none is,
+** *out = def, or an error when required. Values must be finite numbers,
+** all of the attribute (spaces around are allowed). */
+int ld_number(loader *ld, const xmlNode *node, const char *const *names, int required,
+              double def, double *out);
+int ld_number1(loader *ld, const xmlNode *node, const char *name, int required, double def,
+               double *out);
+/* A yes/no attribute: true/false, yes/no, 1/0, any case. */
+int ld_bool(loader *ld, const xmlNode *node, const char *name, int def, int *out);
+
+/* Warns about each attribute of node not in the NULL-terminated list. */
+void ld_known_attrs(loader *ld, const xmlNode *node, const char *const *known);
+
+/* Loads (once) the model or texture that `file` names, resolved against the
+** scene's folder, then as given, then the search folder. */
+int ld_mesh(loader *ld, const xmlNode *node, const char *file, size_t *index);
+int ld_texture(loader *ld, const xmlNode *node, const char *file, long *index);
+
+/* Adds a light, counting against FF_MAX_LIGHTS. */
+int ld_light_slot(loader *ld, const xmlNode *node);
+
+/* Appends to a growing array (element size sz); returns the new element. */
+void *ld_push(loader *ld, void **array, size_t *count, size_t sz);
+
+/* A light's defaults from the contract: ambient 0, diffuse 1, specular 1,
+** attenuation (1,0,0), cutoff 180 (no spot), exponent 0. */
+void ld_light_defaults(ff_light_desc *l);
+/* Reads the transforms of a group: one of each kind at most. */
+int ld_rotate(loader *ld, const xmlNode *node, const char *const axis[3], ff_transform *t);
+int ld_translate(loader *ld, const xmlNode *node, ff_transform *t);
+int ld_scale(loader *ld, const xmlNode *node, ff_transform *t);
+/* Checks that a group has at most one transform of each kind. */
+int ld_one_of_each(loader *ld, const ff_group *g);
+
+int ff_load_world(loader *ld, const xmlNode *root);
+int ff_load_scene(loader *ld, const xmlNode *root);
+
+#endif

@@ -23,9 +23,9 @@ endif
 $(BUILD)/config.mk: scripts/deps.sh
 	@sh scripts/deps.sh $@
 
-.PHONY: all deps test check check-asan conformance demo clean install help
+.PHONY: all deps test check check-asan conformance demo clean install help textures models golden
 
-all: $(BUILD)/generator $(BUILD)/render-frame
+all: $(BUILD)/generator $(BUILD)/render-frame models
 
 deps: $(BUILD)/config.mk
 	@echo "deps: all libraries present (flags in $(BUILD)/config.mk)"
@@ -50,6 +50,32 @@ $(BUILD)/generator: $(BUILD)/src/cli/generator.o $(LIB)
 
 $(BUILD)/render-frame: $(BUILD)/src/cli/render_frame.o $(LIB)
 	$(CC) $(ALL_CFLAGS) $^ $(LIB_LIBS) -o $@
+
+$(BUILD)/texgen: $(BUILD)/src/tools/texgen.o $(LIB)
+	$(CC) $(ALL_CFLAGS) $^ $(LIB_LIBS) -o $@
+
+# The textures in textures/ are made by texgen (and committed); `make
+# textures` makes them again, and the test checks they come out the same.
+textures: $(BUILD)/texgen
+	$(BUILD)/texgen textures
+
+# ---- the shipped scenes' models, made by the generator ---------------------
+# (scenes/models/ is not committed: every build makes it from these commands.)
+MODEL_sphere   := sphere 1 32 16
+MODEL_ring     := ring 1.35 2.3 72
+MODEL_teapot   := patch scenes/teapot.patch 6
+MODEL_plane    := plane 8 32
+MODEL_box      := box 1 3
+MODEL_cone     := cone 0.5 1.2 24 6
+MODEL_torus    := torus 0.6 0.22 40 16
+MODEL_cylinder := cylinder 0.25 1 24 4
+SCENE_MODELS := $(patsubst MODEL_%,scenes/models/%.3d,$(filter MODEL_%,$(.VARIABLES)))
+
+scenes/models/%.3d: $(BUILD)/generator
+	@mkdir -p $(dir $@)
+	$(BUILD)/generator $(MODEL_$*) $@
+
+models: $(SCENE_MODELS)
 
 # ---- tests -----------------------------------------------------------------
 TEST_SRC  := $(wildcard tests/test_*.c)
@@ -78,10 +104,13 @@ $(CONFORMANCE): $(CONF_OBJ) $(LIB)
 conformance: $(CONFORMANCE)
 	./$(CONFORMANCE) --out $(BUILD)/conformance-out
 
-$(BUILD)/compare-shot: $(BUILD)/tests/peers/compare_shot.o $(LIB)
+$(BUILD)/compare-shot: $(BUILD)/tests/tools/compare_shot.o $(LIB)
 	$(CC) $(ALL_CFLAGS) $^ $(LIB_LIBS) -o $@
 
-$(BUILD)/tests/peers/%.o: tests/peers/%.c | $(BUILD)/config.mk
+$(BUILD)/imgcmp: $(BUILD)/tests/tools/imgcmp.o $(LIB)
+	$(CC) $(ALL_CFLAGS) $^ $(LIB_LIBS) -o $@
+
+$(BUILD)/tests/tools/%.o: tests/tools/%.c | $(BUILD)/config.mk
 	@mkdir -p $(dir $@)
 	$(CC) $(ALL_CFLAGS) -MMD -MP -c $< -o $@
 
@@ -89,11 +118,16 @@ $(BUILD)/tests/peers/%.o: tests/peers/%.c | $(BUILD)/config.mk
 FF_SHARED ?= $(abspath ../shared)
 export FF_SHARED
 
-test check: $(TEST_BIN) $(BUILD)/generator $(BUILD)/render-frame $(CONFORMANCE)
+test check: $(TEST_BIN) $(BUILD)/generator $(BUILD)/render-frame $(CONFORMANCE) $(BUILD)/imgcmp $(BUILD)/compare-shot models
 	@failed=0; for t in $(TEST_BIN); do \
 	    echo "== $$t"; \
 	    FF_BUILD=$(BUILD) ./$$t || failed=$$((failed + 1)); \
 	done; \
+	echo "== the assignment's files (../shared/peers)"; \
+	sh tests/peers.sh $(BUILD) $(FF_SHARED) > $(BUILD)/peers.log 2>&1 || { cat $(BUILD)/peers.log; failed=$$((failed + 1)); }; \
+	grep -E 'FAIL|passed' $(BUILD)/peers.log; \
+	echo "== golden frames"; \
+	sh tests/golden.sh $(BUILD) || failed=$$((failed + 1)); \
 	echo "== $(CONFORMANCE) (against Mesa llvmpipe)"; \
 	ASAN_OPTIONS=detect_leaks=0 ./$(CONFORMANCE) --quiet --out $(BUILD)/conformance-out || failed=$$((failed + 1)); \
 	if [ $$failed -ne 0 ]; then echo "test: $$failed test program(s) failed"; exit 1; fi; \
@@ -103,6 +137,10 @@ test check: $(TEST_BIN) $(BUILD)/generator $(BUILD)/render-frame $(CONFORMANCE)
 # in a build folder of its own.
 check-asan:
 	$(MAKE) BUILD=$(BUILD)/asan SAN="-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all" CFLAGS="-O1 -g" test
+
+# Writes golden/*.png again from golden/golden.txt (after a deliberate change).
+golden: $(BUILD)/render-frame $(BUILD)/imgcmp models
+	sh tests/golden.sh $(BUILD) --update
 
 # ---- demo ------------------------------------------------------------------
 DEMO_MODELS := plane_2_3 box_2_3 sphere_1_10_10 cone_1_2_4_3 torus_1_0.3_24_12 teapot_10
@@ -124,7 +162,7 @@ install: all
 	install -m 755 $(BUILD)/generator $(DESTDIR)$(PREFIX)/bin/
 
 clean:
-	rm -rf $(BUILD)
+	rm -rf $(BUILD) scenes/models
 
 help:
 	@echo "make            build build/generator (and the library)"

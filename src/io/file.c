@@ -34,6 +34,18 @@ int ff_out_open(ff_out *out, const char *path, ff_error *err)
     int fd = mkstemp(out->temp);
     if (fd < 0)
         return ff_fail(err, "%s: cannot create output file: %s", path, strerror(errno));
+    /* mkstemp makes the file private (0600); give it the mode an ordinary
+    ** new file would get, or the mode of the file it replaces. (Reading the
+    ** umask means setting it: done back to back.) */
+    mode_t mode;
+    if (stat(path, &st) == 0) {
+        mode = st.st_mode & 07777;
+    } else {
+        const mode_t mask = umask(022);
+        umask(mask);
+        mode = 0666 & ~mask;
+    }
+    fchmod(fd, mode);
     out->fp = fdopen(fd, "wb");
     if (!out->fp) {
         int e = errno;

@@ -1,0 +1,45 @@
+#!/bin/sh
+# golden.sh BUILD [--update]: renders every frame listed in golden/golden.txt
+# with BUILD/render-frame and compares it with golden/NAME.png, pixel for
+# pixel (BUILD/imgcmp). --update writes the golden frames instead.
+# Prints a line per frame and "N passed, N failed".
+set -u
+build=$1
+update=${2:-}
+out=$build/golden-out
+mkdir -p "$out"
+pass=0
+fail=0
+while read -r name scene time size opts; do
+    case $name in ''|'#'*) continue ;; esac
+    if [ "$update" = --update ]; then
+        target=golden/$name.png
+    else
+        target=$out/$name.png
+    fi
+    # shellcheck disable=SC2086
+    if ! "$build/render-frame" "scenes/$scene" --time "$time" --size "$size" $opts -q -o "$target"; then
+        echo "golden: $name: render-frame failed"
+        fail=$((fail + 1))
+        continue
+    fi
+    [ "$update" = --update ] && { echo "golden: wrote $target"; continue; }
+    if msg=$("$build/imgcmp" "golden/$name.png" "$target"); then
+        echo "golden: $name: identical"
+        pass=$((pass + 1))
+    else
+        echo "golden: $name: $msg (see $target)"
+        fail=$((fail + 1))
+    fi
+done < golden/golden.txt
+[ "$update" = --update ] && exit 0
+# Both dialects of the Solar System give the same frame.
+if cmp -s golden/solar_t7.5.png golden/solar_scene_t7.5.png; then
+    echo "golden: both dialects identical"
+    pass=$((pass + 1))
+else
+    echo "golden: solar_system.xml and solar_system_scene.xml differ at t = 7.5"
+    fail=$((fail + 1))
+fi
+echo "$pass passed, $fail failed"
+[ "$fail" -eq 0 ]

@@ -1,0 +1,196 @@
+/*
+** test_render_frame_cli.c: the render-frame command: exit codes and
+** messages, no output on error, default and numbered file names, the PPM
+** stream, and that a frame of a sequence is the frame rendered alone.
+*/
+#define _POSIX_C_SOURCE 200809L
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+#include <cmocka.h>
+
+#include "ff_image.h"
+#include "testutil.h"
+
+static char dir[64], cwd[4096];
+
+/* Runs render-frame with args from the project folder; captures stderr. */
+static int run(const char *args, char *err_text, size_t size)
+{
+    char cmd[16384], errfile[160];
+    snprintf(errfile, sizeof errfile, "%s/stderr.txt", dir);
+    snprintf(cmd, sizeof cmd, "cd '%s' && %s/%s %s 2>%s", cwd, cwd, tu_build("render-frame"), args,
+             errfile);
+    const int st = system(cmd);
+    FILE *fp = fopen(errfile, "r");
+    size_t n = fp ? fread(err_text, 1, size - 1, fp) : 0;
+    if (fp) fclose(fp);
+    err_text[n] = '\0';
+    return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+}
+
+static int setup(void **state)
+{
+    (void)state;
+    tu_tmpdir(dir, sizeof dir);
+    return getcwd(cwd, sizeof cwd) ? 0 : -1;
+}
+
+static int teardown(void **state)
+{
+    (void)state;
+    tu_rmdir(dir);
+    return 0;
+}
+
+static long file_size(const char *path)
+{
+    struct stat st;
+    return stat(path, &st) == 0 ? (long)st.st_size : -1;
+}
+
+static void test_usage(void **state)
+{
+    (void)state;
+    char e[4096], args[512];
+    assert_int_equal(run("--help >/dev/null", e, sizeof e), 0);
+    assert_int_equal(run("", e, sizeof e), 2);
+    assert_non_null(strstr(e, "usage: render-frame SCENE.xml"));
+    assert_int_equal(run("scenes/lights.xml --size 10x", e, sizeof e), 2);
+    assert_string_equal(e, "render-frame: --size '10x' must be WxH, each from 1 to 16384\n");
+    assert_int_equal(run("scenes/lights.xml --size 100000x100000", e, sizeof e), 2);
+    assert_int_equal(run("scenes/lights.xml --frames 1000000000000", e, sizeof e), 2);
+    assert_string_equal(e, "render-frame: --frames '1000000000000' must be a whole number from 1 to 1000000\n");
+    assert_int_equal(run("scenes/lights.xml --bogus", e, sizeof e), 2);
+    assert_string_equal(e, "render-frame: unknown option '--bogus' (try --help)\n");
+    snprintf(args, sizeof args, "scenes/animation.xml --frames 3 -o %s/plain.png", dir);
+    assert_int_equal(run(args, e, sizeof e), 2);
+    assert_non_null(strstr(e, "needs a file name with one %d in it"));
+    assert_int_equal(run("scenes/lights.xml --eye 1,2", e, sizeof e), 2);
+}
+
+static void test_errors_leave_no_file(void **state)
+{
+    (void)state;
+    char e[4096], args[512], out[128], bad[128];
+    snprintf(out, sizeof out, "%s/out.png", dir);
+    snprintf(bad, sizeof bad, "%s/bad.xml", dir);
+    FILE *fp = fopen(bad, "w");
+    fputs("<world>\n  <group><transform><rotate angle='x' y='1'/></transform></group>\n</world>\n", fp);
+    fclose(fp);
+    snprintf(args, sizeof args, "%s -o %s", bad, out);
+    assert_int_equal(run(args, e, sizeof e), 1);
+    char expect[512];
+    snprintf(expect, sizeof expect, "render-frame: %s:2: <rotate>: attribute 'angle' is not a number: 'x'\n", bad);
+    assert_string_equal(e, expect);
+    assert_false(tu_file_exists(out));
+    /* An existing output stays as it was. */
+    fp = fopen(out, "w");
+    fputs("keep", fp);
+    fclose(fp);
+    assert_int_equal(run(args, e, sizeof e), 1);
+    assert_int_equal(file_size(out), 4);
+    /* A missing scene. */
+    snprintf(args, sizeof args, "%s/none.xml -o %s/x.png", dir, dir);
+    assert_int_equal(run(args, e, sizeof e), 1);
+    snprintf(expect, sizeof expect, "render-frame: %s/none.xml: cannot open: No such file or directory\n", dir);
+    assert_string_equal(e, expect);
+    /* An output folder that does not exist. */
+    snprintf(args, sizeof args, "scenes/lights.xml --size 8x8 -o %s/no/such/dir/x.png", dir);
+    assert_int_equal(run(args, e, sizeof e), 1);
+    assert_non_null(strstr(e, "cannot create output file"));
+    /* Nothing but the files we made is left in the folder: no temporaries. */
+    char cmd[256];
+    snprintf(cmd, sizeof cmd, "test $(ls -A '%s' | grep -c tmp) -eq 0", dir);
+    assert_int_equal(system(cmd), 0);
+}
+
+static void test_outputs(void **state)
+{
+    (void)state;
+    char e[4096], args[1024], path[256];
+    /* Default name: the scene's, in the current folder. */
+    snprintf(args, sizeof args, "--size 40x30 scenes/lights.xml -o %s/lights.ppm", dir);
+    assert_int_equal(run(args, e, sizeof e), 0);
+    snprintf(path, sizeof path, "%s/lights.ppm", dir);
+    assert_int_equal(file_size(path), (long)strlen("P6\n40 30\n255\n") + 40 * 30 * 3);
+    char cmd[16384];
+    snprintf(cmd, sizeof cmd, "cd '%s' && %s/%s %s/scenes/materials.xml --size 20x10 -q", dir, cwd,
+             tu_build("render-frame"), cwd);
+    assert_int_equal(system(cmd), 0);
+    snprintf(path, sizeof path, "%s/materials.png", dir);
+    int w, h;
+    uint8_t *rgb;
+    ff_error err;
+    assert_int_equal(ff_image_load_rgb(path, &w, &h, &rgb, &err), 0);
+    assert_true(w == 20 && h == 10);
+    free(rgb);
+    /* -o - streams PPM frames. */
+    snprintf(args, sizeof args, "scenes/animation.xml --size 16x8 --frames 3 -q -o - > %s/stream.ppm", dir);
+    assert_int_equal(run(args, e, sizeof e), 0);
+    snprintf(path, sizeof path, "%s/stream.ppm", dir);
+    assert_int_equal(file_size(path), 3 * ((long)strlen("P6\n16 8\n255\n") + 16 * 8 * 3));
+}
+
+static void test_sequence_frames_are_pure(void **state)
+{
+    (void)state;
+    char e[4096], args[1024], a[256], b[256];
+    /* Frame 2 of a 25 fps sequence from t = 1 is the frame at t = 1.08. */
+    snprintf(args, sizeof args, "scenes/animation.xml --size 64x48 --time 1 --frames 3 --fps 25 -v -o %s/f-%%03d.png", dir);
+    assert_int_equal(run(args, e, sizeof e), 0);
+    assert_non_null(strstr(e, "frame 2: t = 1.0800 s, 2 models, 2412 triangles, 64x48"));
+    snprintf(args, sizeof args, "scenes/animation.xml --size 64x48 --time 1.08 -o %s/single.png", dir);
+    assert_int_equal(run(args, e, sizeof e), 0);
+    snprintf(a, sizeof a, "%s/f-002.png", dir);
+    snprintf(b, sizeof b, "%s/single.png", dir);
+    int w1, h1, w2, h2;
+    uint8_t *p1, *p2;
+    ff_error err;
+    assert_int_equal(ff_image_load_rgb(a, &w1, &h1, &p1, &err), 0);
+    assert_int_equal(ff_image_load_rgb(b, &w2, &h2, &p2, &err), 0);
+    assert_memory_equal(p1, p2, (size_t)w1 * (size_t)h1 * 3);
+    free(p1);
+    free(p2);
+    /* --range gives the same times. */
+    snprintf(args, sizeof args, "scenes/animation.xml --size 64x48 --range 1:1.08:0.04 -o %s/r-%%d.png", dir);
+    assert_int_equal(run(args, e, sizeof e), 0);
+    snprintf(a, sizeof a, "%s/r-2.png", dir);
+    assert_true(tu_file_exists(a));
+    snprintf(args, sizeof args, "cmp -s %s/r-2.png %s/single.png", dir, dir);
+    assert_int_equal(system(args), 0);
+}
+
+static void test_camera_override(void **state)
+{
+    (void)state;
+    char e[4096], args[1024];
+    snprintf(args, sizeof args, "scenes/lights.xml --size 32x20 -o %s/c1.png", dir);
+    assert_int_equal(run(args, e, sizeof e), 0);
+    snprintf(args, sizeof args, "scenes/lights.xml --size 32x20 --eye 5,5,5 --fov 30 -o %s/c2.png", dir);
+    assert_int_equal(run(args, e, sizeof e), 0);
+    snprintf(args, sizeof args, "cmp -s %s/c1.png %s/c2.png", dir, dir);
+    assert_int_not_equal(system(args), 0);
+    snprintf(args, sizeof args, "scenes/lights.xml --near 5 --far 2 -o %s/c3.png", dir);
+    assert_int_equal(run(args, e, sizeof e), 2);
+    assert_string_equal(e, "render-frame: the camera's far plane (2) must lie beyond its near plane (5)\n");
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_usage),
+        cmocka_unit_test(test_errors_leave_no_file),
+        cmocka_unit_test(test_outputs),
+        cmocka_unit_test(test_sequence_frames_are_pure),
+        cmocka_unit_test(test_camera_override),
+    };
+    return cmocka_run_group_tests_name("render_frame_cli", tests, setup, teardown);
+}

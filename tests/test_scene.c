@@ -1,0 +1,290 @@
+/*
+** test_scene.c: the scene loader, both dialects: what it reads (defaults
+** included) and every kind of file it refuses, with the exact message.
+*/
+#define _POSIX_C_SOURCE 200809L
+#include <math.h>
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <cmocka.h>
+
+#include "ff_scene.h"
+#include "testutil.h"
+
+static char dir[64];
+
+/* Scenes are loaded from dir/s.xml, next to a model m.3d and a texture t.png. */
+static int setup(void **state)
+{
+    (void)state;
+    tu_tmpdir(dir, sizeof dir);
+    char cmd[512];
+    snprintf(cmd, sizeof cmd, "%s sphere 1 8 8 %s/m.3d && cp textures/checker.png %s/t.png",
+             tu_build("generator"), dir, dir);
+    return system(cmd) == 0 ? 0 : -1;
+}
+
+static int teardown(void **state)
+{
+    (void)state;
+    tu_rmdir(dir);
+    return 0;
+}
+
+static int load(const char *xml, ff_scene *s, ff_error *err)
+{
+    char path[128];
+    snprintf(path, sizeof path, "%s/s.xml", dir);
+    return ff_scene_load_buffer(s, xml, strlen(xml), path, NULL, err);
+}
+
+static void test_world_defaults(void **state)
+{
+    (void)state;
+    ff_scene s;
+    ff_error err;
+    const char *xml =
+        "<world><camera><position x='1' y='2' z='3'/><lookAt x='0' y='0' z='0'/></camera>"
+        "<group><models><model file='m.3d'/></models></group></world>";
+    if (load(xml, &s, &err)) fail_msg("%s", err.msg);
+    assert_int_equal(s.dialect, FF_DIALECT_WORLD);
+    assert_true(s.has_camera);
+    /* up (0,1,0), fov 60, near 1, far 1000 */
+    assert_true(s.camera.up[1] == 1 && s.camera.fov == 60 && s.camera.znear == 1 && s.camera.zfar == 1000);
+    assert_int_equal(s.width, 0);
+    assert_int_equal(s.root.child_count, 1);
+    const ff_model *m = &s.root.children[0].models[0];
+    /* The assignment's material defaults: diffuse 200/255, ambient 50/255. */
+    assert_true(m->material.diffuse[0] == (float)(200.0 / 255.0));
+    assert_true(m->material.ambient[2] == (float)(50.0 / 255.0));
+    assert_true(m->material.specular[0] == 0 && m->material.shininess == 0);
+    assert_int_equal(m->texture, -1);
+    assert_int_equal(s.light_count, 0);
+    assert_int_equal(s.warning_count, 0);
+    ff_scene_free(&s);
+}
+
+static void test_world_everything(void **state)
+{
+    (void)state;
+    ff_scene s;
+    ff_error err;
+    const char *xml =
+        "<world><window width='320' height='200'/>"
+        "<lights><light type='POINT' posX='1' posy='2' POSZ='3'/>"
+        "<light type='directional' dirx='0' diry='1' dirz='0'/>"
+        "<light type='spotlight' posx='0' posy='5' posz='0' dirx='0' diry='-1' dirz='0' cutoff='30'/></lights>"
+        "<group><transform><translate x='1'/><rotate angle='45' y='1'/><scale x='2' y='2' z='2'/></transform>"
+        "<models><model file='m.3d'><texture file='t.png'/><color><diffuse R='255' G='0' B='0'/>"
+        "<shininess value='64'/></color></model><model file='m.3d'/></models>"
+        "<group><transform><translate time='4' align='True'><point x='0' y='0' z='0'/><point x='1' y='0' z='0'/>"
+        "<point x='1' y='0' z='1'/><point x='0' y='0' z='1'/></translate><rotate time='2' x='0' y='1' z='0'/>"
+        "</transform></group></group></world>";
+    if (load(xml, &s, &err)) fail_msg("%s", err.msg);
+    assert_int_equal(s.width, 320);
+    assert_int_equal(s.light_count, 3);
+    assert_true(s.lights[0].kind == FF_LIGHT_POINT && s.lights[0].position[2] == 3);
+    assert_true(s.lights[2].kind == FF_LIGHT_SPOT && s.lights[2].cutoff == 30);
+    const ff_group *g = &s.root.children[0];
+    assert_int_equal(g->transform_count, 3);
+    assert_int_equal(g->transforms[0].kind, FF_XF_TRANSLATE);
+    assert_true(g->transforms[1].v[0] == 45 && g->transforms[1].v[2] == 1);
+    /* One model file and one texture, loaded once though used twice. */
+    assert_int_equal(s.mesh_count, 1);
+    assert_int_equal(s.texture_count, 1);
+    assert_true(g->models[0].material.diffuse[0] == 1 && g->models[0].material.diffuse[1] == 0);
+    /* A colour group given replaces that group only: ambient stays default. */
+    assert_true(g->models[0].material.ambient[0] == (float)(50.0 / 255.0));
+    const ff_group *c = &g->children[0];
+    assert_int_equal(c->transforms[0].kind, FF_XF_CURVE);
+    assert_true(c->transforms[0].align && c->transforms[0].point_count == 4);
+    assert_int_equal(c->transforms[1].kind, FF_XF_TIMED_ROTATE);
+    /* The texture is flipped: the file's first row is the top (t = 1). */
+    assert_int_equal(s.textures[0].width, 64);
+    ff_scene_free(&s);
+}
+
+static void test_scene_dialect(void **state)
+{
+    (void)state;
+    ff_scene s;
+    ff_error err;
+    const char *xml =
+        "<scene><lights><light type='POINT' posX='0' posY='5' posZ='0' diffR='0.5'/></lights>"
+        "<model file='m.3d'/>"
+        "<group nome='x'><translate X='1' Z='2'/><rotate angle='90' axisZ='1'/><scale Y='3'/>"
+        "<color R='0.5' G='1' B='0'/>"
+        "<models><model file='m.3d' texture='t.png' diffR='1' ambiR='0.5' emisB='1' shine='10'/></models>"
+        "<lights><light type='directional' dirX='1'/></lights></group></scene>";
+    if (load(xml, &s, &err)) fail_msg("%s", err.msg);
+    assert_int_equal(s.dialect, FF_DIALECT_SCENE);
+    assert_false(s.has_camera);
+    /* Phase-1 style: a model straight under <scene>, GL's defaults. */
+    assert_int_equal(s.root.model_count, 1);
+    assert_true(s.root.models[0].material.diffuse[0] == 0.8f && s.root.models[0].material.ambient[0] == 0.2f);
+    /* A light colour group given replaces the group: G and B are 0. */
+    assert_true(s.lights[0].diffuse[0] == 0.5f && s.lights[0].diffuse[1] == 0);
+    const ff_group *g = &s.root.children[0];
+    assert_string_equal(g->name, "x");
+    assert_true(g->transforms[0].v[0] == 1 && g->transforms[0].v[1] == 0 && g->transforms[0].v[2] == 2);
+    /* Missing scale components are 1. */
+    assert_true(g->transforms[2].v[0] == 1 && g->transforms[2].v[1] == 3);
+    assert_true(g->has_color && g->color[0] == 0.5f);
+    const ff_material_desc *m = &g->models[0].material;
+    assert_true(m->diffuse[0] == 1 && m->diffuse[1] == 0 && m->ambient[0] == 0.5f && m->emission[2] == 1);
+    assert_true(m->shininess == 10);
+    assert_int_equal(g->light_count, 1);
+    ff_scene_free(&s);
+}
+
+static void test_warnings(void **state)
+{
+    (void)state;
+    ff_scene s;
+    ff_error err;
+    const char *xml = "<world><group colour='red'><models><model file='m.3d'/></models></group></world>";
+    if (load(xml, &s, &err)) fail_msg("%s", err.msg);
+    assert_int_equal(s.warning_count, 1);
+    char expect[256];
+    snprintf(expect, sizeof expect, "%s/s.xml:1: <group>: unknown attribute 'colour' ignored", dir);
+    assert_string_equal(s.warnings[0], expect);
+    ff_scene_free(&s);
+}
+
+typedef struct bad_case {
+    const char *xml;
+    const char *message;        /* after "DIR/s.xml:" */
+} bad_case;
+
+static void test_rejections(void **state)
+{
+    (void)state;
+    static const bad_case cases[] = {
+        { "<scenery/>", "1: <scenery>: the root element must be <world> or <scene>" },
+        { "<world><group><transfrom/></group></world>", "1: <transfrom>: unexpected element inside <group>" },
+        { "<world><group><models><model file='m.3d'/></models></group><camera/></world>",
+          "1: <camera>: missing <position>" },
+        { "<world>\n<group>\n<transform><translate x='1'/><translate y='2'/></transform></group></world>",
+          "3: <translate>: a second <translate> in one group; the dialect allows one transform of each kind" },
+        { "<scene><group><scale X='1'/>\n<scale X='2'/></group></scene>",
+          "2: <scale>: a second <scale> in one group; the dialect allows one transform of each kind" },
+        { "<world><group><transform><rotate angle='x' y='1'/></transform></group></world>",
+          "1: <rotate>: attribute 'angle' is not a number: 'x'" },
+        { "<world><group><transform><rotate angle='1e999' y='1'/></transform></group></world>",
+          "1: <rotate>: attribute 'angle' is not a finite number: '1e999'" },
+        { "<world><group><transform><scale x='nan'/></transform></group></world>",
+          "1: <scale>: attribute 'x' is not a finite number: 'nan'" },
+        { "<world><group><transform><rotate angle='30'/></transform></group></world>",
+          "1: <rotate>: the rotation axis is zero" },
+        { "<world><group><transform><rotate time='0' y='1'/></transform></group></world>",
+          "1: <rotate>: attribute 'time' must be positive, got 0" },
+        { "<world><group><transform><translate time='-2'><point/><point/><point/><point/></translate>"
+          "</transform></group></world>", "1: <translate>: attribute 'time' must be positive, got -2" },
+        { "<world><group><transform><translate time='2'><point/><point/><point/></translate>"
+          "</transform></group></world>", "1: <translate>: a timed translate needs at least 4 points, got 3" },
+        { "<world><group><transform><translate time='2' align='maybe'><point/></translate>"
+          "</transform></group></world>", "1: <translate>: attribute 'align' must be true or false, got 'maybe'" },
+        { "<world><group><models><model file='nope.3d'/></models></group></world>",
+          "1: <model>: model file 'nope.3d' not found (looked in 'DIR' and '.')" },
+        { "<world><group><models><model file='m.3d'><texture file='nope.png'/></model></models></group></world>",
+          "1: <texture>: texture file 'nope.png' not found (looked in 'DIR' and '.')" },
+        { "<world><group><models><model/></models></group></world>", "1: <model>: missing attribute 'file'" },
+        { "<world><lights><light type='laser'/></lights></world>",
+          "1: <light>: unknown light type 'laser' (point, directional or spot)" },
+        { "<world><lights><light type='point' posx='1' posy='1'/></lights></world>",
+          "1: <light>: missing attribute 'posz'" },
+        { "<world><lights><light type='spot' posx='0' posy='0' posz='0' dirx='0' diry='-1' dirz='0' "
+          "cutoff='120'/></lights></world>", "1: <light>: cutoff must be from 0 to 90 degrees, got 120" },
+        { "<world><lights><light type='point' posx='0' posy='0' posz='0'/><light type='point' posx='0' posy='0' posz='0'/>"
+          "<light type='point' posx='0' posy='0' posz='0'/><light type='point' posx='0' posy='0' posz='0'/>"
+          "<light type='point' posx='0' posy='0' posz='0'/><light type='point' posx='0' posy='0' posz='0'/>"
+          "<light type='point' posx='0' posy='0' posz='0'/><light type='point' posx='0' posy='0' posz='0'/>\n"
+          "<light type='point' posx='0' posy='0' posz='0'/></lights></world>",
+          "2: <light>: more than 8 lights (GL_LIGHT0 to GL_LIGHT7)" },
+        { "<world><window width='0' height='10'/></world>",
+          "1: <window>: window size 0x10 is not whole numbers from 1 to 16384" },
+        { "<world><camera><position x='0' y='0' z='5'/><lookAt x='0' y='0' z='0'/>"
+          "<projection near='10' far='1'/></camera></world>",
+          "1: <projection>: need 0 < near < far, got near 10, far 1" },
+        { "<world><group><models><model file='m.3d'><color><shininess value='200'/></color></model>"
+          "</models></group></world>", "1: <shininess>: shininess must be from 0 to 128, got 200" },
+        { "<world><group>", "1: not well-formed XML: Premature end of data in tag group line 1 (--lenient tries to recover)" },
+        { "<!DOCTYPE world [<!ENTITY a 'b'>]><world/>", "a DOCTYPE declaration is not allowed in a scene file" },
+        { "<scene><group><translate X='1'><point X='1'/></translate></group></scene>",
+          "1: <point>: points need a 'time' on their <translate>" },
+        { "<scene><lights><light type='DIRECTIONAL'/></lights></scene>",
+          "1: <light>: the light's direction is zero (dirX, dirY, dirZ)" },
+    };
+    for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
+        ff_scene s;
+        ff_error err = { "" };
+        char expect[2200], msg[1024];
+        snprintf(msg, sizeof msg, "%s", cases[i].message);
+        /* DIR stands for the test folder. */
+        char *d = strstr(msg, "DIR");
+        if (d) {
+            char tail[1024];
+            snprintf(tail, sizeof tail, "%s", d + 3);
+            snprintf(d, sizeof msg - (size_t)(d - msg), "%s%s", dir, tail);
+        }
+        if (strncmp(msg, "a DOCTYPE", 9) == 0) snprintf(expect, sizeof expect, "%s/s.xml: %s", dir, msg);
+        else snprintf(expect, sizeof expect, "%s/s.xml:%s", dir, msg);
+        print_message("case %zu: %s\n", i, cases[i].message);
+        assert_int_equal(load(cases[i].xml, &s, &err), -1);
+        assert_string_equal(err.msg, expect);
+    }
+}
+
+static void test_lenient(void **state)
+{
+    (void)state;
+    ff_scene s;
+    ff_error err;
+    char path[128];
+    snprintf(path, sizeof path, "%s/s.xml", dir);
+    const char *xml = "<world> <>\n<group><transform><rotate angle=-90 x=\"1\" y=\"0\" z=\"0\" /></transform>"
+                      "<models><model file=\"m.3d\"/></models></group></world>";
+    assert_int_equal(ff_scene_load_buffer(&s, xml, strlen(xml), path, NULL, &err), -1);
+    ff_load_options lo = { 1, NULL };
+    if (ff_scene_load_buffer(&s, xml, strlen(xml), path, &lo, &err)) fail_msg("%s", err.msg);
+    /* The unquoted angle was repaired, so the rotation keeps its axis. */
+    const ff_transform *t = &s.root.children[0].transforms[0];
+    assert_true(t->kind == FF_XF_ROTATE && t->v[0] == -90 && t->v[1] == 1);
+    assert_true(s.warning_count >= 2);
+    char expect[256];
+    snprintf(expect, sizeof expect, "%s/s.xml: line 2: quoted an attribute value", dir);
+    assert_string_equal(s.warnings[0], expect);
+    ff_scene_free(&s);
+}
+
+static void test_search_folder(void **state)
+{
+    (void)state;
+    /* A model found in the search folder when not beside the scene. */
+    ff_scene s;
+    ff_error err;
+    const char *xml = "<world><group><models><model file='m.3d'/></models></group></world>";
+    ff_load_options lo = { 0, dir };
+    assert_int_equal(ff_scene_load_buffer(&s, xml, strlen(xml), "/nonexistent/s.xml", &lo, &err), 0);
+    assert_int_equal(s.mesh_count, 1);
+    ff_scene_free(&s);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_world_defaults),
+        cmocka_unit_test(test_world_everything),
+        cmocka_unit_test(test_scene_dialect),
+        cmocka_unit_test(test_warnings),
+        cmocka_unit_test(test_rejections),
+        cmocka_unit_test(test_lenient),
+        cmocka_unit_test(test_search_folder),
+    };
+    return cmocka_run_group_tests_name("scene", tests, setup, teardown);
+}

@@ -129,7 +129,9 @@ test check: $(TEST_BIN) $(BUILD)/generator $(BUILD)/render-frame $(CONFORMANCE) 
 	echo "== golden frames"; \
 	sh tests/golden.sh $(BUILD) || failed=$$((failed + 1)); \
 	echo "== $(CONFORMANCE) (against Mesa llvmpipe)"; \
-	ASAN_OPTIONS=detect_leaks=0 ./$(CONFORMANCE) --quiet --out $(BUILD)/conformance-out || failed=$$((failed + 1)); \
+	ASAN_OPTIONS=detect_leaks=0 ./$(CONFORMANCE) --quiet --out $(BUILD)/conformance-out \
+	    --scenes tests/conformance_scenes.txt --peers $(FF_SHARED)/peers --search $(BUILD)/peers-assets/a/b \
+	    || failed=$$((failed + 1)); \
 	if [ $$failed -ne 0 ]; then echo "test: $$failed test program(s) failed"; exit 1; fi; \
 	echo "test: all test programs passed"
 

@@ -149,6 +149,8 @@ int ff_setup_triangle(const ff_context *ctx, const ff_clipvert *v0, const ff_cli
 
 /* Window-space (GL orientation) position of a clipped vertex: FF §4. */
 void ff_window_position(const ff_context *ctx, const ff_clipvert *v, float out[3]);
+/* The same with y counted down from the top row (the framebuffer's rows). */
+void ff_framebuffer_position(const ff_context *ctx, const ff_clipvert *v, float out[3]);
 
 /* ---- rasterisation (raster.c) ----------------------------------------------- */
 

@@ -5,8 +5,13 @@
 ** GL's "diamond exit" rule, in the usual form for width 1: an x-major segment
 ** (|dx| >= |dy|) lights one pixel per column whose centre x + 1/2 lies in the
 ** half-open span [x_start, x_end), in the row whose centre is nearest the
-** segment there (a tie goes to the lower row, as the bottom-edge rule of the
-** triangle rasteriser would); y-major segments the same with x and y swapped.
+** segment there; y-major segments the same with x and y swapped. The ends
+** are snapped to 1/256 pixel first, as llvmpipe snaps every vertex, so a
+** line that lies on a pixel boundary up to rounding lies on it exactly, and
+** the tie goes where the triangle fill rule sends it: to the lower row of a
+** horizontal line, the left column of a vertical one (measured against
+** llvmpipe on the axes of the conformance scenes: the other choices, or no
+** snapping, move whole axes by a pixel).
 ** Colour and depth interpolate linearly along the segment in window space,
 ** depth is tested like a triangle's. This matches llvmpipe's lines in most
 ** pixels but not at every endpoint: llvmpipe draws a line as a thin
@@ -16,10 +21,10 @@
 
 #include <math.h>
 
-static void plot(const ff_context *ctx, int i, int j, float z, const float c[4])
+static void plot(const ff_context *ctx, int fx, int fy, float z, const float c[4])
 {
-    if (i < 0 || j < 0 || i >= ctx->width || j >= ctx->height) return;
-    const size_t idx = (size_t)(ctx->height - 1 - j) * (size_t)ctx->width + (size_t)i;
+    if (fx < 0 || fy < 0 || fx >= ctx->width || fy >= ctx->height) return;
+    const size_t idx = (size_t)fy * (size_t)ctx->width + (size_t)fx;
     z = z > 0.0f ? (z < 1.0f ? z : 1.0f) : 0.0f;
     const uint32_t Z = (uint32_t)rintf(z * 16777215.0f);
     if (ctx->depth_test) {
@@ -33,8 +38,13 @@ static void plot(const ff_context *ctx, int i, int j, float z, const float c[4])
 void ff_line_draw(const ff_context *ctx, const ff_clipvert *a, const ff_clipvert *b)
 {
     float pa[3], pb[3];
-    ff_window_position(ctx, a, pa);
-    ff_window_position(ctx, b, pb);
+    ff_framebuffer_position(ctx, a, pa);
+    ff_framebuffer_position(ctx, b, pb);
+    /* Snapped to 1/256 pixel as triangle vertices are (setup.c). */
+    for (int k = 0; k < 2; k++) {
+        pa[k] = rintf(pa[k] * 256.0f) / 256.0f;
+        pb[k] = rintf(pb[k] * 256.0f) / 256.0f;
+    }
     const float dx = pb[0] - pa[0], dy = pb[1] - pa[1];
     const int xmajor = fabsf(dx) >= fabsf(dy);
     const float major_len = xmajor ? dx : dy;
@@ -46,7 +56,11 @@ void ff_line_draw(const ff_context *ctx, const ff_clipvert *a, const ff_clipvert
     for (int m = first; m <= last; m++) {
         const float t = (((float)m + 0.5f) - start) / major_len;
         const float minor = (xmajor ? pa[1] + t * dy : pa[0] + t * dx);
-        const int n = (int)ceilf(minor) - 1;    /* centre nearest; ties to the lower */
+        /* Nearest centre; a tie (the segment exactly between two centres)
+        ** goes to the pixel on the left or bottom edge (GL orientation) of
+        ** the segment's width-1 parallelogram: the triangle fill rule. In
+        ** framebuffer rows, bottom is the larger row. */
+        const int n = xmajor ? (int)floorf(minor) : (int)ceilf(minor) - 1;
         const float z = pa[2] + t * (pb[2] - pa[2]);
         float c[4];
         for (int ch = 0; ch < 4; ch++) c[ch] = a->color[ch] + t * (b->color[ch] - a->color[ch]);

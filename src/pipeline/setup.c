@@ -36,7 +36,7 @@ void ff_window_position(const ff_context *ctx, const ff_clipvert *v, float out[3
 /* The same, with y in framebuffer rows (down from the top): Mesa draws into
 ** a window buffer through a viewport whose y scale is negative, so llvmpipe
 ** snaps and interpolates in this orientation. */
-static void framebuffer_position(const ff_context *ctx, const ff_clipvert *v, float out[3])
+void ff_framebuffer_position(const ff_context *ctx, const ff_clipvert *v, float out[3])
 {
     const float inv_w = 1.0f / v->clip[3];
     const float hw = (float)ctx->width * 0.5f, hh = (float)ctx->height * 0.5f;
@@ -72,7 +72,7 @@ int ff_setup_triangle(const ff_context *ctx, const ff_clipvert *v0, const ff_cli
     int64_t X[3], Y[3];
     const int H = ctx->height;
     for (int k = 0; k < 3; k++) {
-        framebuffer_position(ctx, v[k], win[k]);
+        ff_framebuffer_position(ctx, v[k], win[k]);
         const float sx = (win[k][0] - 0.5f) * 256.0f, sy = (win[k][1] - 0.5f) * 256.0f;
         /* Clipping keeps positions within the window; anything else (NaN
         ** from a degenerate w) is dropped here. */

@@ -5,6 +5,10 @@
 ** every channel and the mean absolute error is below 0.5/255.
 **
 ** usage: conformance [--sizes WxH,...] [--case NAME] [--out DIR] [--quiet] [--save-all]
+**                    [--scenes LIST] [--peers DIR] [--search DIR]
+** With --scenes, it also renders each scene file of LIST (lines "PATH TIME
+** WxH [--axes] [--wireframe] [--lenient]", PATH may start with $PEERS) on
+** both renderers through the same scene walk, and reports it the same way.
 ** Mesa's driver comes from GALLIUM_DRIVER (default llvmpipe, the pixel
 ** reference). For each case and size it prints the share of pixels within 0,
 ** 1 and 2 of 255, the largest difference, the mean error, and the number of
@@ -22,6 +26,7 @@
 #include "cases.h"
 #include "ff.h"
 #include "ff_gl.h"
+#include "ff_scene.h"
 #include "osmesa_backend.h"
 
 /* The Mesa build the reference figures were taken with (Debian 12). */
@@ -92,6 +97,48 @@ static int render_mesa(const conformance_case *c, int w, int h, uint8_t *rgb)
     return 0;
 }
 
+typedef struct scene_job {
+    const ff_scene *scene;
+    ff_frame frame;
+} scene_job;
+
+/* Draws a loaded scene through gl (textures uploaded to that backend). */
+static int draw_scene(const scene_job *job, const ff_gl *gl, uint8_t *rgb)
+{
+    ff_scene_textures tex;
+    ff_error err;
+    if (ff_scene_upload(job->scene, gl, &tex, &err) != 0) {
+        fprintf(stderr, "conformance: %s\n", err.msg);
+        return -1;
+    }
+    ff_scene_draw(job->scene, gl, &tex, &job->frame);
+    gl->read_rgb(gl->self, rgb);
+    ff_scene_textures_free(&tex);
+    return 0;
+}
+
+static int scene_ours(const scene_job *job, uint8_t *rgb)
+{
+    ff_context *ctx;
+    ff_error err;
+    if (ff_context_create(&ctx, job->frame.width, job->frame.height, &err) != 0) return -1;
+    ff_gl gl;
+    ff_gl_ours(&gl, ctx);
+    const int rc = draw_scene(job, &gl, rgb);
+    ff_context_destroy(ctx);
+    return rc;
+}
+
+static int scene_mesa(const scene_job *job, uint8_t *rgb)
+{
+    ff_gl gl;
+    osmesa_backend *b = osmesa_backend_create(job->frame.width, job->frame.height, &gl);
+    if (!b) return -1;
+    const int rc = draw_scene(job, &gl, rgb);
+    osmesa_backend_destroy(b);
+    return rc;
+}
+
 static void write_png(const char *dir, const char *name, int w, int h, const char *what,
                       const uint8_t *rgb)
 {
@@ -106,12 +153,16 @@ int main(int argc, char **argv)
     const char *sizes = "64x64,160x120,257x131";
     const char *only = NULL, *out_dir = "build/conformance-out";
     int quiet = 0, save_all = 0;
+    const char *scene_list = NULL, *peers = "../shared/peers", *search = NULL;
     for (int i = 1; i < argc; i++) {
         if (!strcmp(argv[i], "--sizes") && i + 1 < argc) sizes = argv[++i];
         else if (!strcmp(argv[i], "--case") && i + 1 < argc) only = argv[++i];
         else if (!strcmp(argv[i], "--out") && i + 1 < argc) out_dir = argv[++i];
         else if (!strcmp(argv[i], "--quiet")) quiet = 1;
         else if (!strcmp(argv[i], "--save-all")) save_all = 1;
+        else if (!strcmp(argv[i], "--scenes") && i + 1 < argc) scene_list = argv[++i];
+        else if (!strcmp(argv[i], "--peers") && i + 1 < argc) peers = argv[++i];
+        else if (!strcmp(argv[i], "--search") && i + 1 < argc) search = argv[++i];
         else {
             fprintf(stderr, "usage: conformance [--sizes WxH,...] [--case NAME] [--out DIR] "
                             "[--quiet] [--save-all]\n");
@@ -173,6 +224,70 @@ int main(int argc, char **argv)
             printf("%-24s known deviation: %s\n", "", c->note);
     }
     free(list);
+
+    /* Scene files, through the same walk on both renderers. */
+    FILE *sl = scene_list ? fopen(scene_list, "r") : NULL;
+    if (scene_list && !sl) {
+        fprintf(stderr, "conformance: cannot open %s\n", scene_list);
+        return 2;
+    }
+    char line[2048];
+    while (sl && fgets(line, sizeof line, sl)) {
+        char rel[1024], path[2048], size[64], f1[32] = "", f2[32] = "", f3[32] = "";
+        double t;
+        if (line[0] == '#' || sscanf(line, "%1023s %lf %63s %31s %31s %31s", rel, &t, size, f1, f2, f3) < 3)
+            continue;
+        /* "known: why" at the end of a line marks a known difference. */
+        const char *known = strstr(line, "known:");
+        if (!strncmp(rel, "$PEERS/", 7)) snprintf(path, sizeof path, "%s/%s", peers, rel + 7);
+        else snprintf(path, sizeof path, "%s", rel);
+        const char *flags[3] = { f1, f2, f3 };
+        int axes = 0, wire = 0, lenient = 0;
+        for (int k = 0; k < 3; k++) {
+            axes |= !strcmp(flags[k], "--axes");
+            wire |= !strcmp(flags[k], "--wireframe");
+            lenient |= !strcmp(flags[k], "--lenient");
+        }
+        int w, h;
+        if (sscanf(size, "%dx%d", &w, &h) != 2) continue;
+        ff_scene scene;
+        ff_error err;
+        ff_load_options lo = { lenient, search };
+        if (ff_scene_load(&scene, path, &lo, &err) != 0) {
+            printf("%-24s %-8s cannot load: %s\n", rel, size, err.msg);
+            failed++;
+            continue;
+        }
+        scene_job job = { &scene, { .time = t, .width = w, .height = h, .axes = axes, .wireframe = wire } };
+        ff_scene_default_camera(&scene, t, (double)w / h, &job.frame.camera);
+        size_t n = (size_t)w * (size_t)h * 3;
+        uint8_t *ours = malloc(n), *mesa = malloc(n), *diff = malloc(n);
+        if (scene_ours(&job, ours) || scene_mesa(&job, mesa)) return 1;
+        compare_stats st;
+        compare(ours, mesa, w, h, &st, diff);
+        const int ok = matches(&st);
+        const char *base = strrchr(rel, '/') ? strrchr(rel, '/') + 1 : rel;
+        char label[256];
+        snprintf(label, sizeof label, "%.200s@%g", base, t);
+        printf("%-24s %-8s %7.3f%% %7.3f%% %7.3f%% %4d %6.3f %5ld  %s%s%s\n", label, size,
+               st.within[0], st.within[1], st.within[2], st.max_diff, st.mean, st.coverage,
+               ok ? "match" : known ? "known difference" : "FAIL", wire ? " (wireframe)" : "",
+               axes ? " (axes)" : "");
+        if (!ok && known && !quiet) printf("%-24s %s", "", known);
+        if (!ok || save_all) {
+            write_png(out_dir, base, w, h, "ours", ours);
+            write_png(out_dir, base, w, h, "mesa", mesa);
+            write_png(out_dir, base, w, h, "diff", diff);
+        }
+        if (ok) passed++;
+        else if (known) deviations++;
+        else failed++;
+        free(ours);
+        free(mesa);
+        free(diff);
+        ff_scene_free(&scene);
+    }
+    if (sl) fclose(sl);
     printf("conformance: %d passed, %d failed, %d known deviations (images of failures in %s)\n",
            passed, failed, deviations, out_dir);
     printf("%d passed, %d failed\n", passed + deviations, failed);

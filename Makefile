@@ -146,7 +146,7 @@ golden: $(BUILD)/render-frame $(BUILD)/imgcmp models
 
 # ---- demo ------------------------------------------------------------------
 DEMO_MODELS := plane_2_3 box_2_3 sphere_1_10_10 cone_1_2_4_3 torus_1_0.3_24_12 teapot_10
-demo: $(BUILD)/generator
+demo: $(BUILD)/generator $(BUILD)/render-frame models
 	@mkdir -p $(BUILD)/demo
 	$(BUILD)/generator plane 2 3 $(BUILD)/demo/plane_2_3.3d
 	$(BUILD)/generator box 2 3 $(BUILD)/demo/box_2_3.3d
@@ -156,19 +156,25 @@ demo: $(BUILD)/generator
 	$(BUILD)/generator torus 1 0.3 24 12 $(BUILD)/demo/torus_1_0.3_24_12.3d
 	$(BUILD)/generator ring 1.2 2 64 $(BUILD)/demo/ring_1.2_2_64.3d
 	$(BUILD)/generator patch scenes/teapot.patch 10 $(BUILD)/demo/teapot_10.3d
-	@echo "demo: render-frame does not exist yet; the generator wrote every primitive to $(BUILD)/demo/"
+	$(BUILD)/render-frame scenes/solar_system.xml --time 12 -o $(BUILD)/demo/solar_system.png
+	@echo "demo: the Solar System at t = 12 s is in $(BUILD)/demo/solar_system.png"
+	@echo "demo: (and every primitive, as .3d models, in $(BUILD)/demo/)"
 
 # ---- install, clean --------------------------------------------------------
 install: all
-	install -d $(DESTDIR)$(PREFIX)/bin
-	install -m 755 $(BUILD)/generator $(DESTDIR)$(PREFIX)/bin/
+	install -d $(DESTDIR)$(PREFIX)/bin $(DESTDIR)$(PREFIX)/share/man/man1
+	install -m 755 $(BUILD)/generator $(BUILD)/render-frame $(DESTDIR)$(PREFIX)/bin/
+	install -m 644 doc/render-frame.1 $(DESTDIR)$(PREFIX)/share/man/man1/
 
 clean:
 	rm -rf $(BUILD) scenes/models
 
 help:
-	@echo "make            build build/generator (and the library)"
-	@echo "make demo       build the default scene (see README)"
+	@echo "make            build build/generator, build/render-frame and the scenes' models"
+	@echo "make demo       render the Solar System to build/demo/solar_system.png"
+	@echo "make golden     write golden/*.png again (look at each before committing)"
+	@echo "make textures   make textures/*.png again with build/texgen"
+	@echo "make conformance  compare with Mesa, writing images to build/conformance-out"
 	@echo "make test       run every test (unit tests, conformance against Mesa)"
 	@echo "make check-asan the test suite under ASan and UBSan"
 	@echo "make deps       check (and as root install) the Debian packages needed"

@@ -14,9 +14,9 @@
 **   torus  R r sl st    6 sl st          in the xz plane; sl around y, st around the tube
 **   ring   ri ro sl     12 sl            annulus in the xz plane, both sides
 **
-** Grid cells on planes and boxes are split along the diagonal from the
-** (-x,-z) corner to the (+x,+z) corner, as the assignment's engine did (it
-** shows in the per-vertex lighting of its test 4_4; see peers/NOTES.md).
+** Grid cells are split along one diagonal, the one the assignment's engine
+** used (its tests show it): on a plane, from the (-x,-z) corner to the
+** (+x,+z) corner (src/shapes/grid.h).
 **
 ** Each function appends to `m`, which must have been initialised with
 ** attributes, and fails (leaving `m` unchanged) on a non-positive size or

@@ -5,8 +5,7 @@
 ** Bernstein polynomials b_k. The teapot's patches are laid out so that
 ** dB/du x dB/dv points out of the pot, so u is the grid's first parameter
 ** and v its second, which makes the triangles counter-clockwise seen from
-** outside. Cells are split along the same diagonal as the teachers' engine
-** split them (visible in the wireframe of their test 3_2).
+** outside.
 **
 ** Where a row of control points collapses to one point (the teapot's lid knob
 ** and bottom), one partial derivative vanishes there and the cross product is
@@ -133,7 +132,7 @@ int ff_patch_tessellate(const ff_patch_set *ps, int t, ff_mesh *m, ff_error *err
             }
         double d[3] = { hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2] };
         pp.size2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
-        if (shape_grid(m, t, t, GRID_ANTIDIAGONAL, patch_eval, &pp, err) != 0) {
+        if (shape_grid(m, t, t, 0, patch_eval, &pp, err) != 0) {
             m->count = start;
             return -1;
         }

@@ -43,7 +43,7 @@ int ff_shape_box(ff_mesh *m, double sx, double sy, double sz, int divisions, ff_
     if (ff_mesh_reserve(m, 6 * shape_grid_count(divisions, divisions, 0), err) != 0)
         return -1;
     for (int i = 0; i < 6; i++)
-        if (shape_grid(m, divisions, divisions, GRID_ANTIDIAGONAL, face_eval, &faces[i], err)) {
+        if (shape_grid(m, divisions, divisions, 0, face_eval, &faces[i], err)) {
             m->count = start;
             return -1;
         }

@@ -60,12 +60,9 @@ int shape_grid(ff_mesh *m, int nu, int nv, int flags, shape_eval_fn eval,
                 tri(m, &a, &c, &d);
             } else if (top_is_point) {
                 tri(m, &a, &b, &c);
-            } else if (flags & GRID_ANTIDIAGONAL) {
-                tri(m, &a, &b, &d);
-                tri(m, &b, &c, &d);
             } else {
-                tri(m, &a, &b, &c);
-                tri(m, &a, &c, &d);
+                tri(m, &a, &b, &d);     /* split from (u1,v0) to (u0,v1) */
+                tri(m, &b, &c, &d);
             }
         }
     }

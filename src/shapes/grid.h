@@ -7,6 +7,11 @@
 ** in (u,v), so they face outwards exactly when dP/du x dP/dv points outwards:
 ** each shape chooses its parametrisation to make that so.
 **
+** Every cell is split along its diagonal from (u1,v0) to (u0,v1). That is how
+** the assignment's own engine split them: it shows in the wireframes of its
+** tests (1_3 and 1_5 sphere, 3_2 teapot) and in the lighting of 4_4's plane,
+** and with per-vertex lighting the split shows in every lit frame.
+**
 ** A row of the grid may collapse to a single point (a sphere's pole, a cone's
 ** apex, the centre of a disc). Its cells then give one triangle instead of
 ** two degenerate-plus-one, and the point is evaluated at the middle of the
@@ -26,9 +31,8 @@ typedef struct shape_vertex {
 typedef void (*shape_eval_fn)(const void *ctx, double u, double v, shape_vertex *out);
 
 enum {
-    GRID_ANTIDIAGONAL = 1,   /* split cells from (u1,v0) to (u0,v1), not (u0,v0)-(u1,v1) */
-    GRID_COLLAPSE_V0 = 2,    /* the row v = 0 is one point */
-    GRID_COLLAPSE_V1 = 4     /* the row v = 1 is one point */
+    GRID_COLLAPSE_V0 = 1,    /* the row v = 0 is one point */
+    GRID_COLLAPSE_V1 = 2     /* the row v = 1 is one point */
 };
 
 /* How many vertices shape_grid appends for these arguments. */

@@ -28,6 +28,6 @@ int ff_shape_plane(ff_mesh *m, double length, int divisions, ff_error *err)
         shape_check_divisions("plane divisions", divisions, 1, err))
         return -1;
     plane_args a = { length };
-    /* The anti-diagonal in (u,v) runs from (-x,-z) to (+x,+z): see ff_shapes.h. */
-    return shape_grid(m, divisions, divisions, GRID_ANTIDIAGONAL, plane_eval, &a, err);
+    /* The grid's diagonal, (u1,v0) to (u0,v1), runs from (+x,+z) to (-x,-z). */
+    return shape_grid(m, divisions, divisions, 0, plane_eval, &a, err);
 }

@@ -23,7 +23,7 @@ endif
 $(BUILD)/config.mk: scripts/deps.sh
 	@sh scripts/deps.sh $@
 
-.PHONY: all deps test check check-asan conformance demo clean install help textures models golden
+.PHONY: all deps test check check-asan conformance bench demo clean install help textures models golden
 
 all: $(BUILD)/generator $(BUILD)/render-frame models
 
@@ -114,6 +114,21 @@ $(BUILD)/tests/tools/%.o: tests/tools/%.c | $(BUILD)/config.mk
 	@mkdir -p $(dir $@)
 	$(CC) $(ALL_CFLAGS) -MMD -MP -c $< -o $@
 
+# The benchmark: ours against Mesa llvmpipe and softpipe (not part of test).
+BENCH_OBJ := $(BUILD)/tests/bench/bench.o $(BUILD)/tests/conformance/osmesa_backend.o
+$(BUILD)/tests/bench/%.o: tests/bench/%.c | $(BUILD)/config.mk
+	@mkdir -p $(dir $@)
+	$(CC) $(ALL_CFLAGS) -Isrc $(OSMESA_CFLAGS) -MMD -MP -c $< -o $@
+
+$(BUILD)/bench: $(BENCH_OBJ) $(LIB)
+	$(CC) $(ALL_CFLAGS) $^ $(OSMESA_LIBS) $(LIB_LIBS) -o $@
+
+bench: $(BUILD)/bench models
+	@echo "bench: 1 thread"
+	./$(BUILD)/bench --threads 1
+	@echo "bench: $$(nproc) threads"
+	./$(BUILD)/bench --threads $$(nproc)
+
 # Tests find the peers' files through FF_SHARED (default ../shared).
 FF_SHARED ?= $(abspath ../shared)
 export FF_SHARED
@@ -175,6 +190,7 @@ help:
 	@echo "make golden     write golden/*.png again (look at each before committing)"
 	@echo "make textures   make textures/*.png again with build/texgen"
 	@echo "make conformance  compare with Mesa, writing images to build/conformance-out"
+	@echo "make bench      time per frame, ours against Mesa llvmpipe and softpipe"
 	@echo "make test       run every test (unit tests, conformance against Mesa)"
 	@echo "make check-asan the test suite under ASan and UBSan"
 	@echo "make deps       check (and as root install) the Debian packages needed"

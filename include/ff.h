@@ -68,6 +68,9 @@ void ff_context_destroy(ff_context *ctx);
 int ff_context_width(const ff_context *ctx);
 int ff_context_height(const ff_context *ctx);
 
+/* How many threads rasterise (default 1). Output bytes do not depend on it. */
+void ff_set_threads(ff_context *ctx, int threads);
+
 void ff_clear_color(ff_context *ctx, float r, float g, float b, float a);
 /* Clears colour and depth (to 1.0). */
 void ff_clear(ff_context *ctx);

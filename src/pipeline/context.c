@@ -69,6 +69,7 @@ int ff_context_create(ff_context **out, int width, int height, ff_error *err)
     }
     ctx->width = width;
     ctx->height = height;
+    ctx->threads = 1;
     default_state(ctx);
     ff_clear(ctx);
     *out = ctx;
@@ -89,6 +90,8 @@ void ff_context_destroy(ff_context *ctx)
 }
 
 int ff_context_width(const ff_context *ctx) { return ctx->width; }
+
+void ff_set_threads(ff_context *ctx, int threads) { ctx->threads = threads < 1 ? 1 : threads; }
 int ff_context_height(const ff_context *ctx) { return ctx->height; }
 
 void ff_clear_color(ff_context *ctx, float r, float g, float b, float a)

@@ -13,60 +13,64 @@
 */
 #include "internal.h"
 
-/* Value at pixel (qx + ox, qy + oy) of the quad at (qx, qy): the quad's
-** value plus the pixel's offset within it, as llvmpipe's interpolator does. */
-static inline float eval(const ff_plane *p, float qx, float qy, int ox, int oy)
+/* The four pixels of a quad as the four lanes of a vector, in the order
+** top-left, top-right, bottom-left, bottom-right. Each lane does exactly the
+** scalar IEEE operation (GCC and Clang vector extensions: SSE on x86, NEON
+** on ARM, plain code elsewhere), so the bytes do not depend on the machine. */
+typedef float v4f __attribute__((vector_size(16)));
+
+static const v4f OX = { 0, 1, 0, 1 }, OY = { 0, 0, 1, 1 };
+
+/* A plane at the four pixels of the quad whose top-left pixel is (qx, qy):
+** the value at the quad's corner plus each pixel's offset, as llvmpipe's
+** interpolator forms them. */
+static inline v4f eval4(const ff_plane *p, float qx, float qy)
 {
     const float base = p->v0 + p->dx * qx + p->dy * qy;
-    const float off = (ox ? p->dx : 0.0f) + (oy ? p->dy : 0.0f);
-    return base + off;
+    return base + (p->dx * OX + p->dy * OY);
 }
 
 void ff_fragment_quad(void *target, const ff_tri *tri, int fx, int fy, unsigned mask)
 {
     const ff_fragment_target *t = target;
-    float rgba[4][4], s[4], tt[4];
-    uint32_t zval[4];
-    for (int k = 0; k < 4; k++) {
-        /* Planes are evaluated at integer framebuffer coordinates: the
-        ** pixel-centre offset is folded into each plane's v0 (setup.c). */
-        const float qx = (float)fx, qy = (float)fy;
-        const int ox = k & 1, oy = k >> 1;
-        const float q = eval(&tri->attr[FF_ATTR_Q], qx, qy, ox, oy);
-        for (int ch = 0; ch < 4; ch++)
-            rgba[k][ch] = eval(&tri->attr[FF_ATTR_R + ch], qx, qy, ox, oy) / q;
-        s[k] = eval(&tri->attr[FF_ATTR_S], qx, qy, ox, oy) / q;
-        tt[k] = eval(&tri->attr[FF_ATTR_T], qx, qy, ox, oy) / q;
-        float z = eval(&tri->z, qx, qy, ox, oy);
-        z = z > 0.0f ? (z < 1.0f ? z : 1.0f) : 0.0f;
-        zval[k] = (uint32_t)rintf(z * 16777215.0f);
-    }
-    /* Depth test first: it does not depend on the texture, and it decides
-    ** which pixels need a texel at all. */
+    const float qx = (float)fx, qy = (float)fy;
+    const size_t row0 = (size_t)fy * (size_t)t->width + (size_t)fx;
+    const size_t index[4] = { row0, row0 + 1, row0 + (size_t)t->width, row0 + (size_t)t->width + 1 };
+    /* Depth first: it needs no division, and it decides which pixels need
+    ** colour and texels at all. */
+    const v4f z = eval4(&tri->z, qx, qy);
     if (tri->depth_test) {
         for (int k = 0; k < 4; k++) {
             if (!(mask & (1u << k))) continue;
-            const size_t i = (size_t)(fy + (k >> 1)) * (size_t)t->width + (size_t)(fx + (k & 1));
-            if (zval[k] < t->depth[i]) t->depth[i] = zval[k];
+            const float zk = z[k] > 0.0f ? (z[k] < 1.0f ? z[k] : 1.0f) : 0.0f;
+            const uint32_t Z = (uint32_t)rintf(zk * 16777215.0f);   /* up to 2^24: libm's */
+            if (Z < t->depth[index[k]]) t->depth[index[k]] = Z;
             else mask &= ~(1u << k);
         }
         if (!mask) return;
     }
-    uint8_t texel[4][4];
-    if (tri->texture) ff_texture_sample_quad(tri->texture, s, tt, mask, texel);
+    const v4f q = eval4(&tri->attr[FF_ATTR_Q], qx, qy);
+    v4f c[4];
+    for (int ch = 0; ch < 4; ch++) c[ch] = eval4(&tri->attr[FF_ATTR_R + ch], qx, qy) / q;
+    if (tri->texture) {
+        /* Texture coordinates at all four pixels: the level of detail needs them. */
+        const v4f s = eval4(&tri->attr[FF_ATTR_S], qx, qy) / q;
+        const v4f tt = eval4(&tri->attr[FF_ATTR_T], qx, qy) / q;
+        const float sa[4] = { s[0], s[1], s[2], s[3] }, ta[4] = { tt[0], tt[1], tt[2], tt[3] };
+        uint8_t texel[4][4];
+        ff_texture_sample_quad(tri->texture, sa, ta, mask, texel);
+        for (int ch = 0; ch < 4; ch++) {
+            const v4f tex = { (float)texel[0][ch], (float)texel[1][ch], (float)texel[2][ch],
+                              (float)texel[3][ch] };
+            /* GL_MODULATE (GL §3.8.13): C = Cf Ct with Ct = texel / 255;
+            ** GL_REPLACE: C = Ct. */
+            if (tri->tex_env == FF_REPLACE) c[ch] = tex / 255.0f;
+            else c[ch] *= tex / 255.0f;
+        }
+    }
     for (int k = 0; k < 4; k++) {
         if (!(mask & (1u << k))) continue;
-        float *c = rgba[k];
-        if (tri->texture) {
-            if (tri->tex_env == FF_REPLACE) {
-                for (int ch = 0; ch < 4; ch++) c[ch] = (float)texel[k][ch] / 255.0f;
-            } else {
-                /* GL_MODULATE (GL §3.8.13): C = Cf Ct with Ct = texel / 255. */
-                for (int ch = 0; ch < 4; ch++) c[ch] *= (float)texel[k][ch] / 255.0f;
-            }
-        }
-        const size_t i = (size_t)(fy + (k >> 1)) * (size_t)t->width + (size_t)(fx + (k & 1));
-        t->color[i] = ff_unorm8(c[0]) | ff_unorm8(c[1]) << 8 | ff_unorm8(c[2]) << 16 |
-                      ff_unorm8(c[3]) << 24;
+        t->color[index[k]] = ff_unorm8(c[0][k]) | ff_unorm8(c[1][k]) << 8 |
+                             ff_unorm8(c[2][k]) << 16 | ff_unorm8(c[3][k]) << 24;
     }
 }

@@ -15,6 +15,7 @@
 #include <math.h>
 #include <stdint.h>
 #include "ff.h"
+#include "exactmath.h"
 
 /* ---- state ------------------------------------------------------------- */
 
@@ -53,6 +54,7 @@ typedef struct ff_matrix_stack {
 
 struct ff_context {
     int width, height;
+    int threads;
     uint32_t *color;            /* RGBA8 (R in the low byte), rows top to bottom */
     uint32_t *depth;            /* 24-bit depth values, rows top to bottom */
     float clear_color[4];
@@ -197,7 +199,7 @@ void ff_line_draw(const ff_context *ctx, const ff_clipvert *a, const ff_clipvert
 static inline uint32_t ff_unorm8(float c)
 {
     c = c > 0.0f ? (c < 1.0f ? c : 1.0f) : 0.0f;
-    return (uint32_t)rintf(c * 255.0f);
+    return (uint32_t)ff_rint_small(c * 255.0f);
 }
 
 #endif

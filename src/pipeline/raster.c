@@ -12,41 +12,70 @@
 */
 #include "internal.h"
 
+/* Blocks of BLOCK x BLOCK pixels (4 x 4 quads) are decided first: since an
+** edge function is linear, its extremes over a block are at the block's
+** corners. A block outside one edge is skipped; a block inside all three has
+** every pixel covered, with no test per pixel; only the others are walked
+** quad by quad. The pixels covered are the same either way. */
+#define BLOCK 8
+
+
+static inline int64_t edge_at(const ff_tri *t, int k, int fx, int fy)
+{
+    return t->ex[k] * fx + t->ey[k] * fy + t->e0[k];
+}
+
+/* Covered-pixel mask of the quad at (fx, fy). */
+static inline unsigned quad_mask(const ff_tri *t, int fx, int fy)
+{
+    unsigned mask = 0;
+    const int64_t a0 = edge_at(t, 0, fx, fy), a1 = edge_at(t, 1, fx, fy), a2 = edge_at(t, 2, fx, fy);
+    for (int k = 0; k < 4; k++) {
+        const int dx = k & 1, dy = k >> 1;
+        const int64_t a = a0 + dx * t->ex[0] + dy * t->ey[0];
+        const int64_t b = a1 + dx * t->ex[1] + dy * t->ey[1];
+        const int64_t c = a2 + dx * t->ex[2] + dy * t->ey[2];
+        if ((a | b | c) >= 0) mask |= 1u << k;
+    }
+    return mask;
+}
+
 void ff_raster_triangle(const ff_tri *tri, const ff_rect *rect, ff_quad_fn fn, void *user)
 {
-    int x0 = tri->x0 > rect->x0 ? tri->x0 : rect->x0;
-    int y0 = tri->y0 > rect->y0 ? tri->y0 : rect->y0;
+    const int x0 = tri->x0 > rect->x0 ? tri->x0 : rect->x0;
+    const int y0 = tri->y0 > rect->y0 ? tri->y0 : rect->y0;
     const int x1 = tri->x1 < rect->x1 ? tri->x1 : rect->x1;
     const int y1 = tri->y1 < rect->y1 ? tri->y1 : rect->y1;
     if (x0 >= x1 || y0 >= y1) return;
-    x0 &= ~1;   /* quad-aligned; pixels left of the box are masked below */
-    y0 &= ~1;
-    const int64_t ex0 = tri->ex[0], ex1 = tri->ex[1], ex2 = tri->ex[2];
-    const int64_t ey0 = tri->ey[0], ey1 = tri->ey[1], ey2 = tri->ey[2];
-    for (int fy = y0; fy < y1; fy += 2) {
-        /* Edge values at the quad's top-left pixel, then stepped along x. */
-        int64_t e0 = ex0 * x0 + ey0 * fy + tri->e0[0];
-        int64_t e1 = ex1 * x0 + ey1 * fy + tri->e0[1];
-        int64_t e2 = ex2 * x0 + ey2 * fy + tri->e0[2];
-        /* Rows of this quad inside the rectangle and the box. */
-        unsigned rows = 0;
-        if (fy >= rect->y0 && fy >= tri->y0) rows |= 0x3;
-        if (fy + 1 < y1) rows |= 0xC;
-        for (int fx = x0; fx < x1; fx += 2, e0 += 2 * ex0, e1 += 2 * ex1, e2 += 2 * ex2) {
-            unsigned mask = 0;
-            /* Pixels TL, TR, BL, BR: offsets (0,0) (1,0) (0,1) (1,1). */
-            for (int k = 0; k < 4; k++) {
-                const int dx = k & 1, dy = k >> 1;
-                const int64_t a = e0 + dx * ex0 + dy * ey0;
-                const int64_t b = e1 + dx * ex1 + dy * ey1;
-                const int64_t c = e2 + dx * ex2 + dy * ey2;
-                if ((a | b | c) >= 0) mask |= 1u << k;
+    /* Quad-aligned start; pixels outside [x0,x1) x [y0,y1) are masked off. */
+    const int qx0 = x0 & ~1, qy0 = y0 & ~1;
+    for (int by = qy0; by < y1; by += BLOCK)
+        for (int bx = qx0; bx < x1; bx += BLOCK) {
+            const int bw = BLOCK - 1;
+            int inside_all = 1, outside = 0;
+            for (int k = 0; k < 3 && !outside; k++) {
+                const int64_t e = edge_at(tri, k, bx, by);
+                const int64_t sx = tri->ex[k] * bw, sy = tri->ey[k] * bw;
+                const int64_t lo = e + (sx < 0 ? sx : 0) + (sy < 0 ? sy : 0);
+                const int64_t hi = e + (sx > 0 ? sx : 0) + (sy > 0 ? sy : 0);
+                if (hi < 0) outside = 1;
+                else if (lo < 0) inside_all = 0;
             }
-            unsigned cols = 0;
-            if (fx >= rect->x0 && fx >= tri->x0) cols |= 0x5;
-            if (fx + 1 < x1) cols |= 0xA;
-            mask &= rows & cols;
-            if (mask) fn(user, tri, fx, fy, mask);
+            if (outside) continue;
+            const int ey1 = by + BLOCK < y1 ? by + BLOCK : y1;
+            const int ex1 = bx + BLOCK < x1 ? bx + BLOCK : x1;
+            for (int fy = by; fy < ey1; fy += 2) {
+                /* Rows of this quad inside the rectangle and the box. */
+                unsigned rows = 0;
+                if (fy >= y0) rows |= 0x3;
+                if (fy + 1 < y1) rows |= 0xC;
+                for (int fx = bx; fx < ex1; fx += 2) {
+                    unsigned cols = 0;
+                    if (fx >= x0) cols |= 0x5;
+                    if (fx + 1 < x1) cols |= 0xA;
+                    const unsigned mask = (inside_all ? 0xFu : quad_mask(tri, fx, fy)) & rows & cols;
+                    if (mask) fn(user, tri, fx, fy, mask);
+                }
+            }
         }
-    }
 }

@@ -7,7 +7,7 @@
 ** bits, u8 = round(u * 256) - 128, so i0 = u8 >> 8 and the weight is u8 & 255;
 ** each linear step rounds as lerp(a, b, w) = a + ((b - a) w + 128) >> 8 (half
 ** up), first along s, then along t, then between mipmap levels with an 8-bit
-** weight. The mipmap chain is made, as Mesa's glGenerateMipmap makes it, by a
+** weight. The four channels are filtered at once (lerp4). The mipmap chain is made, as Mesa's glGenerateMipmap makes it, by a
 ** bilinear clamp-to-edge blit of each level into the next through that same
 ** filter: an exact 2x2 average for even sizes, not for odd ones.
 **
@@ -22,16 +22,10 @@
 #include <stdlib.h>
 #include <string.h>
 
-/* a + ((b - a) w + 128) >> 8 for w in [0, 255], with a floor shift. The
-** offset keeps the shifted value positive, so the shift is portable C. */
-static inline int lerp8(int a, int b, int w)
-{
-    return a + ((((b - a) * w + 128 + (255 << 8)) >> 8) - 255);
-}
-
 static inline int wrap_index(int i, int size, ff_wrap mode)
 {
-    if (mode == FF_CLAMP_TO_EDGE) return i < 0 ? 0 : (i >= size ? size - 1 : i);
+    if ((unsigned)i < (unsigned)size) return i;     /* the usual case: inside */
+    if (mode == FF_CLAMP_TO_EDGE) return i < 0 ? 0 : size - 1;
     i %= size;
     return i < 0 ? i + size : i;
 }
@@ -40,7 +34,7 @@ static inline int wrap_index(int i, int size, ff_wrap mode)
 static inline float texel_coord(float s, int size, ff_wrap mode)
 {
     if (mode == FF_REPEAT) {
-        s -= floorf(s);                 /* GL §3.8.7: s' = s - floor(s) */
+        s -= ff_floorf(s);              /* GL §3.8.7: s' = s - floor(s) */
     } else {
         s = s > 0.0f ? (s < 1.0f ? s : 1.0f) : 0.0f;
     }
@@ -59,43 +53,70 @@ static const uint8_t *texel(const ff_mip_level *l, int i, int j)
 ** u >= 0 here: REPEAT has taken the fraction, CLAMP clamped. */
 static inline int fixed_coord(float u)
 {
-    float f = u * 256.0f;
-    if (f > 1e9f) f = 1e9f;
-    return (int)rintf(f) - 128;
+    const float f = u * 256.0f;
+    if (f < 4194304.0f) return (int)ff_rint_small(f) - 128;
+    return (int)rintf(f < 1e9f ? f : 1e9f) - 128;
 }
 
 static void sample_nearest(const ff_mip_level *l, ff_wrap ws, ff_wrap wt, float s, float t,
                            uint8_t out[4])
 {
     const float u = texel_coord(s, l->width, ws), v = texel_coord(t, l->height, wt);
-    const int i = wrap_index((int)floorf(u), l->width, ws);
-    const int j = wrap_index((int)floorf(v), l->height, wt);
+    const int i = wrap_index((int)ff_floorf(u), l->width, ws);
+    const int j = wrap_index((int)ff_floorf(v), l->height, wt);
     memcpy(out, texel(l, i, j), 4);
+}
+
+/* The four channels of a texel in the four 16-bit lanes of a uint64, so
+** that one lerp filters them all (SWAR). A lane holds at most
+** 255 * 256 + 128 < 2^16 during a lerp, so lanes never carry into each other. */
+static inline uint64_t expand(const uint8_t *t)
+{
+    return (uint64_t)t[0] | (uint64_t)t[1] << 16 | (uint64_t)t[2] << 32 | (uint64_t)t[3] << 48;
+}
+
+/* The lerp on every lane: (a (256 - w) + b w + 128) >> 8 equals
+** a + ((b - a) w + 128) >> 8, with every term non-negative. */
+static inline uint64_t lerp4(uint64_t a, uint64_t b, unsigned w)
+{
+    return ((a * (256u - w) + b * w + 0x0080008000800080u) >> 8) & 0x00FF00FF00FF00FFu;
+}
+
+static void pack(uint64_t v, uint8_t out[4])
+{
+    out[0] = (uint8_t)v;
+    out[1] = (uint8_t)(v >> 16);
+    out[2] = (uint8_t)(v >> 32);
+    out[3] = (uint8_t)(v >> 48);
+}
+
+static uint64_t sample_linear4(const ff_mip_level *l, ff_wrap ws, ff_wrap wt, float s, float t)
+{
+    const int u8 = fixed_coord(texel_coord(s, l->width, ws));
+    const int v8 = fixed_coord(texel_coord(t, l->height, wt));
+    const int i0 = u8 >> 8, j0 = v8 >> 8;      /* arithmetic: floor for negatives */
+    const unsigned wu = (unsigned)u8 & 255, wv = (unsigned)v8 & 255;
+    const int ia = wrap_index(i0, l->width, ws), ib = wrap_index(i0 + 1, l->width, ws);
+    const int ja = wrap_index(j0, l->height, wt), jb = wrap_index(j0 + 1, l->height, wt);
+    /* Along s first, then along t. */
+    const uint64_t lo = lerp4(expand(texel(l, ia, ja)), expand(texel(l, ib, ja)), wu);
+    const uint64_t hi = lerp4(expand(texel(l, ia, jb)), expand(texel(l, ib, jb)), wu);
+    return lerp4(lo, hi, wv);
 }
 
 static void sample_linear(const ff_mip_level *l, ff_wrap ws, ff_wrap wt, float s, float t,
                           uint8_t out[4])
 {
-    const int u8 = fixed_coord(texel_coord(s, l->width, ws));
-    const int v8 = fixed_coord(texel_coord(t, l->height, wt));
-    const int i0 = u8 >> 8, j0 = v8 >> 8;      /* arithmetic: floor for negatives */
-    const int wu = u8 & 255, wv = v8 & 255;
-    const int ia = wrap_index(i0, l->width, ws), ib = wrap_index(i0 + 1, l->width, ws);
-    const int ja = wrap_index(j0, l->height, wt), jb = wrap_index(j0 + 1, l->height, wt);
-    const uint8_t *t00 = texel(l, ia, ja), *t10 = texel(l, ib, ja);
-    const uint8_t *t01 = texel(l, ia, jb), *t11 = texel(l, ib, jb);
-    for (int ch = 0; ch < 4; ch++) {
-        const int lo = lerp8(t00[ch], t10[ch], wu), hi = lerp8(t01[ch], t11[ch], wu);
-        out[ch] = (uint8_t)lerp8(lo, hi, wv);
-    }
+    pack(sample_linear4(l, ws, wt, s, t), out);
 }
 
-static void sample_level(const ff_texture *tex, int level, int linear, float s, float t,
-                         uint8_t out[4])
+static uint64_t sample_level(const ff_texture *tex, int level, int linear, float s, float t)
 {
     const ff_mip_level *l = &tex->level[level];
-    if (linear) sample_linear(l, tex->wrap_s, tex->wrap_t, s, t, out);
-    else sample_nearest(l, tex->wrap_s, tex->wrap_t, s, t, out);
+    if (linear) return sample_linear4(l, tex->wrap_s, tex->wrap_t, s, t);
+    uint8_t texel4[4];
+    sample_nearest(l, tex->wrap_s, tex->wrap_t, s, t, texel4);
+    return expand(texel4);
 }
 
 /* fastlog2(x) = e + m - 1 for x = m 2^e, 1 <= m < 2 (llvmpipe's lp_build_fast_log2). */
@@ -141,12 +162,10 @@ void ff_texture_sample_quad(const ff_texture *tex, const float s[4], const float
     }
     for (int k = 0; k < 4; k++) {
         if (!(mask & (1u << k))) continue;
-        sample_level(tex, level_a, linear, s[k], t[k], out[k]);
-        if (level_b >= 0 && blend > 0) {
-            uint8_t other[4];
-            sample_level(tex, level_b, linear, s[k], t[k], other);
-            for (int ch = 0; ch < 4; ch++) out[k][ch] = (uint8_t)lerp8(out[k][ch], other[ch], blend);
-        }
+        uint64_t v = sample_level(tex, level_a, linear, s[k], t[k]);
+        if (level_b >= 0 && blend > 0)
+            v = lerp4(v, sample_level(tex, level_b, linear, s[k], t[k]), (unsigned)blend);
+        pack(v, out[k]);
     }
 }
 

@@ -1,0 +1,30 @@
+/*
+** exactmath.h: floorf and rintf for the per-pixel loops, without a call into
+** libm (on x86-64's SSE2 baseline the compiler cannot inline either).
+**
+** Both give exactly what the C library gives, for every input they accept:
+** they are not approximations, so the pixels do not change.
+*/
+#ifndef FF_EXACTMATH_H
+#define FF_EXACTMATH_H
+
+#include <math.h>
+
+/* floorf(x): truncation corrects by one below zero. Floats of magnitude
+** 2^23 or more are whole numbers already (and NaN passes through). */
+static inline float ff_floorf(float x)
+{
+    if (!(fabsf(x) < 8388608.0f)) return x;
+    const float t = (float)(int)x;
+    return t > x ? t - 1.0f : t;
+}
+
+/* rintf(x) for 0 <= x < 2^22, rounding half to even in the default rounding
+** mode: adding 1.5 * 2^23 pushes the fraction out of the significand, where
+** the addition itself rounds it; subtracting gives the rounded value back. */
+static inline float ff_rint_small(float x)
+{
+    return (x + 12582912.0f) - 12582912.0f;
+}
+
+#endif

@@ -1,0 +1,328 @@
+/*
+** bench: time per frame of fixed workloads, ours against Mesa's llvmpipe and
+** softpipe, measured in the same run (`make bench`).
+**
+** usage: bench [--threads N] [--runs R] [--only NAME] [--quick]
+**
+** Every workload issues the same ff_gl calls to each renderer. Mesa runs in
+** child processes of this program (`bench --worker DRIVER THREADS`), since
+** Mesa reads GALLIUM_DRIVER and LP_NUM_THREADS once, when it starts; llvmpipe
+** gets the same thread count as we do. A frame is timed from the first call
+** to the pixels read back (glFinish for Mesa); the median of R runs after one
+** warm-up frame is reported. Results are kept in build/bench/last.txt and the
+** previous run's figures for ours are shown beside the new ones.
+*/
+#define _POSIX_C_SOURCE 200809L
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <time.h>
+#include <unistd.h>
+
+#include "ff.h"
+#include "ff_gl.h"
+#include "ff_mesh.h"
+#include "ff_scene.h"
+#include "ff_shapes.h"
+#include "../conformance/osmesa_backend.h"
+
+typedef struct workload {
+    const char *name;
+    int width, height;
+    double time;                    /* scene workloads */
+    int kind;                       /* WL_SOLAR, WL_DENSE, WL_FILL, WL_MANY */
+    const char *what;
+} workload;
+
+enum { WL_SOLAR, WL_DENSE, WL_FILL, WL_MANY };
+
+static const workload workloads[] = {
+    { "solar_t0", 1920, 1080, 0, WL_SOLAR, "Solar System, t = 0" },
+    { "solar_t12", 1920, 1080, 12, WL_SOLAR, "Solar System, t = 12" },
+    { "solar_t31", 1920, 1080, 31, WL_SOLAR, "Solar System, t = 31" },
+    { "dense", 1920, 1080, 0, WL_DENSE, "one lit sphere of 1 000 000 triangles" },
+    { "fill", 3840, 2160, 0, WL_FILL, "8 textured lit quads over the screen, half hidden" },
+    { "many", 1920, 1080, 0, WL_MANY, "10 000 small textured spheres" },
+};
+enum { N_WORKLOADS = sizeof workloads / sizeof workloads[0] };
+
+/* ---- shared inputs, made once per process ---------------------------------- */
+
+static ff_scene solar;
+static ff_mesh dense_sphere, small_sphere;
+static uint8_t checker[256 * 256 * 4];
+
+static void prepare(void)
+{
+    ff_error err;
+    if (ff_scene_load(&solar, "scenes/solar_system.xml", NULL, &err) != 0) {
+        fprintf(stderr, "bench: %s (run from the project folder after make)\n", err.msg);
+        exit(1);
+    }
+    ff_mesh_init(&dense_sphere, 1);
+    ff_shape_sphere(&dense_sphere, 1, 1000, 501, NULL);        /* 6 000 000 vertices */
+    ff_mesh_init(&small_sphere, 1);
+    ff_shape_sphere(&small_sphere, 1, 12, 8, NULL);
+    for (int y = 0; y < 256; y++)
+        for (int x = 0; x < 256; x++) {
+            uint8_t *t = checker + 4 * (y * 256 + x);
+            const int c = ((x >> 4) + (y >> 4)) & 1;
+            t[0] = (uint8_t)(c ? 230 : 40);
+            t[1] = (uint8_t)x;
+            t[2] = (uint8_t)y;
+            t[3] = 255;
+        }
+}
+
+static size_t triangles_of(const workload *w)
+{
+    size_t models, tris;
+    switch (w->kind) {
+    case WL_SOLAR: ff_scene_count(&solar, &models, &tris); return tris;
+    case WL_DENSE: return dense_sphere.count / 3;
+    case WL_FILL: return 16;
+    default: return 10000 * (small_sphere.count / 3);
+    }
+}
+
+static void frame_setup(const ff_gl *gl, double ex, double ey, double ez)
+{
+    void *s = gl->self;
+    gl->clear_color(s, 0, 0, 0, 1);
+    gl->clear(s);
+    gl->enable(s, FF_DEPTH_TEST, 1);
+    gl->enable(s, FF_CULL_FACE, 1);
+    gl->enable(s, FF_NORMALIZE, 1);
+    gl->matrix_mode(s, FF_PROJECTION);
+    gl->load_identity(s);
+    gl->perspective(s, 60, (double)gl->width / gl->height, 1, 1000);
+    gl->matrix_mode(s, FF_MODELVIEW);
+    gl->load_identity(s);
+    gl->look_at(s, ex, ey, ez, 0, 0, 0, 0, 1, 0);
+    const float pos[4] = { 2, 3, 4, 0 }, white[4] = { 1, 1, 1, 1 }, black[4] = { 0, 0, 0, 1 };
+    gl->enable(s, FF_LIGHTING, 1);
+    gl->enable(s, FF_LIGHT0, 1);
+    gl->light(s, 0, FF_POSITION, pos);
+    gl->light(s, 0, FF_DIFFUSE, white);
+    gl->light(s, 0, FF_SPECULAR, white);
+    gl->light(s, 0, FF_AMBIENT, black);
+    const float spec[4] = { 0.5f, 0.5f, 0.5f, 1 }, shin = 30;
+    gl->material(s, FF_SPECULAR, spec);
+    gl->material(s, FF_SHININESS, &shin);
+}
+
+typedef struct prepared {
+    ff_scene_textures solar_tex;
+    unsigned checker_id;
+} prepared;
+
+static void upload(const ff_gl *gl, prepared *p)
+{
+    ff_error err;
+    if (ff_scene_upload(&solar, gl, &p->solar_tex, &err) != 0) {
+        fprintf(stderr, "bench: %s\n", err.msg);
+        exit(1);
+    }
+    p->checker_id = gl->texture_create(gl->self, 256, 256, checker);
+}
+
+static void draw(const workload *w, const ff_gl *gl, const prepared *p)
+{
+    void *s = gl->self;
+    switch (w->kind) {
+    case WL_SOLAR: {
+        ff_frame f;
+        memset(&f, 0, sizeof f);
+        f.time = w->time;
+        f.width = w->width;
+        f.height = w->height;
+        ff_scene_default_camera(&solar, f.time, (double)w->width / w->height, &f.camera);
+        ff_scene_draw(&solar, gl, &p->solar_tex, &f);
+        break;
+    }
+    case WL_DENSE:
+        frame_setup(gl, 0, 0.5, 2.4);
+        gl->draw_triangles(s, dense_sphere.count, dense_sphere.pos, dense_sphere.nrm, dense_sphere.uv);
+        break;
+    case WL_FILL: {
+        frame_setup(gl, 0, 0, 1.2);
+        gl->bind_texture(s, p->checker_id);
+        gl->enable(s, FF_TEXTURE_2D, 1);
+        /* Quads facing the eye, covering the view; drawn so that half of
+        ** them land behind ones already drawn. */
+        static const float depth[8] = { -0.2f, -1.0f, -0.4f, -1.2f, -0.6f, -1.4f, -0.8f, -1.6f };
+        for (int i = 0; i < 8; i++) {
+            const float z = depth[i], e = 2.2f * (1.2f - z);
+            const float pos[18] = { -e, -e, z, e, -e, z, e, e, z, -e, -e, z, e, e, z, -e, e, z };
+            const float nrm[18] = { 0, 0, 1, 0, 0, 1, 0, 0, 1, 0, 0, 1, 0, 0, 1, 0, 0, 1 };
+            const float uv[12] = { 0, 0, 6, 0, 6, 6, 0, 0, 6, 6, 0, 6 };
+            gl->draw_triangles(s, 6, pos, nrm, uv);
+        }
+        gl->enable(s, FF_TEXTURE_2D, 0);
+        break;
+    }
+    default:
+        frame_setup(gl, 0, 40, 160);
+        gl->bind_texture(s, p->checker_id);
+        gl->enable(s, FF_TEXTURE_2D, 1);
+        for (int i = 0; i < 100; i++)
+            for (int j = 0; j < 100; j++) {
+                gl->push_matrix(s);
+                gl->translate(s, (float)(i - 50) * 2.2f, 0, (float)(j - 50) * 2.2f);
+                gl->draw_triangles(s, small_sphere.count, small_sphere.pos, small_sphere.nrm,
+                                   small_sphere.uv);
+                gl->pop_matrix(s);
+            }
+        gl->enable(s, FF_TEXTURE_2D, 0);
+    }
+}
+
+static double now(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+static int cmp_double(const void *a, const void *b)
+{
+    const double x = *(const double *)a, y = *(const double *)b;
+    return x < y ? -1 : x > y;
+}
+
+/* Median ms per frame of one workload on one renderer. */
+static double time_workload(const workload *w, const ff_gl *gl, const prepared *p, int runs,
+                            uint8_t *rgb)
+{
+    draw(w, gl, p);                                 /* warm-up */
+    gl->read_rgb(gl->self, rgb);
+    double t[64];
+    if (runs > 64) runs = 64;
+    for (int r = 0; r < runs; r++) {
+        const double t0 = now();
+        draw(w, gl, p);
+        gl->read_rgb(gl->self, rgb);
+        t[r] = 1000 * (now() - t0);
+    }
+    qsort(t, (size_t)runs, sizeof t[0], cmp_double);
+    return t[runs / 2];
+}
+
+/* ---- the Mesa side, in a child process --------------------------------------- */
+
+static int worker(const char *only, int runs)
+{
+    prepare();
+    for (int i = 0; i < N_WORKLOADS; i++) {
+        const workload *w = &workloads[i];
+        if (only && strcmp(only, w->name)) continue;
+        ff_gl gl;
+        osmesa_backend *b = osmesa_backend_create(w->width, w->height, &gl);
+        if (!b) return 1;
+        prepared p;
+        upload(&gl, &p);
+        uint8_t *rgb = malloc((size_t)w->width * (size_t)w->height * 3);
+        printf("%s %.3f\n", w->name, time_workload(w, &gl, &p, runs, rgb));
+        fflush(stdout);
+        free(rgb);
+        ff_scene_textures_free(&p.solar_tex);
+        osmesa_backend_destroy(b);
+    }
+    return 0;
+}
+
+/* Runs `bench --worker` under a driver and thread count; fills ms[]. */
+static int run_mesa(const char *self, const char *driver, int threads, const char *only, int runs,
+                    double ms[N_WORKLOADS])
+{
+    char cmd[4096];
+    snprintf(cmd, sizeof cmd, "GALLIUM_DRIVER=%s LP_NUM_THREADS=%d %s --worker --runs %d%s%s",
+             driver, threads, self, runs, only ? " --only " : "", only ? only : "");
+    FILE *fp = popen(cmd, "r");
+    if (!fp) return -1;
+    char name[64];
+    double v;
+    while (fscanf(fp, "%63s %lf", name, &v) == 2)
+        for (int i = 0; i < N_WORKLOADS; i++)
+            if (!strcmp(name, workloads[i].name)) ms[i] = v;
+    return pclose(fp) == 0 ? 0 : -1;
+}
+
+int main(int argc, char **argv)
+{
+    int threads = (int)sysconf(_SC_NPROCESSORS_ONLN), runs = 5, is_worker = 0, quick = 0;
+    const char *only = NULL;
+    for (int i = 1; i < argc; i++) {
+        if (!strcmp(argv[i], "--threads") && i + 1 < argc) threads = atoi(argv[++i]);
+        else if (!strcmp(argv[i], "--runs") && i + 1 < argc) runs = atoi(argv[++i]);
+        else if (!strcmp(argv[i], "--only") && i + 1 < argc) only = argv[++i];
+        else if (!strcmp(argv[i], "--worker")) is_worker = 1;
+        else if (!strcmp(argv[i], "--quick")) quick = 1;
+        else {
+            fprintf(stderr, "usage: bench [--threads N] [--runs R] [--only NAME] [--quick]\n");
+            return 2;
+        }
+    }
+    if (runs < 1) runs = 1;
+    if (is_worker) return worker(only, runs);
+    if (threads < 1) threads = 1;
+
+    prepare();
+    double ours[N_WORKLOADS] = { 0 }, lp[N_WORKLOADS] = { 0 }, sp[N_WORKLOADS] = { 0 };
+    for (int i = 0; i < N_WORKLOADS; i++) {
+        const workload *w = &workloads[i];
+        if (only && strcmp(only, w->name)) continue;
+        ff_context *ctx;
+        ff_error err;
+        if (ff_context_create(&ctx, w->width, w->height, &err) != 0) return 1;
+        ff_set_threads(ctx, threads);
+        ff_gl gl;
+        ff_gl_ours(&gl, ctx);
+        prepared p;
+        upload(&gl, &p);
+        uint8_t *rgb = malloc((size_t)w->width * (size_t)w->height * 3);
+        ours[i] = time_workload(w, &gl, &p, runs, rgb);
+        free(rgb);
+        ff_scene_textures_free(&p.solar_tex);
+        ff_context_destroy(ctx);
+    }
+    char self[4096];
+    const ssize_t n = readlink("/proc/self/exe", self, sizeof self - 1);
+    if (n <= 0) return 1;
+    self[n] = '\0';
+    run_mesa(self, "llvmpipe", threads, only, runs, lp);
+    if (!quick) run_mesa(self, "softpipe", 1, only, runs > 2 ? 2 : runs, sp);
+
+    /* The previous run, for comparison. */
+    double prev[N_WORKLOADS] = { 0 };
+    mkdir("build/bench", 0777);
+    char key[64];
+    double v;
+    FILE *pf = fopen("build/bench/last.txt", "r");
+    while (pf && fscanf(pf, "%63s %lf%*[^\n]", key, &v) == 2)
+        for (int i = 0; i < N_WORKLOADS; i++)
+            if (!strcmp(key, workloads[i].name)) prev[i] = v;
+    if (pf) fclose(pf);
+
+    printf("threads: %d (ours and llvmpipe: LP_NUM_THREADS=%d); softpipe is single-threaded\n",
+           threads, threads);
+    printf("%-10s %10s %10s %10s %9s %9s %9s %9s %11s\n", "workload", "ours ms", "llvmpipe", "softpipe",
+           "/llvmpipe", "/softpipe", "Mtri/s", "Mpix/s", "last ours");
+    FILE *out = fopen("build/bench/last.txt", "w");
+    for (int i = 0; i < N_WORKLOADS; i++) {
+        const workload *w = &workloads[i];
+        if (only && strcmp(only, w->name)) continue;
+        const double tris = (double)triangles_of(w), pix = (double)w->width * w->height;
+        char last[32] = "-";
+        if (prev[i] > 0) snprintf(last, sizeof last, "%.1f", prev[i]);
+        printf("%-10s %10.1f %10.1f %10.1f %9.3f %9.4f %9.2f %9.1f %11s\n", w->name, ours[i], lp[i], sp[i],
+               lp[i] > 0 ? ours[i] / lp[i] : 0, sp[i] > 0 ? ours[i] / sp[i] : 0,
+               tris / ours[i] / 1000, pix / ours[i] / 1000, last);
+        if (out) fprintf(out, "%s %.3f llvmpipe %.3f softpipe %.3f threads %d\n", w->name, ours[i], lp[i], sp[i], threads);
+    }
+    if (out) fclose(out);
+    return 0;
+}

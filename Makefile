@@ -11,7 +11,7 @@ CC      ?= cc
 CFLAGS  ?= -O2 -g
 WARN    := -Wall -Wextra -Wpedantic $(if $(CI),-Werror,)
 ALL_CFLAGS = -std=c11 $(CFLAGS) $(WARN) -ffp-contract=off -Iinclude $(SAN)
-LDLIBS  := -lm
+LDLIBS  := -lm -lpthread
 
 # Third-party flags come from the deps step (scripts/deps.sh), which installs
 # what is missing; make builds $(BUILD)/config.mk first and re-reads it.
@@ -23,7 +23,7 @@ endif
 $(BUILD)/config.mk: scripts/deps.sh
 	@sh scripts/deps.sh $@
 
-.PHONY: all deps test check check-asan conformance bench demo clean install help textures models golden
+.PHONY: all deps test check check-asan check-tsan conformance bench demo clean install help textures models golden
 
 all: $(BUILD)/generator $(BUILD)/render-frame models
 
@@ -159,6 +159,13 @@ check-asan:
 golden: $(BUILD)/render-frame $(BUILD)/imgcmp models
 	sh tests/golden.sh $(BUILD) --update
 
+# The threaded paths under ThreadSanitizer: scenes rendered on 3 threads.
+check-tsan: models
+	$(MAKE) BUILD=$(BUILD)/tsan SAN="-fsanitize=thread" CFLAGS="-O1 -g" $(BUILD)/tsan/render-frame
+	for s in textures solar_system lights; do \
+	    TSAN_OPTIONS=halt_on_error=1 $(BUILD)/tsan/render-frame scenes/$$s.xml --threads 3 --size 640x360 -q -o $(BUILD)/tsan/$$s.png || exit 1; \
+	done; echo "check-tsan: no data race reported"
+
 # ---- demo ------------------------------------------------------------------
 DEMO_MODELS := plane_2_3 box_2_3 sphere_1_10_10 cone_1_2_4_3 torus_1_0.3_24_12 teapot_10
 demo: $(BUILD)/generator $(BUILD)/render-frame models
@@ -193,6 +200,7 @@ help:
 	@echo "make bench      time per frame, ours against Mesa llvmpipe and softpipe"
 	@echo "make test       run every test (unit tests, conformance against Mesa)"
 	@echo "make check-asan the test suite under ASan and UBSan"
+	@echo "make check-tsan rendering on 3 threads under ThreadSanitizer"
 	@echo "make deps       check (and as root install) the Debian packages needed"
 	@echo "make install PREFIX=/usr/local"
 	@echo "make clean"

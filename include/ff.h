@@ -77,7 +77,7 @@ void ff_clear(ff_context *ctx);
 
 /* Copies the colour buffer out as 8-bit RGB, rows top to bottom (the first
 ** row is the top of the picture, as in an image file). */
-void ff_read_rgb(const ff_context *ctx, uint8_t *rgb);
+void ff_read_rgb(ff_context *ctx, uint8_t *rgb);
 
 /* ---- matrices (post-multiplying, as GL) -------------------------------- */
 

@@ -33,6 +33,27 @@ while read -r name scene time size opts; do
     fi
 done < golden/golden.txt
 [ "$update" = --update ] && exit 0
+# The thread count never changes a byte: every golden frame again with 1, 2,
+# 3 and 8 threads.
+for threads in 1 2 3 8; do
+    same=1
+    while read -r name scene time size opts; do
+        case $name in ''|'#'*) continue ;; esac
+        # shellcheck disable=SC2086
+        "$build/render-frame" "scenes/$scene" --time "$time" --size "$size" $opts -q \
+            --threads "$threads" -o "$out/$name-t$threads.png" &&
+            "$build/imgcmp" "golden/$name.png" "$out/$name-t$threads.png" > /dev/null || {
+                echo "golden: $name differs with --threads $threads"
+                same=0
+            }
+    done < golden/golden.txt
+    if [ $same -eq 1 ]; then
+        echo "golden: every frame identical with --threads $threads"
+        pass=$((pass + 1))
+    else
+        fail=$((fail + 1))
+    fi
+done
 # Both dialects of the Solar System give the same frame.
 if cmp -s golden/solar_t7.5.png golden/solar_scene_t7.5.png; then
     echo "golden: both dialects identical"

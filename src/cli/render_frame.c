@@ -44,6 +44,9 @@ static const char usage[] =
     "  --axes, --no-axes    draw the X (red), Y (green), Z (blue) axes, or not\n"
     "  --wireframe          white edges, unlit, back faces culled (the assignment's look)\n"
     "  --background R,G,B   clear colour, each 0 to 1 (default 0,0,0)\n"
+    "speed:\n"
+    "  --threads N          threads that render (default: the number of cores);\n"
+    "                       the output is the same bytes for any N\n"
     "files:\n"
     "  --search DIR         another folder to look for models and textures in\n"
     "  --lenient            recover from XML that is not well-formed (with a warning)\n"
@@ -107,7 +110,7 @@ static int check_pattern(const char *p)
 
 typedef struct options {
     const char *scene, *output, *search;
-    int width, height, lenient, quiet, verbose, axes, wireframe;
+    int width, height, lenient, quiet, verbose, axes, wireframe, threads;
     double time, fps, range[3];
     long frames;
     int have_range, have_frames;
@@ -216,6 +219,12 @@ static int parse_args(int argc, char **argv, options *o)
             if (parse_vec3(v, c) || c[0] < 0 || c[0] > 1 || c[1] < 0 || c[1] > 1 || c[2] < 0 || c[2] > 1)
                 return usage_error("--background '%s' needs R,G,B, each from 0 to 1", v);
             for (int k = 0; k < 3; k++) o->background[k] = (float)c[k];
+        } else if (!strcmp(a, "--threads")) {
+            NEED();
+            char *x;
+            const long n = strtol(v, &x, 10);
+            if (*x || n < 1 || n > 256) return usage_error("--threads '%s' must be a whole number from 1 to 256", v);
+            o->threads = (int)n;
         } else if (!strcmp(a, "--search")) {
             NEED();
             o->search = v;
@@ -311,6 +320,8 @@ int main(int argc, char **argv)
         ff_scene_free(&scene);
         return 1;
     }
+    long cores = sysconf(_SC_NPROCESSORS_ONLN);
+    ff_set_threads(ctx, o.threads ? o.threads : (int)(cores > 0 ? (cores < 64 ? cores : 64) : 1));
     ff_gl gl;
     ff_gl_ours(&gl, ctx);
     ff_scene_textures tex;

@@ -3,6 +3,7 @@
 ** that run the pipeline's stages in order (see internal.h for the flow).
 */
 #include "internal.h"
+#include "workers.h"
 
 #include <stdlib.h>
 #include <string.h>
@@ -63,7 +64,7 @@ int ff_context_create(ff_context **out, int width, int height, ff_error *err)
         ctx->color = malloc(n * sizeof *ctx->color);
         ctx->depth = malloc(n * sizeof *ctx->depth);
     }
-    if (!ctx || !ctx->color || !ctx->depth) {
+    if (!ctx || !ctx->color || !ctx->depth || ff_bins_init(&ctx->bins, width, height) != 0) {
         ff_context_destroy(ctx);
         return ff_fail(err, "out of memory for a %dx%d framebuffer", width, height);
     }
@@ -79,6 +80,8 @@ int ff_context_create(ff_context **out, int width, int height, ff_error *err)
 void ff_context_destroy(ff_context *ctx)
 {
     if (!ctx) return;
+    ff_bins_free(&ctx->bins);
+    ff_workers_destroy(ctx->workers);
     for (unsigned i = 0; i < ctx->texture_count; i++) {
         ff_texture_release(ctx->textures[i]);
         free(ctx->textures[i]);
@@ -91,7 +94,15 @@ void ff_context_destroy(ff_context *ctx)
 
 int ff_context_width(const ff_context *ctx) { return ctx->width; }
 
-void ff_set_threads(ff_context *ctx, int threads) { ctx->threads = threads < 1 ? 1 : threads; }
+void ff_set_threads(ff_context *ctx, int threads)
+{
+    if (threads < 1) threads = 1;
+    if (threads == ctx->threads) return;
+    ff_bins_flush(ctx);
+    ff_workers_destroy(ctx->workers);
+    ctx->workers = ff_workers_create(threads);
+    ctx->threads = ctx->workers ? threads : 1;
+}
 int ff_context_height(const ff_context *ctx) { return ctx->height; }
 
 void ff_clear_color(ff_context *ctx, float r, float g, float b, float a)
@@ -101,6 +112,7 @@ void ff_clear_color(ff_context *ctx, float r, float g, float b, float a)
 
 void ff_clear(ff_context *ctx)
 {
+    ff_bins_flush(ctx);
     const float *c = ctx->clear_color;
     uint32_t rgba = ff_unorm8(c[0]) | ff_unorm8(c[1]) << 8 | ff_unorm8(c[2]) << 16 |
                     ff_unorm8(c[3]) << 24;
@@ -111,8 +123,9 @@ void ff_clear(ff_context *ctx)
     }
 }
 
-void ff_read_rgb(const ff_context *ctx, uint8_t *rgb)
+void ff_read_rgb(ff_context *ctx, uint8_t *rgb)
 {
+    ff_bins_flush(ctx);
     size_t n = (size_t)ctx->width * (size_t)ctx->height;
     for (size_t i = 0; i < n; i++) {
         uint32_t p = ctx->color[i];
@@ -314,24 +327,39 @@ void ff_tex_env_mode(ff_context *ctx, ff_tex_env mode) { ctx->tex_env = mode; }
 
 /* ---- drawing -------------------------------------------------------------------- */
 
-static void fill_target(ff_context *ctx, ff_fragment_target *t)
+/* Where set-up triangles go: straight into the bins, or into a chunk's own
+** buffer when the vertex stage runs on several threads. */
+typedef struct tri_sink {
+    ff_context *ctx;            /* non-NULL: queue into ctx's bins */
+    ff_tri *tris;               /* else: append here */
+    size_t count, cap;
+    int failed;                 /* out of memory in a chunk buffer */
+} tri_sink;
+
+static void emit(tri_sink *sink, const ff_tri *tri)
 {
-    t->width = ctx->width;
-    t->height = ctx->height;
-    t->color = ctx->color;
-    t->depth = ctx->depth;
+    if (sink->ctx) {
+        ff_bins_add(sink->ctx, tri);
+        return;
+    }
+    if (sink->count == sink->cap) {
+        const size_t cap = sink->cap ? 2 * sink->cap : 256;
+        ff_tri *grown = realloc(sink->tris, cap * sizeof *grown);
+        if (!grown) {
+            sink->failed = 1;
+            return;
+        }
+        sink->tris = grown;
+        sink->cap = cap;
+    }
+    sink->tris[sink->count++] = *tri;
 }
 
-/* One clipped, set-up triangle, rasterised over the whole framebuffer. */
-static void draw_setup(ff_context *ctx, const ff_clipvert *a, const ff_clipvert *b,
-                       const ff_clipvert *c)
+static void setup_and_emit(const ff_context *ctx, const ff_clipvert *a, const ff_clipvert *b,
+                           const ff_clipvert *c, tri_sink *sink)
 {
     ff_tri tri;
-    if (!ff_setup_triangle(ctx, a, b, c, &tri)) return;
-    ff_fragment_target target;
-    fill_target(ctx, &target);
-    ff_rect all = { 0, 0, ctx->width, ctx->height };
-    ff_raster_triangle(&tri, &all, ff_fragment_quad, &target);
+    if (ff_setup_triangle(ctx, a, b, c, &tri)) emit(sink, &tri);
 }
 
 /* Window-space signed area (x2) of a triangle whose vertices all have w > 0;
@@ -343,38 +371,77 @@ static float window_area(const ff_context *ctx, const ff_clipvert *v[3])
     return (p[1][0] - p[0][0]) * (p[2][1] - p[0][1]) - (p[2][0] - p[0][0]) * (p[1][1] - p[0][1]);
 }
 
-static void draw_triangle(ff_context *ctx, const ff_clipvert *v[3])
+/* glPolygonMode(GL_LINE): the triangle's own edges, after culling by its
+** facing (edges made by clipping are not drawn). Lines are drawn at once. */
+static void draw_triangle_edges(const ff_context *ctx, const ff_clipvert *v[3])
 {
-    if (ctx->polygon_mode == FF_LINE) {
-        /* glPolygonMode(GL_LINE): the triangle's own edges, after culling by
-        ** its facing (edges made by clipping are not drawn). */
-        if (ctx->cull_face) {
-            if (!(v[0]->clip[3] > 0 && v[1]->clip[3] > 0 && v[2]->clip[3] > 0)) {
-                /* Facing of a triangle crossing w = 0: from its clipped part. */
-                ff_clipvert poly[FF_CLIP_MAX_VERTS];
-                int n = ff_clip_triangle(v, poly);
-                if (n < 3) return;      /* (w <= 0 somewhere: never FF_CLIP_INSIDE) */
-                const ff_clipvert *pv[3] = { &poly[0], &poly[1], &poly[2] };
-                if (window_area(ctx, pv) <= 0) return;
-            } else if (window_area(ctx, v) <= 0) {
-                return;
-            }
+    if (ctx->cull_face) {
+        if (!(v[0]->clip[3] > 0 && v[1]->clip[3] > 0 && v[2]->clip[3] > 0)) {
+            /* Facing of a triangle crossing w = 0: from its clipped part. */
+            ff_clipvert poly[FF_CLIP_MAX_VERTS];
+            const int n = ff_clip_triangle(v, poly);
+            if (n < 3) return;      /* (w <= 0 somewhere: never FF_CLIP_INSIDE) */
+            const ff_clipvert *pv[3] = { &poly[0], &poly[1], &poly[2] };
+            if (window_area(ctx, pv) <= 0) return;
+        } else if (window_area(ctx, v) <= 0) {
+            return;
         }
+    }
+    for (int k = 0; k < 3; k++) {
+        ff_clipvert seg[2];
+        if (ff_clip_line(v[k], v[(k + 1) % 3], seg)) ff_line_draw(ctx, &seg[0], &seg[1]);
+    }
+}
+
+/* Triangles [first, last) of a draw call through the vertex stage, clipping
+** and set-up. */
+static void process_triangles(const ff_context *ctx, const ff_vertex_state *vs, size_t first,
+                              size_t last, const float *pos, const float *nrm, const float *uv,
+                              tri_sink *sink)
+{
+    for (size_t t = first; t < last; t++) {
+        ff_clipvert cv[3];
+        const ff_clipvert *v[3] = { &cv[0], &cv[1], &cv[2] };
         for (int k = 0; k < 3; k++) {
-            ff_clipvert seg[2];
-            if (ff_clip_line(v[k], v[(k + 1) % 3], seg)) ff_line_draw(ctx, &seg[0], &seg[1]);
+            const size_t j = 3 * t + (size_t)k;
+            ff_vertex_run(vs, pos + 3 * j, nrm ? nrm + 3 * j : NULL, uv ? uv + 2 * j : NULL, &cv[k]);
         }
-        return;
+        if (ctx->polygon_mode == FF_LINE) {
+            draw_triangle_edges(ctx, v);
+            continue;
+        }
+        ff_clipvert poly[FF_CLIP_MAX_VERTS];
+        const int n = ff_clip_triangle(v, poly);
+        if (n == FF_CLIP_INSIDE) {
+            setup_and_emit(ctx, v[0], v[1], v[2], sink);
+            continue;
+        }
+        /* The clipped polygon as the fan (p[k-1], p[k], p[0]), Mesa's order with
+        ** the last-vertex provoking convention (FF §3 "Output"). */
+        for (int k = 2; k < n; k++) setup_and_emit(ctx, &poly[k - 1], &poly[k], &poly[0], sink);
     }
-    ff_clipvert poly[FF_CLIP_MAX_VERTS];
-    int n = ff_clip_triangle(v, poly);
-    if (n == FF_CLIP_INSIDE) {
-        draw_setup(ctx, v[0], v[1], v[2]);
-        return;
-    }
-    /* The clipped polygon as the fan (p[k-1], p[k], p[0]), Mesa's order with
-    ** the last-vertex provoking convention (FF §3 "Output"). */
-    for (int k = 2; k < n; k++) draw_setup(ctx, &poly[k - 1], &poly[k], &poly[0]);
+}
+
+/* The vertex stage of a large draw call on every thread: chunks of
+** CHUNK triangles, each set up into its own buffer, queued in chunk order so
+** that the bins see exactly the order one thread would have given them. */
+enum { CHUNK = 1024 };
+
+typedef struct vertex_job {
+    const ff_context *ctx;
+    const ff_vertex_state *vs;
+    const float *pos, *nrm, *uv;
+    size_t triangles, first_chunk;
+    tri_sink *sinks;
+} vertex_job;
+
+static void vertex_chunk(void *arg, int item)
+{
+    const vertex_job *job = arg;
+    const size_t first = (job->first_chunk + (size_t)item) * CHUNK;
+    const size_t last = first + CHUNK < job->triangles ? first + CHUNK : job->triangles;
+    job->sinks[item].count = 0;
+    process_triangles(job->ctx, job->vs, first, last, job->pos, job->nrm, job->uv, &job->sinks[item]);
 }
 
 void ff_draw_triangles(ff_context *ctx, size_t count, const float *pos, const float *nrm,
@@ -382,20 +449,45 @@ void ff_draw_triangles(ff_context *ctx, size_t count, const float *pos, const fl
 {
     ff_vertex_state vs;
     ff_vertex_begin(ctx, &vs);
-    for (size_t i = 0; i + 3 <= count; i += 3) {
-        ff_clipvert cv[3];
-        const ff_clipvert *v[3] = { &cv[0], &cv[1], &cv[2] };
-        for (int k = 0; k < 3; k++) {
-            size_t j = i + (size_t)k;
-            ff_vertex_run(&vs, pos + 3 * j, nrm ? nrm + 3 * j : NULL, uv ? uv + 2 * j : NULL,
-                          &cv[k]);
-        }
-        draw_triangle(ctx, v);
+    const size_t triangles = count / 3;
+    if (ctx->polygon_mode == FF_LINE) ff_bins_flush(ctx);
+    if (ctx->threads == 1 || ctx->polygon_mode == FF_LINE || triangles < 2 * CHUNK) {
+        tri_sink direct = { ctx, NULL, 0, 0, 0 };
+        process_triangles(ctx, &vs, 0, triangles, pos, nrm, uv, &direct);
+        return;
     }
+    const size_t chunks = (triangles + CHUNK - 1) / CHUNK;
+    const size_t group = (size_t)ctx->threads * 4;
+    tri_sink *sinks = calloc(group, sizeof *sinks);
+    if (!sinks) {
+        tri_sink direct = { ctx, NULL, 0, 0, 0 };
+        process_triangles(ctx, &vs, 0, triangles, pos, nrm, uv, &direct);
+        return;
+    }
+    for (size_t c = 0; c < chunks; c += group) {
+        const size_t n = chunks - c < group ? chunks - c : group;
+        vertex_job job = { ctx, &vs, pos, nrm, uv, triangles, c, sinks };
+        ff_workers_run(ctx->workers, vertex_chunk, &job, (int)n);
+        for (size_t i = 0; i < n; i++) {
+            if (sinks[i].failed) {
+                /* Out of memory in this chunk: do it again here, directly. */
+                const size_t first = (c + i) * CHUNK;
+                const size_t last = first + CHUNK < triangles ? first + CHUNK : triangles;
+                tri_sink direct = { ctx, NULL, 0, 0, 0 };
+                process_triangles(ctx, &vs, first, last, pos, nrm, uv, &direct);
+                sinks[i].failed = 0;
+                continue;
+            }
+            for (size_t k = 0; k < sinks[i].count; k++) ff_bins_add(ctx, &sinks[i].tris[k]);
+        }
+    }
+    for (size_t i = 0; i < group; i++) free(sinks[i].tris);
+    free(sinks);
 }
 
 void ff_draw_lines(ff_context *ctx, size_t count, const float *pos, int loop)
 {
+    ff_bins_flush(ctx);         /* lines are drawn at once: keep the order */
     ff_vertex_state vs;
     ff_vertex_begin(ctx, &vs);
     size_t segments = loop ? (count >= 2 ? count : 0) : count / 2;

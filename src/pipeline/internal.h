@@ -52,9 +52,31 @@ typedef struct ff_matrix_stack {
     ff_mat4 m[FF_MATRIX_STACK_DEPTH];
 } ff_matrix_stack;
 
+/* Triangles waiting to be rasterised, sorted into tiles (bin.c). */
+#define FF_TILE 64
+#define FF_BIN_CAPACITY 16384
+
+typedef struct ff_tile_list {
+    uint32_t *index;            /* into ff_bins.tris, in submission order */
+    uint32_t count, cap;
+} ff_tile_list;
+
+struct ff_tri;
+typedef struct ff_bins {
+    struct ff_tri *tris;
+    size_t count;
+    int tiles_x, tiles_y;
+    ff_tile_list *tiles;
+    int *used;                  /* scratch: the non-empty tiles of a flush */
+} ff_bins;
+
+struct ff_workers;
+
 struct ff_context {
     int width, height;
     int threads;
+    struct ff_workers *workers; /* NULL with one thread */
+    ff_bins bins;
     uint32_t *color;            /* RGBA8 (R in the low byte), rows top to bottom */
     uint32_t *depth;            /* 24-bit depth values, rows top to bottom */
     float clear_color[4];
@@ -153,6 +175,15 @@ int ff_setup_triangle(const ff_context *ctx, const ff_clipvert *v0, const ff_cli
 void ff_window_position(const ff_context *ctx, const ff_clipvert *v, float out[3]);
 /* The same with y counted down from the top row (the framebuffer's rows). */
 void ff_framebuffer_position(const ff_context *ctx, const ff_clipvert *v, float out[3]);
+
+/* ---- binning (bin.c) ----------------------------------------------------------- */
+
+int ff_bins_init(ff_bins *b, int width, int height);
+void ff_bins_free(ff_bins *b);
+/* Queues a set-up triangle (flushing first when the queue is full). */
+void ff_bins_add(ff_context *ctx, const ff_tri *tri);
+/* Rasterises everything queued, tiles on the context's threads. */
+void ff_bins_flush(ff_context *ctx);
 
 /* ---- rasterisation (raster.c) ----------------------------------------------- */
 

@@ -1,0 +1,112 @@
+/*
+** bin.c: set-up triangles wait here, sorted into screen tiles, until they
+** are rasterised (at the latest before a clear, a read-back or a line).
+**
+** Every tile keeps the indices of the triangles that touch it, in the order
+** they were drawn. A flush hands each non-empty tile to one thread, which
+** rasterises its triangles in that order within the tile's rectangle: as
+** tiles are disjoint and each is drawn in submission order, the pixels are
+** the same whatever the number of threads (fixed-function.md section 8).
+** A tile's colour and depth (64 x 64 x 8 bytes) stay in cache meanwhile.
+**
+** The waiting triangles are bounded (FF_BIN_CAPACITY, a few megabytes): a
+** full buffer is flushed, so memory does not grow with the scene.
+*/
+#include "internal.h"
+#include "workers.h"
+
+#include <stdlib.h>
+#include <string.h>
+
+int ff_bins_init(ff_bins *b, int width, int height)
+{
+    memset(b, 0, sizeof *b);
+    b->tiles_x = (width + FF_TILE - 1) / FF_TILE;
+    b->tiles_y = (height + FF_TILE - 1) / FF_TILE;
+    b->tris = malloc(FF_BIN_CAPACITY * sizeof *b->tris);
+    b->tiles = calloc((size_t)b->tiles_x * (size_t)b->tiles_y, sizeof *b->tiles);
+    b->used = malloc((size_t)b->tiles_x * (size_t)b->tiles_y * sizeof *b->used);
+    return b->tris && b->tiles && b->used ? 0 : -1;
+}
+
+void ff_bins_free(ff_bins *b)
+{
+    if (b->tiles)
+        for (int i = 0; i < b->tiles_x * b->tiles_y; i++) free(b->tiles[i].index);
+    free(b->tiles);
+    free(b->used);
+    free(b->tris);
+    memset(b, 0, sizeof *b);
+}
+
+typedef struct flush_job {
+    const ff_context *ctx;
+    ff_fragment_target target;
+} flush_job;
+
+static void raster_tile(void *arg, int item)
+{
+    const flush_job *job = arg;
+    const ff_bins *b = &job->ctx->bins;
+    const int tile = b->used[item];
+    const int tx = tile % b->tiles_x, ty = tile / b->tiles_x;
+    ff_rect rect = { tx * FF_TILE, ty * FF_TILE, (tx + 1) * FF_TILE, (ty + 1) * FF_TILE };
+    if (rect.x1 > job->ctx->width) rect.x1 = job->ctx->width;
+    if (rect.y1 > job->ctx->height) rect.y1 = job->ctx->height;
+    const ff_tile_list *list = &b->tiles[tile];
+    for (uint32_t i = 0; i < list->count; i++)
+        ff_raster_triangle(&b->tris[list->index[i]], &rect, ff_fragment_quad, (void *)&job->target);
+}
+
+void ff_bins_flush(ff_context *ctx)
+{
+    ff_bins *b = &ctx->bins;
+    if (b->count == 0) return;
+    int used = 0;
+    for (int i = 0; i < b->tiles_x * b->tiles_y; i++)
+        if (b->tiles[i].count) b->used[used++] = i;
+    flush_job job = { ctx, { ctx->width, ctx->height, ctx->color, ctx->depth } };
+    ff_workers_run(ctx->workers, raster_tile, &job, used);
+    for (int i = 0; i < used; i++) b->tiles[b->used[i]].count = 0;
+    b->count = 0;
+}
+
+static int push_index(ff_tile_list *list, uint32_t index)
+{
+    if (list->count == list->cap) {
+        const uint32_t cap = list->cap ? 2 * list->cap : 64;
+        uint32_t *grown = realloc(list->index, cap * sizeof *grown);
+        if (!grown) return -1;
+        list->index = grown;
+        list->cap = cap;
+    }
+    list->index[list->count++] = index;
+    return 0;
+}
+
+void ff_bins_add(ff_context *ctx, const ff_tri *tri)
+{
+    ff_bins *b = &ctx->bins;
+    if (b->count == FF_BIN_CAPACITY) ff_bins_flush(ctx);
+    const uint32_t index = (uint32_t)b->count;
+    b->tris[b->count++] = *tri;
+    const int tx0 = tri->x0 / FF_TILE, tx1 = (tri->x1 - 1) / FF_TILE;
+    const int ty0 = tri->y0 / FF_TILE, ty1 = (tri->y1 - 1) / FF_TILE;
+    for (int ty = ty0; ty <= ty1; ty++)
+        for (int tx = tx0; tx <= tx1; tx++)
+            if (push_index(&b->tiles[ty * b->tiles_x + tx], index) != 0) {
+                /* Out of memory for an index: draw what waits, this one
+                ** included, now, in order; nothing is lost. */
+                b->count--;
+                for (int y = ty0; y <= ty1; y++)
+                    for (int x = tx0; x <= tx1; x++) {
+                        ff_tile_list *l = &b->tiles[y * b->tiles_x + x];
+                        if (l->count && l->index[l->count - 1] == index) l->count--;
+                    }
+                ff_bins_flush(ctx);
+                ff_fragment_target target = { ctx->width, ctx->height, ctx->color, ctx->depth };
+                ff_rect all = { 0, 0, ctx->width, ctx->height };
+                ff_raster_triangle(tri, &all, ff_fragment_quad, &target);
+                return;
+            }
+}

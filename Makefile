@@ -2,6 +2,8 @@
 # rendering. GNU make; no configure step. `make help` lists the targets.
 
 .DEFAULT_GOAL := all
+# Keep objects made by chained pattern rules (the fuzz and test builds).
+.SECONDARY:
 BUILD   ?= build
 PREFIX  ?= /usr/local
 CC      ?= cc
@@ -23,7 +25,7 @@ endif
 $(BUILD)/config.mk: scripts/deps.sh
 	@sh scripts/deps.sh $@
 
-.PHONY: all deps test check check-asan check-tsan conformance bench demo clean install help textures models golden
+.PHONY: all deps test check check-asan check-tsan check-valgrind fuzz fuzz-ci fuzz-deps conformance bench demo clean install help textures models golden
 
 all: $(BUILD)/generator $(BUILD)/render-frame models
 
@@ -141,6 +143,8 @@ test check: $(TEST_BIN) $(BUILD)/generator $(BUILD)/render-frame $(CONFORMANCE) 
 	echo "== the assignment's files (../shared/peers)"; \
 	sh tests/peers.sh $(BUILD) $(FF_SHARED) > $(BUILD)/peers.log 2>&1 || { cat $(BUILD)/peers.log; failed=$$((failed + 1)); }; \
 	grep -E 'FAIL|passed' $(BUILD)/peers.log; \
+	echo "== malformed inputs (tests/malformed)"; \
+	sh tests/malformed.sh $(BUILD) || failed=$$((failed + 1)); \
 	echo "== golden frames"; \
 	sh tests/golden.sh $(BUILD) || failed=$$((failed + 1)); \
 	echo "== $(CONFORMANCE) (against Mesa llvmpipe)"; \
@@ -165,6 +169,61 @@ check-tsan: models
 	for s in textures solar_system lights; do \
 	    TSAN_OPTIONS=halt_on_error=1 $(BUILD)/tsan/render-frame scenes/$$s.xml --threads 3 --size 640x360 -q -o $(BUILD)/tsan/$$s.png || exit 1; \
 	done; echo "check-tsan: no data race reported"
+
+# valgrind's memcheck over the unit tests and render-frame, on scenes and on
+# every malformed input: no invalid access and no leak, normal or error path.
+VALGRIND := valgrind -q --error-exitcode=99 --leak-check=full --errors-for-leak-kinds=definite,indirect
+VG_TESTS := $(filter-out %_cli,$(TEST_BIN))
+check-valgrind: $(TEST_BIN) $(BUILD)/render-frame models
+	@for t in $(VG_TESTS); do \
+	    FF_BUILD=$(BUILD) $(VALGRIND) ./$$t > $(BUILD)/valgrind.log 2>&1 || { cat $(BUILD)/valgrind.log; echo "valgrind: $$t"; exit 1; }; \
+	done
+	@for s in solar_system lights hierarchy animation; do \
+	    $(VALGRIND) ./$(BUILD)/render-frame scenes/$$s.xml --size 96x64 --threads 2 --frames 2 -q -o $(BUILD)/vg-%d.png \
+	        || { echo "valgrind: render-frame $$s"; exit 1; }; \
+	done
+	@for f in tests/malformed/*.xml; do \
+	    $(VALGRIND) ./$(BUILD)/render-frame $$f --size 8x8 -q -o $(BUILD)/vg.png 2>/dev/null; \
+	    [ $$? -eq 1 ] || { echo "valgrind: render-frame $$f"; exit 1; }; \
+	done
+	@echo "check-valgrind: no memory error and no leak"
+
+# ---- fuzzing (clang's libFuzzer, with ASan and UBSan) --------------------------
+# `make fuzz` builds build/fuzz/fuzz_{mesh3d,patch,scene,texture}; `make
+# fuzz-ci` replays every seed corpus and then runs each target for
+# FUZZ_SECONDS (new inputs go to build/fuzz/work/, the seeds stay as they are).
+FUZZ_CC      ?= clang
+FUZZ_SECONDS ?= 60
+FUZZ_DIR     := $(BUILD)/fuzz
+FUZZ_FLAGS    = -std=c11 -O1 -g -fsanitize=address,undefined -fno-sanitize-recover=undefined \
+                -ffp-contract=off -Iinclude $(XML_CFLAGS) $(STB_CFLAGS)
+FUZZ_TARGETS := mesh3d patch scene texture
+FUZZ_LIB_OBJ := $(LIB_SRC:%.c=$(FUZZ_DIR)/obj/%.o)
+
+$(FUZZ_DIR)/obj/%.o: %.c | $(BUILD)/config.mk
+	@mkdir -p $(dir $@)
+	$(FUZZ_CC) $(FUZZ_FLAGS) -fsanitize=fuzzer-no-link -c $< -o $@
+
+$(FUZZ_DIR)/fuzz_%: tests/fuzz/fuzz_%.c $(FUZZ_LIB_OBJ)
+	$(FUZZ_CC) $(FUZZ_FLAGS) -fsanitize=fuzzer $^ $(LIB_LIBS) -o $@
+
+fuzz-deps:
+	@sh scripts/deps.sh --fuzz
+
+$(FUZZ_LIB_OBJ): | fuzz-deps
+
+fuzz: fuzz-deps $(FUZZ_TARGETS:%=$(FUZZ_DIR)/fuzz_%)
+
+fuzz-ci: fuzz
+	@for t in $(FUZZ_TARGETS); do \
+	    dict=""; [ $$t = scene ] && dict=-dict=tests/fuzz/scene.dict; \
+	    echo "fuzz: $$t: replaying tests/fuzz/corpus/$$t"; \
+	    ./$(FUZZ_DIR)/fuzz_$$t -runs=0 $$dict tests/fuzz/corpus/$$t 2>&1 | tail -1 || exit 1; \
+	    mkdir -p $(FUZZ_DIR)/work/$$t; \
+	    echo "fuzz: $$t: $(FUZZ_SECONDS) s"; \
+	    ./$(FUZZ_DIR)/fuzz_$$t -max_total_time=$(FUZZ_SECONDS) -rss_limit_mb=2048 -timeout=10 \
+	        -artifact_prefix=$(FUZZ_DIR)/ $$dict $(FUZZ_DIR)/work/$$t tests/fuzz/corpus/$$t 2>&1 | tail -1 || exit 1; \
+	done; echo "fuzz: no crash, leak or timeout"
 
 # ---- demo ------------------------------------------------------------------
 DEMO_MODELS := plane_2_3 box_2_3 sphere_1_10_10 cone_1_2_4_3 torus_1_0.3_24_12 teapot_10
@@ -201,6 +260,8 @@ help:
 	@echo "make test       run every test (unit tests, conformance against Mesa)"
 	@echo "make check-asan the test suite under ASan and UBSan"
 	@echo "make check-tsan rendering on 3 threads under ThreadSanitizer"
+	@echo "make check-valgrind  unit tests and render-frame under valgrind memcheck"
+	@echo "make fuzz       build the libFuzzer targets (clang); fuzz-ci: replay and 60 s each"
 	@echo "make deps       check (and as root install) the Debian packages needed"
 	@echo "make install PREFIX=/usr/local"
 	@echo "make clean"

@@ -34,7 +34,8 @@ typedef struct ff_context ff_context;
 #define FF_MAX_LIGHTS 8
 #define FF_MAX_SIZE 16384        /* largest framebuffer side, in pixels */
 #define FF_MAX_TEXTURE_SIZE 16384
-#define FF_MATRIX_STACK_DEPTH 64
+#define FF_MATRIX_STACK_DEPTH 256
+#define FF_MAX_PIXELS (64 * 1024 * 1024)   /* largest framebuffer, in pixels */
 
 typedef enum { FF_MODELVIEW, FF_PROJECTION } ff_matrix_mode;
 

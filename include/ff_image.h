@@ -11,6 +11,7 @@
 #ifndef FF_IMAGE_H
 #define FF_IMAGE_H
 
+#include <stddef.h>
 #include <stdint.h>
 #include <stdio.h>
 #include "ff_error.h"
@@ -23,6 +24,10 @@
 ** wants it (render-contract section 5). Free *rgba with free(). */
 int ff_image_load_texture(const char *path, int *width, int *height, uint8_t **rgba,
                           ff_error *err);
+
+/* The same from an encoded image in memory (name is used in messages). */
+int ff_image_load_texture_buffer(const uint8_t *data, size_t size, const char *name, int *width,
+                                 int *height, uint8_t **rgba, ff_error *err);
 
 /* Reads an image as RGB, rows top to bottom, as in the file (for tests and
 ** comparisons). */

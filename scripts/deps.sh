@@ -5,6 +5,25 @@
 # Missing libraries are installed with apt-get when run as root (a fresh
 # Debian machine, CI); otherwise the script stops and prints the command.
 set -eu
+# deps.sh --fuzz: the same for the fuzzers' toolchain (clang and libFuzzer).
+if [ "${1:-}" = --fuzz ]; then
+    fuzz_packages="clang libclang-rt-14-dev"
+    if command -v clang >/dev/null 2>&1 &&
+        echo 'int LLVMFuzzerTestOneInput(const char *d, long n) { (void)d; return (int)n * 0; }' |
+        clang -x c -fsanitize=fuzzer -o /dev/null - >/dev/null 2>&1; then
+        exit 0
+    fi
+    if [ "$(id -u)" = 0 ] && command -v apt-get >/dev/null 2>&1; then
+        echo "deps: installing $fuzz_packages" >&2
+        export DEBIAN_FRONTEND=noninteractive
+        apt-get update -qq >&2
+        apt-get install -y -qq $fuzz_packages >&2
+        exit 0
+    fi
+    echo "deps: the fuzzers need clang with libFuzzer:" >&2
+    echo "    sudo apt-get install $fuzz_packages" >&2
+    exit 1
+fi
 out=$1
 modules="libxml-2.0 stb cmocka osmesa glu"
 packages="pkg-config libxml2-dev libstb-dev libcmocka-dev libosmesa6-dev libglu1-mesa-dev"

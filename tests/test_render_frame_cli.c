@@ -183,9 +183,111 @@ static void test_camera_override(void **state)
     assert_string_equal(e, "render-frame: the camera's far plane (2) must lie beyond its near plane (5)\n");
 }
 
+/* Every PNG in dir decodes whole; returns how many there are. */
+static int complete_frames(const char *d, const char *prefix)
+{
+    char cmd[512], line[512];
+    snprintf(cmd, sizeof cmd, "ls '%s' | grep '^%s'", d, prefix);
+    FILE *ls = popen(cmd, "r");
+    int n = 0;
+    while (ls && fgets(line, sizeof line, ls)) {
+        line[strcspn(line, "\n")] = '\0';
+        char path[1024];
+        snprintf(path, sizeof path, "%s/%s", d, line);
+        int w, h;
+        uint8_t *rgb;
+        ff_error err;
+        assert_int_equal(ff_image_load_rgb(path, &w, &h, &rgb, &err), 0);
+        free(rgb);
+        n++;
+    }
+    if (ls) pclose(ls);
+    return n;
+}
+
+static int temporaries(const char *d)
+{
+    char cmd[512];
+    snprintf(cmd, sizeof cmd, "ls -A '%s' | grep -c 'tmp-' > '%s/count.txt'", d, dir);
+    (void)!system(cmd);
+    char path[256];
+    snprintf(path, sizeof path, "%s/count.txt", dir);
+    FILE *fp = fopen(path, "r");
+    int n = -1;
+    if (fp) {
+        if (fscanf(fp, "%d", &n) != 1) n = -1;
+        fclose(fp);
+    }
+    return n;
+}
+
+static void test_interrupted_sequence(void **state)
+{
+    (void)state;
+    /* Ctrl-C in the middle of a long sequence: exit 130, the frames written
+    ** so far complete, no temporary file left. */
+    char cmd[16384], seq[128];
+    snprintf(seq, sizeof seq, "%s/seq", dir);
+    mkdir(seq, 0777);
+    snprintf(cmd, sizeof cmd,
+             "cd '%s' && { %s/%s scenes/solar_system.xml --size 640x360 --frames 2000 -q "
+             "-o %s/f-%%04d.png & pid=$!; sleep 1.5; kill -INT $pid; wait $pid; echo $? > %s/rc.txt; }",
+             cwd, cwd, tu_build("render-frame"), seq, dir);
+    assert_int_equal(system(cmd), 0);
+    char path[256];
+    snprintf(path, sizeof path, "%s/rc.txt", dir);
+    FILE *fp = fopen(path, "r");
+    int rc = -1;
+    assert_non_null(fp);
+    assert_int_equal(fscanf(fp, "%d", &rc), 1);
+    fclose(fp);
+    assert_int_equal(rc, 130);
+    const int frames = complete_frames(seq, "f-");
+    print_message("interrupted after %d complete frames\n", frames);
+    assert_true(frames >= 1 && frames < 2000);
+    assert_int_equal(temporaries(seq), 0);
+}
+
+static void test_full_disk(void **state)
+{
+    (void)state;
+    char e[4096], args[1024];
+    /* /dev/full: the write fails with the reason, exit 1. */
+    assert_int_equal(run("scenes/lights.xml --size 16x16 -o /dev/full", e, sizeof e), 1);
+    assert_string_equal(e, "render-frame: /dev/full: cannot write output file: No space left on device\n");
+    /* A small file system that fills up during a sequence (needs root to
+    ** mount; CI runs as root). The frame that did not fit leaves nothing;
+    ** the ones before it are whole. */
+    if (getuid() != 0) {
+        print_message("not root: the tmpfs part is skipped\n");
+        return;
+    }
+    char mnt[128], cmd[512];
+    snprintf(mnt, sizeof mnt, "%s/small", dir);
+    mkdir(mnt, 0777);
+    snprintf(cmd, sizeof cmd, "mount -t tmpfs -o size=300k tmpfs '%s' 2>/dev/null", mnt);
+    if (system(cmd) != 0) {
+        print_message("cannot mount a tmpfs here: skipped\n");
+        return;
+    }
+    snprintf(args, sizeof args, "scenes/textures.xml --size 200x150 --frames 40 -o %s/f-%%02d.ppm", mnt);
+    const int rc = run(args, e, sizeof e);
+    const int frames = complete_frames(mnt, "f-");
+    const int temps = temporaries(mnt);
+    snprintf(cmd, sizeof cmd, "umount '%s'", mnt);
+    assert_int_equal(system(cmd), 0);
+    assert_int_equal(rc, 1);
+    assert_non_null(strstr(e, "No space left on device"));
+    print_message("full after %d frames\n", frames);
+    assert_true(frames >= 1 && frames < 40);
+    assert_int_equal(temps, 0);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_interrupted_sequence),
+        cmocka_unit_test(test_full_disk),
         cmocka_unit_test(test_usage),
         cmocka_unit_test(test_errors_leave_no_file),
         cmocka_unit_test(test_outputs),

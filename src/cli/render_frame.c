@@ -146,6 +146,11 @@ static int parse_args(int argc, char **argv, options *o)
                         FF_MAX_SIZE);
                 return 2;
             }
+            if (w * h > FF_MAX_PIXELS) {
+                fprintf(stderr, "render-frame: --size '%s' is %ld pixels; the limit is %d\n", v,
+                        w * h, FF_MAX_PIXELS);
+                return 2;
+            }
             o->width = (int)w;
             o->height = (int)h;
         } else if (!strcmp(a, "--time")) {

@@ -10,12 +10,19 @@
 #include <stb_image.h>
 #include <stb_image_write.h>
 
-static int check_size(const char *path, int w, int h, ff_error *err)
+/* The header's size against the limits, and against what the file could
+** hold: no image format compresses pixels beyond about 1000:1 (deflate's
+** limit is 1032:1), so RGBA data more than 2048 times the file, plus 16 MB,
+** is a decompression bomb and is refused before anything is decoded. */
+static int check_size(const char *path, int w, int h, size_t file_size, ff_error *err)
 {
     if (w < 1 || h < 1 || w > FF_IMAGE_MAX_SIDE || h > FF_IMAGE_MAX_SIDE ||
         (uint64_t)w * (uint64_t)h > FF_IMAGE_MAX_PIXELS)
         return ff_fail(err, "%s: image size %dx%d is outside the limits (%d per side, %u "
                        "pixels)", path, w, h, FF_IMAGE_MAX_SIDE, FF_IMAGE_MAX_PIXELS);
+    if ((uint64_t)w * (uint64_t)h * 4 > (uint64_t)file_size * 2048 + ((uint64_t)16 << 20))
+        return ff_fail(err, "%s: a %dx%d image cannot come from a file of %zu bytes", path, w, h,
+                       file_size);
     return 0;
 }
 
@@ -32,7 +39,11 @@ static int load(const char *path, int channels, int *w, int *h, uint8_t **out, f
         return ff_fail(err, "%s: not an image stb_image can read (%s)", path,
                        why ? why : "unknown format");
     }
-    if (check_size(path, *w, *h, err) != 0) {
+    long here = ftell(fp);
+    size_t file_size = 0;
+    if (fseek(fp, 0, SEEK_END) == 0) file_size = (size_t)ftell(fp);
+    fseek(fp, here, SEEK_SET);
+    if (check_size(path, *w, *h, file_size, err) != 0) {
         fclose(fp);
         return -1;
     }
@@ -47,23 +58,54 @@ static int load(const char *path, int channels, int *w, int *h, uint8_t **out, f
     return 0;
 }
 
+/* Flips decoded RGBA rows so that the file's first row comes last (t = 1). */
+static int flip_rows(const char *name, uint8_t *px, int width, int height, uint8_t **rgba,
+                     ff_error *err)
+{
+    const size_t row = (size_t)width * 4;
+    uint8_t *flipped = malloc(row * (size_t)height);
+    if (!flipped) {
+        stbi_image_free(px);
+        return ff_fail(err, "%s: out of memory for a %dx%d texture", name, width, height);
+    }
+    for (int y = 0; y < height; y++)
+        memcpy(flipped + row * (size_t)(height - 1 - y), px + row * (size_t)y, row);
+    stbi_image_free(px);
+    *rgba = flipped;
+    return 0;
+}
+
+int ff_image_load_texture_buffer(const uint8_t *data, size_t size, const char *name, int *width,
+                                 int *height, uint8_t **rgba, ff_error *err)
+{
+    *rgba = NULL;
+    if (size > (size_t)1 << 30) return ff_fail(err, "%s: image file too large", name);
+    int comp;
+    if (!stbi_info_from_memory(data, (int)size, width, height, &comp)) {
+        const char *why = stbi_failure_reason();
+        return ff_fail(err, "%s: not an image stb_image can read (%s)", name,
+                       why ? why : "unknown format");
+    }
+    if (check_size(name, *width, *height, size, err) != 0) return -1;
+    int w2, h2;
+    uint8_t *px = stbi_load_from_memory(data, (int)size, &w2, &h2, &comp, 4);
+    if (!px) {
+        const char *why = stbi_failure_reason();
+        return ff_fail(err, "%s: cannot decode image (%s)", name, why ? why : "corrupt");
+    }
+    if (w2 != *width || h2 != *height) {
+        stbi_image_free(px);
+        return ff_fail(err, "%s: the image's size changed while decoding", name);
+    }
+    return flip_rows(name, px, w2, h2, rgba, err);
+}
+
 int ff_image_load_texture(const char *path, int *width, int *height, uint8_t **rgba,
                           ff_error *err)
 {
     uint8_t *px;
     if (load(path, 4, width, height, &px, err) != 0) return -1;
-    /* Flip: the file's first row becomes the last (t = 1). */
-    const size_t row = (size_t)*width * 4;
-    uint8_t *flipped = malloc(row * (size_t)*height);
-    if (!flipped) {
-        stbi_image_free(px);
-        return ff_fail(err, "%s: out of memory for a %dx%d texture", path, *width, *height);
-    }
-    for (int y = 0; y < *height; y++)
-        memcpy(flipped + row * (size_t)(*height - 1 - y), px + row * (size_t)y, row);
-    stbi_image_free(px);
-    *rgba = flipped;
-    return 0;
+    return flip_rows(path, px, *width, *height, rgba, err);
 }
 
 int ff_image_load_rgb(const char *path, int *width, int *height, uint8_t **rgb, ff_error *err)

@@ -55,9 +55,10 @@ static void default_state(ff_context *ctx)
 int ff_context_create(ff_context **out, int width, int height, ff_error *err)
 {
     *out = NULL;
-    if (width < 1 || height < 1 || width > FF_MAX_SIZE || height > FF_MAX_SIZE)
-        return ff_fail(err, "framebuffer size %dx%d is outside 1x1 to %dx%d", width, height,
-                       FF_MAX_SIZE, FF_MAX_SIZE);
+    if (width < 1 || height < 1 || width > FF_MAX_SIZE || height > FF_MAX_SIZE ||
+        (long long)width * height > FF_MAX_PIXELS)
+        return ff_fail(err, "framebuffer size %dx%d is outside the limits (1 to %d a side, %d "
+                       "pixels in all)", width, height, FF_MAX_SIZE, FF_MAX_PIXELS);
     ff_context *ctx = calloc(1, sizeof *ctx);
     size_t n = (size_t)width * (size_t)height;
     if (ctx) {

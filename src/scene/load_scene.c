@@ -217,7 +217,8 @@ static int read_group(loader *ld, const xmlNode *node, ff_group *g)
             rc = read_lights(ld, c, &g->lights, &g->light_count);
         } else if (ld_is(c, "group")) {
             ff_group *child = ld_push(ld, (void **)&g->children, &g->child_count, sizeof *child);
-            rc = child ? read_group(ld, c, child) : -1;
+            rc = child && !ld_enter_group(ld, c) ? read_group(ld, c, child) : -1;
+            if (rc == 0) ld->depth--;
         } else {
             return ld_fail(ld, c, "unexpected element inside <group>");
         }

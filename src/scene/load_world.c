@@ -150,7 +150,8 @@ static int read_group(loader *ld, const xmlNode *node, ff_group *g)
             }
         } else if (ld_is(c, "group")) {
             ff_group *child = ld_push(ld, (void **)&g->children, &g->child_count, sizeof *child);
-            if (!child || read_group(ld, c, child)) return -1;
+            if (!child || ld_enter_group(ld, c) || read_group(ld, c, child)) return -1;
+            ld->depth--;
         } else {
             return ld_fail(ld, c, "unexpected element inside <group>");
         }
@@ -269,7 +270,9 @@ int ff_load_world(loader *ld, const xmlNode *root)
             double w, h;
             if (ld_number1(ld, c, "width", 1, 0, &w) || ld_number1(ld, c, "height", 1, 0, &h))
                 return -1;
-            if (w != (int)w || h != (int)h || w < 1 || h < 1 || w > FF_MAX_SIZE || h > FF_MAX_SIZE)
+            /* The range first: converting a huge double to int is undefined
+            ** (a fuzzed input found the order that was here). */
+            if (!(w >= 1 && h >= 1 && w <= FF_MAX_SIZE && h <= FF_MAX_SIZE) || w != (int)w || h != (int)h)
                 return ld_fail(ld, c, "window size %gx%g is not whole numbers from 1 to %d", w, h,
                                FF_MAX_SIZE);
             s->width = (int)w;

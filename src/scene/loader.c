@@ -175,6 +175,15 @@ void *ld_push(loader *ld, void **array, size_t *count, size_t sz)
     return item;
 }
 
+int ld_enter_group(loader *ld, const xmlNode *node)
+{
+    if (ld->depth >= FF_MAX_GROUP_DEPTH)
+        return ld_fail(ld, node, "groups nested more than %d deep (the matrix stack holds %d)",
+                       FF_MAX_GROUP_DEPTH, FF_MATRIX_STACK_DEPTH);
+    ld->depth++;
+    return 0;
+}
+
 int ld_light_slot(loader *ld, const xmlNode *node)
 {
     if (ld->total_lights >= FF_MAX_LIGHTS)
@@ -431,6 +440,33 @@ void ff_scene_count(const ff_scene *s, size_t *models, size_t *triangles)
     count_group(s, &s->root, models, triangles);
 }
 
+/* Is there a <!DOCTYPE before the root element? Skips the XML declaration,
+** processing instructions, comments and white space. */
+static int has_doctype(const char *p, size_t n)
+{
+    size_t i = 0;
+    if (n >= 3 && (unsigned char)p[0] == 0xEF && (unsigned char)p[1] == 0xBB && (unsigned char)p[2] == 0xBF)
+        i = 3;                      /* a UTF-8 byte order mark */
+    while (i < n) {
+        const char c = p[i];
+        if (c == ' ' || c == '\t' || c == '\r' || c == '\n') { i++; continue; }
+        if (c != '<' || i + 1 >= n) return 0;
+        if (p[i + 1] == '?') {                                  /* <? ... ?> */
+            const char *end = memchr(p + i, '>', n - i);
+            if (!end) return 0;
+            i = (size_t)(end - p) + 1;
+        } else if (i + 3 < n && !memcmp(p + i, "<!--", 4)) {    /* comment */
+            size_t j = i + 4;
+            while (j + 2 < n && memcmp(p + j, "-->", 3)) j++;
+            if (j + 2 >= n) return 0;
+            i = j + 3;
+        } else {
+            return i + 9 <= n && !memcmp(p + i, "<!DOCTYPE", 9);
+        }
+    }
+    return 0;
+}
+
 /* --lenient repairs, before libxml2's own recovery, the two faults that the
 ** assignment's hand-written files have: attribute values without quotes
 ** (angle=-90) and typographic quotes (“...”) around values. Comments are
@@ -446,8 +482,11 @@ static char *lenient_repair(loader *ld, const char *in, size_t n, size_t *out_n)
         const char c = in[i];
         if (c == '\n') line++;
         if (!in_tag && c == '<' && i + 3 < n && !memcmp(in + i, "<!--", 4)) {
-            const char *end = strstr(in + i + 4, "-->");
-            const size_t len = end ? (size_t)(end - (in + i)) + 3 : n - i;
+            /* The comment's end, searched within the buffer: it need not
+            ** end in a NUL (a fuzzed input found the strstr that was here). */
+            size_t j = i + 4;
+            while (j + 2 < n && memcmp(in + j, "-->", 3)) j++;
+            const size_t len = j + 2 < n ? j + 3 - i : n - i;
             for (size_t k = 0; k < len; k++) line += in[i + k] == '\n';
             line -= c == '\n';
             memcpy(out + o, in + i, len);
@@ -495,7 +534,7 @@ int ff_scene_load_buffer(ff_scene *s, const char *data, size_t size, const char 
     s->axes = -1;
     s->skybox_texture = -1;
     s->path = strdup(path);
-    loader ld = { s, path, NULL, opt, err, 0 };
+    loader ld = { s, path, NULL, opt, err, 0, 0 };
     const char *slash = strrchr(path, '/');
     ld.dir = slash ? strndup(path, (size_t)(slash - path)) : strdup("");
     if (!s->path || !ld.dir) {
@@ -509,6 +548,14 @@ int ff_scene_load_buffer(ff_scene *s, const char *data, size_t size, const char 
         return ff_fail(err, "%s: scene file too large", path);
     }
 
+    /* A DOCTYPE is refused before libxml2 sees the file, so that not one
+    ** entity is expanded: an entity bomb or an external entity costs nothing.
+    ** It can only stand in the prolog, before the root element. */
+    if (has_doctype(data, size)) {
+        free(ld.dir);
+        ff_scene_free(s);
+        return ff_fail(err, "%s: a DOCTYPE declaration is not allowed in a scene file", path);
+    }
     /* No network, no DTD, no entity substitution; errors kept, not printed. */
     int options = XML_PARSE_NONET | XML_PARSE_NOERROR | XML_PARSE_NOWARNING | XML_PARSE_BIG_LINES;
     char *repaired = NULL;
@@ -532,8 +579,13 @@ int ff_scene_load_buffer(ff_scene *s, const char *data, size_t size, const char 
             snprintf(msg, sizeof msg, "%s", xe->message);
             size_t n = strlen(msg);
             while (n && (msg[n - 1] == '\n' || msg[n - 1] == ' ')) msg[--n] = '\0';
-            ff_fail(err, "%s:%d: not well-formed XML: %s%s", path, xe->line, msg,
-                    opt && opt->lenient ? "" : " (--lenient tries to recover)");
+            if (!strncmp(msg, "Excessive depth in document", 27))
+                /* libxml2's own limit; its message names an option of its API. */
+                ff_fail(err, "%s:%d: elements nested more than 256 deep (groups may nest %d "
+                        "deep)", path, xe->line, FF_MAX_GROUP_DEPTH);
+            else
+                ff_fail(err, "%s:%d: not well-formed XML: %s%s", path, xe->line, msg,
+                        opt && opt->lenient ? "" : " (--lenient tries to recover)");
         } else {
             ff_fail(err, "%s: cannot parse the XML", path);
         }

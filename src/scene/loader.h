@@ -18,7 +18,15 @@ typedef struct loader {
     const ff_load_options *opt;
     ff_error *err;
     size_t total_lights;
+    int depth;                      /* of the group being read */
 } loader;
+
+/* Groups may nest this deep: each level is a glPushMatrix, and the matrix
+** stack holds FF_MATRIX_STACK_DEPTH (a few are left for the frame itself). */
+#define FF_MAX_GROUP_DEPTH (FF_MATRIX_STACK_DEPTH - 4)
+
+/* Enters a nested group: fails past FF_MAX_GROUP_DEPTH. */
+int ld_enter_group(loader *ld, const xmlNode *node);
 
 int ld_fail(loader *ld, const xmlNode *node, const char *fmt, ...)
     __attribute__((format(printf, 3, 4)));

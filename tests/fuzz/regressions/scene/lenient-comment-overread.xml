@@ -1,0 +1,2 @@
+<world> <s<poition>,g
+„z<!--ŠÁÃ‹Ý cutof/f=up></world>

@@ -1,0 +1,1 @@
+<world><group><models><model file="word.3d"/></models></group></world>

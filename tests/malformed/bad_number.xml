@@ -1,0 +1,1 @@
+<world><group><transform><scale x="1" y="two" z="1"/></transform></group></world>

@@ -1,0 +1,1 @@
+<world><group><models><model file="huge_count.3d"/></models></group></world>

@@ -1,0 +1,1 @@
+<world><transform><translate x="1"/></transform></world>

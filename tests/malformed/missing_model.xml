@@ -1,0 +1,1 @@
+<world><group><models><model file="nope.3d"/></models></group></world>

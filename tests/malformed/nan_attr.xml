@@ -1,0 +1,1 @@
+<world><group><transform><translate x="NaN"/></transform></group></world>

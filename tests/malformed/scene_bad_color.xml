@@ -1,0 +1,1 @@
+<scene><group><color R="red"/></group></scene>

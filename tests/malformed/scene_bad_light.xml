@@ -1,0 +1,1 @@
+<scene><lights><light type="LASER"/></lights></scene>

@@ -1,0 +1,1 @@
+<world><group><models><model file="truncated.3d"/></models></group></world>

@@ -1,0 +1,1 @@
+<world><group><modles/></group></world>

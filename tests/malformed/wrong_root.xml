@@ -1,0 +1,1 @@
+<scenery><group/></scenery>

@@ -40,7 +40,9 @@ static int teardown(void **state)
 
 static void shade(const float V[3], const float n[3], float out[4])
 {
-    ff_light_vertex(ctx, V, n, out);
+    ff_vertex_state vs;
+    ff_vertex_begin(ctx, &vs);
+    ff_light_vertex(&vs, V, n, out);
 }
 
 static const float up[3] = { 0, 0, 1 }, origin[3] = { 0, 0, 0 };

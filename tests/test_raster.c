@@ -58,7 +58,9 @@ static int raster(float x0, float y0, float x1, float y1, float x2, float y2)
 {
     ff_clipvert a = at(x0, y0), b = at(x1, y1), c = at(x2, y2);
     ff_tri tri;
-    if (!ff_setup_triangle(ctx, &a, &b, &c, &tri)) return 0;
+    ff_vertex_state vs;
+    ff_vertex_begin(ctx, &vs);
+    if (!ff_setup_triangle(&vs.raster, &a, &b, &c, &tri)) return 0;
     int before = 0, after = 0;
     for (int i = 0; i < W * H; i++) before += counts[i];
     ff_rect all = { 0, 0, W, H };
@@ -163,7 +165,9 @@ static void test_tiles_cover_the_same(void **state)
     /* Rasterising in 4 tiles of odd sizes gives exactly the whole. */
     ff_clipvert a = at(-3.3f, 2.1f), b = at(29.7f, 5.9f), c = at(7.1f, 31.4f);
     ff_tri tri;
-    assert_int_equal(ff_setup_triangle(ctx, &a, &b, &c, &tri), 1);
+    ff_vertex_state vs;
+    ff_vertex_begin(ctx, &vs);
+    assert_int_equal(ff_setup_triangle(&vs.raster, &a, &b, &c, &tri), 1);
     memset(counts, 0, sizeof counts);
     ff_rect all = { 0, 0, W, H };
     ff_raster_triangle(&tri, &all, count_quad, NULL);

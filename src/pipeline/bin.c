@@ -60,6 +60,7 @@ static void raster_tile(void *arg, int item)
 
 void ff_bins_flush(ff_context *ctx)
 {
+    ff_draws_flush(ctx);        /* draw calls still waiting come first */
     ff_bins *b = &ctx->bins;
     if (b->count == 0) return;
     int used = 0;

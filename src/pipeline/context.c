@@ -81,6 +81,7 @@ int ff_context_create(ff_context **out, int width, int height, ff_error *err)
 void ff_context_destroy(ff_context *ctx)
 {
     if (!ctx) return;
+    ff_draws_free(ctx);
     ff_bins_free(&ctx->bins);
     ff_workers_destroy(ctx->workers);
     for (unsigned i = 0; i < ctx->texture_count; i++) {
@@ -356,11 +357,41 @@ static void emit(tri_sink *sink, const ff_tri *tri)
     sink->tris[sink->count++] = *tri;
 }
 
-static void setup_and_emit(const ff_context *ctx, const ff_clipvert *a, const ff_clipvert *b,
+static void setup_and_emit(const ff_vertex_state *vs, const ff_clipvert *a, const ff_clipvert *b,
                            const ff_clipvert *c, tri_sink *sink)
 {
     ff_tri tri;
-    if (ff_setup_triangle(ctx, a, b, c, &tri)) emit(sink, &tri);
+    if (ff_setup_triangle(&vs->raster, a, b, c, &tri)) emit(sink, &tri);
+}
+
+static void vertex3(const ff_vertex_state *vs, size_t t, const float *pos, const float *nrm,
+                    const float *uv, ff_clipvert cv[3])
+{
+    for (int k = 0; k < 3; k++) {
+        const size_t j = 3 * t + (size_t)k;
+        ff_vertex_run(vs, pos + 3 * j, nrm ? nrm + 3 * j : NULL, uv ? uv + 2 * j : NULL, &cv[k]);
+    }
+}
+
+/* Triangles [first, last) of a draw call through the vertex stage, clipping
+** and set-up (polygons filled). */
+static void process_triangles(const ff_vertex_state *vs, size_t first, size_t last,
+                              const float *pos, const float *nrm, const float *uv, tri_sink *sink)
+{
+    for (size_t t = first; t < last; t++) {
+        ff_clipvert cv[3];
+        const ff_clipvert *v[3] = { &cv[0], &cv[1], &cv[2] };
+        vertex3(vs, t, pos, nrm, uv, cv);
+        ff_clipvert poly[FF_CLIP_MAX_VERTS];
+        const int n = ff_clip_triangle(v, poly);
+        if (n == FF_CLIP_INSIDE) {
+            setup_and_emit(vs, v[0], v[1], v[2], sink);
+            continue;
+        }
+        /* The clipped polygon as the fan (p[k-1], p[k], p[0]), Mesa's order with
+        ** the last-vertex provoking convention (FF §3 "Output"). */
+        for (int k = 2; k < n; k++) setup_and_emit(vs, &poly[k - 1], &poly[k], &poly[0], sink);
+    }
 }
 
 /* Window-space signed area (x2) of a triangle whose vertices all have w > 0;
@@ -368,7 +399,7 @@ static void setup_and_emit(const ff_context *ctx, const ff_clipvert *a, const ff
 static float window_area(const ff_context *ctx, const ff_clipvert *v[3])
 {
     float p[3][3];
-    for (int i = 0; i < 3; i++) ff_window_position(ctx, v[i], p[i]);
+    for (int i = 0; i < 3; i++) ff_window_position(ctx->width, ctx->height, v[i], p[i]);
     return (p[1][0] - p[0][0]) * (p[2][1] - p[0][1]) - (p[2][0] - p[0][0]) * (p[1][1] - p[0][1]);
 }
 
@@ -394,55 +425,161 @@ static void draw_triangle_edges(const ff_context *ctx, const ff_clipvert *v[3])
     }
 }
 
-/* Triangles [first, last) of a draw call through the vertex stage, clipping
-** and set-up. */
-static void process_triangles(const ff_context *ctx, const ff_vertex_state *vs, size_t first,
-                              size_t last, const float *pos, const float *nrm, const float *uv,
-                              tri_sink *sink)
+/* ---- the vertex stage on several threads ---------------------------------- */
+
+/* Work is cut into chunks of at most CHUNK triangles of one draw call; each
+** chunk is set up into its own buffer, and the buffers are queued in chunk
+** order, so the bins see exactly the order one thread would have given them. */
+enum { CHUNK = 1024, BATCH_TRIANGLES = 8192 };
+
+typedef struct chunk {
+    const ff_vertex_state *vs;
+    const float *pos, *nrm, *uv;
+    size_t first, last;
+} chunk;
+
+typedef struct chunk_job {
+    const chunk *chunks;
+    tri_sink *sinks;
+} chunk_job;
+
+static void run_chunk(void *arg, int item)
 {
-    for (size_t t = first; t < last; t++) {
-        ff_clipvert cv[3];
-        const ff_clipvert *v[3] = { &cv[0], &cv[1], &cv[2] };
-        for (int k = 0; k < 3; k++) {
-            const size_t j = 3 * t + (size_t)k;
-            ff_vertex_run(vs, pos + 3 * j, nrm ? nrm + 3 * j : NULL, uv ? uv + 2 * j : NULL, &cv[k]);
+    const chunk_job *job = arg;
+    const chunk *c = &job->chunks[item];
+    job->sinks[item].count = 0;
+    process_triangles(c->vs, c->first, c->last, c->pos, c->nrm, c->uv, &job->sinks[item]);
+}
+
+/* Runs chunks on the pool, a group at a time, and queues their triangles. */
+static void run_chunks(ff_context *ctx, const chunk *chunks, size_t n)
+{
+    const size_t group = (size_t)ctx->threads * 4;
+    tri_sink *sinks = calloc(group, sizeof *sinks);
+    for (size_t c = 0; c < n; c += group) {
+        const size_t m = n - c < group ? n - c : group;
+        if (sinks) {
+            chunk_job job = { chunks + c, sinks };
+            ff_workers_run(ctx->workers, run_chunk, &job, (int)m);
         }
-        if (ctx->polygon_mode == FF_LINE) {
-            draw_triangle_edges(ctx, v);
-            continue;
+        for (size_t i = 0; i < m; i++) {
+            if (!sinks || sinks[i].failed) {
+                /* Out of memory for a chunk's buffer: do it here, directly. */
+                const chunk *k = &chunks[c + i];
+                tri_sink direct = { ctx, NULL, 0, 0, 0 };
+                process_triangles(k->vs, k->first, k->last, k->pos, k->nrm, k->uv, &direct);
+                if (sinks) sinks[i].failed = 0;
+                continue;
+            }
+            for (size_t k = 0; k < sinks[i].count; k++) ff_bins_add(ctx, &sinks[i].tris[k]);
         }
-        ff_clipvert poly[FF_CLIP_MAX_VERTS];
-        const int n = ff_clip_triangle(v, poly);
-        if (n == FF_CLIP_INSIDE) {
-            setup_and_emit(ctx, v[0], v[1], v[2], sink);
-            continue;
-        }
-        /* The clipped polygon as the fan (p[k-1], p[k], p[0]), Mesa's order with
-        ** the last-vertex provoking convention (FF §3 "Output"). */
-        for (int k = 2; k < n; k++) setup_and_emit(ctx, &poly[k - 1], &poly[k], &poly[0], sink);
+    }
+    if (sinks)
+        for (size_t i = 0; i < group; i++) free(sinks[i].tris);
+    free(sinks);
+}
+
+/* Small draw calls wait here with everything they need (GL reads a draw
+** call's arrays during the call, so they are copied), until enough work has
+** gathered to be worth the threads. */
+typedef struct pending_draw {
+    ff_vertex_state vs;
+    size_t triangles;
+    float *pos, *nrm, *uv;
+} pending_draw;
+
+struct ff_draw_batch {
+    pending_draw *draws;
+    size_t count, cap, triangles;
+};
+
+static void free_draws(pending_draw *d, size_t n)
+{
+    for (size_t i = 0; i < n; i++) {
+        free(d[i].pos);
+        free(d[i].nrm);
+        free(d[i].uv);
     }
 }
 
-/* The vertex stage of a large draw call on every thread: chunks of
-** CHUNK triangles, each set up into its own buffer, queued in chunk order so
-** that the bins see exactly the order one thread would have given them. */
-enum { CHUNK = 1024 };
-
-typedef struct vertex_job {
-    const ff_context *ctx;
-    const ff_vertex_state *vs;
-    const float *pos, *nrm, *uv;
-    size_t triangles, first_chunk;
-    tri_sink *sinks;
-} vertex_job;
-
-static void vertex_chunk(void *arg, int item)
+void ff_draws_free(ff_context *ctx)
 {
-    const vertex_job *job = arg;
-    const size_t first = (job->first_chunk + (size_t)item) * CHUNK;
-    const size_t last = first + CHUNK < job->triangles ? first + CHUNK : job->triangles;
-    job->sinks[item].count = 0;
-    process_triangles(job->ctx, job->vs, first, last, job->pos, job->nrm, job->uv, &job->sinks[item]);
+    if (!ctx->batch) return;
+    free_draws(ctx->batch->draws, ctx->batch->count);
+    free(ctx->batch->draws);
+    free(ctx->batch);
+    ctx->batch = NULL;
+}
+
+void ff_draws_flush(ff_context *ctx)
+{
+    struct ff_draw_batch *b = ctx->batch;
+    if (!b || b->count == 0) return;
+    /* Taken out of the context first: queuing may flush the bins, which
+    ** comes back here and must find nothing waiting. */
+    pending_draw *draws = b->draws;
+    const size_t count = b->count;
+    b->draws = NULL;
+    b->count = b->cap = b->triangles = 0;
+    size_t n = 0;
+    for (size_t i = 0; i < count; i++) n += (draws[i].triangles + CHUNK - 1) / CHUNK;
+    chunk *chunks = malloc((n ? n : 1) * sizeof *chunks);
+    if (chunks) {
+        size_t k = 0;
+        for (size_t i = 0; i < count; i++)
+            for (size_t f = 0; f < draws[i].triangles; f += CHUNK)
+                chunks[k++] = (chunk){ &draws[i].vs, draws[i].pos, draws[i].nrm, draws[i].uv, f,
+                                       f + CHUNK < draws[i].triangles ? f + CHUNK : draws[i].triangles };
+        run_chunks(ctx, chunks, n);
+    } else {
+        for (size_t i = 0; i < count; i++) {
+            tri_sink direct = { ctx, NULL, 0, 0, 0 };
+            process_triangles(&draws[i].vs, 0, draws[i].triangles, draws[i].pos, draws[i].nrm,
+                              draws[i].uv, &direct);
+        }
+    }
+    free(chunks);
+    free_draws(draws, count);
+    free(draws);
+}
+
+static float *copy_floats(const float *src, size_t n, int *failed)
+{
+    if (!src) return NULL;
+    float *dst = malloc(n * sizeof *dst);
+    if (!dst) {
+        *failed = 1;
+        return NULL;
+    }
+    memcpy(dst, src, n * sizeof *dst);
+    return dst;
+}
+
+/* Adds a small draw call to the batch; returns -1 (nothing added) when
+** memory runs out, and the caller draws it directly. */
+static int defer(ff_context *ctx, const ff_vertex_state *vs, size_t triangles, const float *pos,
+                 const float *nrm, const float *uv)
+{
+    if (!ctx->batch && !(ctx->batch = calloc(1, sizeof *ctx->batch))) return -1;
+    struct ff_draw_batch *b = ctx->batch;
+    if (b->count == b->cap) {
+        const size_t cap = b->cap ? 2 * b->cap : 64;
+        pending_draw *grown = realloc(b->draws, cap * sizeof *grown);
+        if (!grown) return -1;
+        b->draws = grown;
+        b->cap = cap;
+    }
+    int failed = 0;
+    pending_draw d = { *vs, triangles, copy_floats(pos, 9 * triangles, &failed),
+                       copy_floats(nrm, 9 * triangles, &failed), copy_floats(uv, 6 * triangles, &failed) };
+    if (failed) {
+        free_draws(&d, 1);
+        return -1;
+    }
+    b->draws[b->count++] = d;
+    b->triangles += triangles;
+    if (b->triangles >= BATCH_TRIANGLES) ff_draws_flush(ctx);
+    return 0;
 }
 
 void ff_draw_triangles(ff_context *ctx, size_t count, const float *pos, const float *nrm,
@@ -451,39 +588,36 @@ void ff_draw_triangles(ff_context *ctx, size_t count, const float *pos, const fl
     ff_vertex_state vs;
     ff_vertex_begin(ctx, &vs);
     const size_t triangles = count / 3;
-    if (ctx->polygon_mode == FF_LINE) ff_bins_flush(ctx);
-    if (ctx->threads == 1 || ctx->polygon_mode == FF_LINE || triangles < 2 * CHUNK) {
-        tri_sink direct = { ctx, NULL, 0, 0, 0 };
-        process_triangles(ctx, &vs, 0, triangles, pos, nrm, uv, &direct);
-        return;
-    }
-    const size_t chunks = (triangles + CHUNK - 1) / CHUNK;
-    const size_t group = (size_t)ctx->threads * 4;
-    tri_sink *sinks = calloc(group, sizeof *sinks);
-    if (!sinks) {
-        tri_sink direct = { ctx, NULL, 0, 0, 0 };
-        process_triangles(ctx, &vs, 0, triangles, pos, nrm, uv, &direct);
-        return;
-    }
-    for (size_t c = 0; c < chunks; c += group) {
-        const size_t n = chunks - c < group ? chunks - c : group;
-        vertex_job job = { ctx, &vs, pos, nrm, uv, triangles, c, sinks };
-        ff_workers_run(ctx->workers, vertex_chunk, &job, (int)n);
-        for (size_t i = 0; i < n; i++) {
-            if (sinks[i].failed) {
-                /* Out of memory in this chunk: do it again here, directly. */
-                const size_t first = (c + i) * CHUNK;
-                const size_t last = first + CHUNK < triangles ? first + CHUNK : triangles;
-                tri_sink direct = { ctx, NULL, 0, 0, 0 };
-                process_triangles(ctx, &vs, first, last, pos, nrm, uv, &direct);
-                sinks[i].failed = 0;
-                continue;
-            }
-            for (size_t k = 0; k < sinks[i].count; k++) ff_bins_add(ctx, &sinks[i].tris[k]);
+    if (ctx->polygon_mode == FF_LINE) {
+        ff_bins_flush(ctx);         /* lines are drawn at once: keep the order */
+        for (size_t t = 0; t < triangles; t++) {
+            ff_clipvert cv[3];
+            const ff_clipvert *v[3] = { &cv[0], &cv[1], &cv[2] };
+            vertex3(&vs, t, pos, nrm, uv, cv);
+            draw_triangle_edges(ctx, v);
         }
+        return;
     }
-    for (size_t i = 0; i < group; i++) free(sinks[i].tris);
-    free(sinks);
+    if (ctx->threads == 1) {
+        tri_sink direct = { ctx, NULL, 0, 0, 0 };
+        process_triangles(&vs, 0, triangles, pos, nrm, uv, &direct);
+        return;
+    }
+    if (triangles < 2 * CHUNK && defer(ctx, &vs, triangles, pos, nrm, uv) == 0) return;
+    /* A large draw call: what waits first, then this one in chunks. */
+    ff_draws_flush(ctx);
+    const size_t n = (triangles + CHUNK - 1) / CHUNK;
+    chunk *chunks = malloc((n ? n : 1) * sizeof *chunks);
+    if (!chunks) {
+        tri_sink direct = { ctx, NULL, 0, 0, 0 };
+        process_triangles(&vs, 0, triangles, pos, nrm, uv, &direct);
+        return;
+    }
+    for (size_t i = 0; i < n; i++)
+        chunks[i] = (chunk){ &vs, pos, nrm, uv, i * CHUNK,
+                             (i + 1) * CHUNK < triangles ? (i + 1) * CHUNK : triangles };
+    run_chunks(ctx, chunks, n);
+    free(chunks);
 }
 
 void ff_draw_lines(ff_context *ctx, size_t count, const float *pos, int loop)

@@ -71,11 +71,13 @@ typedef struct ff_bins {
 } ff_bins;
 
 struct ff_workers;
+struct ff_draw_batch;
 
 struct ff_context {
     int width, height;
     int threads;
     struct ff_workers *workers; /* NULL with one thread */
+    struct ff_draw_batch *batch;/* small draw calls waiting for their vertex stage */
     ff_bins bins;
     uint32_t *color;            /* RGBA8 (R in the low byte), rows top to bottom */
     uint32_t *depth;            /* 24-bit depth values, rows top to bottom */
@@ -106,21 +108,52 @@ typedef struct ff_clipvert {
     float tex[2];               /* s, t */
 } ff_clipvert;
 
-/* Everything the vertex stage needs for one draw call, computed once. */
+/* A light as the lighting equation uses it, with what is the same for every
+** vertex worked out once per draw call (the same arithmetic, the same bits). */
+typedef struct ff_light_prep {
+    int positional;             /* w != 0 */
+    float position[3];          /* eye space, divided by w (positional) */
+    float direction[3];         /* unit vector towards the light (directional) */
+    int spot;                   /* cutoff != 180 */
+    float spot_dir[3];          /* unit spot direction */
+    float cos_cutoff, spot_exponent;
+    float attenuation[3];
+    float ambient[4], diffuse[4], specular[4];
+} ff_light_prep;
+
+/* What set-up takes from the context, captured with the draw call. */
+typedef struct ff_raster_state {
+    int width, height;
+    int cull_face, depth_test;
+    const struct ff_texture *texture;   /* NULL: untextured */
+    ff_tex_env tex_env;
+} ff_raster_state;
+
+/* Everything the vertex stage and set-up need for one draw call, computed
+** once: nothing refers back to the context, so a draw call can be
+** processed later, on any thread. */
 typedef struct ff_vertex_state {
+    ff_raster_state raster;
     ff_mat4 modelview, mvp;     /* mvp = projection * modelview, in float */
     float normal_matrix[9];
     int lighting, normalize;
-    const ff_context *ctx;
+    float current_color[4];
+    ff_material_state material;
+    float light_model_ambient[4];
+    int light_count;            /* enabled lights, in index order */
+    ff_light_prep light[FF_MAX_LIGHTS];
 } ff_vertex_state;
 
 void ff_vertex_begin(const ff_context *ctx, ff_vertex_state *vs);
 void ff_vertex_run(const ff_vertex_state *vs, const float pos[3], const float *nrm,
                    const float *uv, ff_clipvert *out);
 
+/* Fills the lights and material of vs from the context (light.c). */
+void ff_light_begin(const ff_context *ctx, ff_vertex_state *vs);
+
 /* The GL lighting equation (FF §2) at eye position `eye` with unit (or, with
 ** normalisation off, as-transformed) normal `n`; writes clamped RGBA. */
-void ff_light_vertex(const ff_context *ctx, const float eye[3], const float n[3],
+void ff_light_vertex(const ff_vertex_state *vs, const float eye[3], const float n[3],
                      float rgba[4]);
 
 /* ---- clipping (clip.c) ------------------------------------------------------ */
@@ -168,13 +201,22 @@ typedef struct ff_tri {
 
 /* Divides, maps to the window, snaps, culls, and fills `tri`. Returns 0 if
 ** nothing is to be drawn (zero area after snapping, culled, or outside). */
-int ff_setup_triangle(const ff_context *ctx, const ff_clipvert *v0, const ff_clipvert *v1,
+int ff_setup_triangle(const ff_raster_state *rs, const ff_clipvert *v0, const ff_clipvert *v1,
                       const ff_clipvert *v2, ff_tri *tri);
 
-/* Window-space (GL orientation) position of a clipped vertex: FF §4. */
-void ff_window_position(const ff_context *ctx, const ff_clipvert *v, float out[3]);
+/* Window-space (GL orientation) position of a clipped vertex in a
+** width x height viewport: FF §4. */
+void ff_window_position(int width, int height, const ff_clipvert *v, float out[3]);
 /* The same with y counted down from the top row (the framebuffer's rows). */
-void ff_framebuffer_position(const ff_context *ctx, const ff_clipvert *v, float out[3]);
+void ff_framebuffer_position(int width, int height, const ff_clipvert *v, float out[3]);
+
+/* ---- deferred draw calls (context.c) --------------------------------------------- */
+
+/* Runs the vertex stage of the small draw calls waiting in the batch, on
+** every thread, and queues their triangles in order. ff_bins_flush calls it
+** first, so nothing waits past a flush. */
+void ff_draws_flush(ff_context *ctx);
+void ff_draws_free(ff_context *ctx);
 
 /* ---- binning (bin.c) ----------------------------------------------------------- */
 

@@ -17,6 +17,8 @@
 */
 #include "internal.h"
 
+#include <string.h>
+
 static float dot3(const float a[3], const float b[3])
 {
     return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
@@ -39,41 +41,65 @@ static float power(float x, float y)
     return (float)pow((double)x, (double)y);
 }
 
-void ff_light_vertex(const ff_context *ctx, const float V[3], const float n[3], float rgba[4])
+void ff_light_begin(const ff_context *ctx, ff_vertex_state *vs)
 {
-    const ff_material_state *m = &ctx->material;
-    float c[3];
-    for (int k = 0; k < 3; k++) c[k] = m->emission[k] + m->ambient[k] * ctx->light_model_ambient[k];
-
+    vs->material = ctx->material;
+    memcpy(vs->light_model_ambient, ctx->light_model_ambient, sizeof vs->light_model_ambient);
+    vs->light_count = 0;
     for (int i = 0; i < FF_MAX_LIGHTS; i++) {
         const ff_light_state *l = &ctx->light[i];
         if (!l->enabled) continue;
+        ff_light_prep *p = &vs->light[vs->light_count++];
+        memset(p, 0, sizeof *p);
+        p->positional = l->position[3] != 0.0f;
+        if (p->positional)
+            for (int k = 0; k < 3; k++) p->position[k] = l->position[k] / l->position[3];
+        else
+            normalize3(l->position, p->direction);
+        p->spot = l->spot_cutoff != 180.0f;
+        if (p->spot) {
+            normalize3(l->spot_direction, p->spot_dir);
+            /* The cutoff's cosine in double, rounded once. */
+            p->cos_cutoff = (float)cos((double)l->spot_cutoff * 3.14159265358979323846 / 180.0);
+            p->spot_exponent = l->spot_exponent;
+        }
+        memcpy(p->attenuation, l->attenuation, sizeof p->attenuation);
+        memcpy(p->ambient, l->ambient, sizeof p->ambient);
+        memcpy(p->diffuse, l->diffuse, sizeof p->diffuse);
+        memcpy(p->specular, l->specular, sizeof p->specular);
+    }
+}
+
+void ff_light_vertex(const ff_vertex_state *vs, const float V[3], const float n[3], float rgba[4])
+{
+    const ff_material_state *m = &vs->material;
+    float c[3];
+    for (int k = 0; k < 3; k++) c[k] = m->emission[k] + m->ambient[k] * vs->light_model_ambient[k];
+
+    for (int i = 0; i < vs->light_count; i++) {
+        const ff_light_prep *l = &vs->light[i];
         float L[3], att = 1.0f;
-        if (l->position[3] != 0.0f) {
+        if (l->positional) {
             /* Positional: from the vertex to the light, with attenuation. */
             float d[3];
-            for (int k = 0; k < 3; k++) d[k] = l->position[k] / l->position[3] - V[k];
-            float dist = normalize3(d, L);
+            for (int k = 0; k < 3; k++) d[k] = l->position[k] - V[k];
+            const float dist = normalize3(d, L);
             att = 1.0f / (l->attenuation[0] + l->attenuation[1] * dist +
                           l->attenuation[2] * dist * dist);
         } else {
-            normalize3(l->position, L);
+            memcpy(L, l->direction, sizeof L);
         }
         float spot = 1.0f;
-        if (l->spot_cutoff != 180.0f) {
+        if (l->spot) {
             /* The cone test uses -L against the spot direction; outside the
-            ** cone the light adds nothing, ambient included (FF §2). The
-            ** cutoff's cosine is taken in double, rounded once. */
-            float s[3];
-            normalize3(l->spot_direction, s);
-            const float t = -dot3(L, s);
-            const float cos_cut = (float)cos((double)l->spot_cutoff * 3.14159265358979323846 / 180.0);
-            spot = t >= cos_cut ? power(t, l->spot_exponent) : 0.0f;
+            ** cone the light adds nothing, ambient included (FF §2). */
+            const float t = -dot3(L, l->spot_dir);
+            spot = t >= l->cos_cutoff ? power(t, l->spot_exponent) : 0.0f;
         }
         const float k = att * spot;
         if (k == 0.0f) continue;
         const float ndotl = dot3(n, L);
-        float diff = ndotl > 0.0f ? ndotl : 0.0f;
+        const float diff = ndotl > 0.0f ? ndotl : 0.0f;
         float spec = 0.0f;
         if (ndotl > 0.0f) {
             const float hv[3] = { L[0], L[1], L[2] + 1.0f };

@@ -38,8 +38,8 @@ static void plot(const ff_context *ctx, int fx, int fy, float z, const float c[4
 void ff_line_draw(const ff_context *ctx, const ff_clipvert *a, const ff_clipvert *b)
 {
     float pa[3], pb[3];
-    ff_framebuffer_position(ctx, a, pa);
-    ff_framebuffer_position(ctx, b, pb);
+    ff_framebuffer_position(ctx->width, ctx->height, a, pa);
+    ff_framebuffer_position(ctx->width, ctx->height, b, pb);
     /* Snapped to 1/256 pixel as triangle vertices are (setup.c). */
     for (int k = 0; k < 2; k++) {
         pa[k] = rintf(pa[k] * 256.0f) / 256.0f;

@@ -24,10 +24,10 @@
 
 #include <math.h>
 
-void ff_window_position(const ff_context *ctx, const ff_clipvert *v, float out[3])
+void ff_window_position(int width, int height, const ff_clipvert *v, float out[3])
 {
     const float inv_w = 1.0f / v->clip[3];
-    const float hw = (float)ctx->width * 0.5f, hh = (float)ctx->height * 0.5f;
+    const float hw = (float)width * 0.5f, hh = (float)height * 0.5f;
     out[0] = hw * (v->clip[0] * inv_w) + hw;
     out[1] = hh * (v->clip[1] * inv_w) + hh;
     out[2] = 0.5f * (v->clip[2] * inv_w) + 0.5f;
@@ -36,10 +36,10 @@ void ff_window_position(const ff_context *ctx, const ff_clipvert *v, float out[3
 /* The same, with y in framebuffer rows (down from the top): Mesa draws into
 ** a window buffer through a viewport whose y scale is negative, so llvmpipe
 ** snaps and interpolates in this orientation. */
-void ff_framebuffer_position(const ff_context *ctx, const ff_clipvert *v, float out[3])
+void ff_framebuffer_position(int width, int height, const ff_clipvert *v, float out[3])
 {
     const float inv_w = 1.0f / v->clip[3];
-    const float hw = (float)ctx->width * 0.5f, hh = (float)ctx->height * 0.5f;
+    const float hw = (float)width * 0.5f, hh = (float)height * 0.5f;
     out[0] = hw * (v->clip[0] * inv_w) + hw;
     out[1] = -hh * (v->clip[1] * inv_w) + hh;
     out[2] = 0.5f * (v->clip[2] * inv_w) + 0.5f;
@@ -64,15 +64,15 @@ static void make_plane(const float a[3], const float geo[7], ff_plane *p)
 static int64_t ceil_div256(int64_t x) { return -((-x) >> 8); }
 static int64_t floor_div256(int64_t x) { return x >> 8; }
 
-int ff_setup_triangle(const ff_context *ctx, const ff_clipvert *v0, const ff_clipvert *v1,
+int ff_setup_triangle(const ff_raster_state *rs, const ff_clipvert *v0, const ff_clipvert *v1,
                       const ff_clipvert *v2, ff_tri *tri)
 {
     const ff_clipvert *v[3] = { v0, v1, v2 };
     float win[3][3];
     int64_t X[3], Y[3];
-    const int H = ctx->height;
+    const int H = rs->height;
     for (int k = 0; k < 3; k++) {
-        ff_framebuffer_position(ctx, v[k], win[k]);
+        ff_framebuffer_position(rs->width, rs->height, v[k], win[k]);
         const float sx = (win[k][0] - 0.5f) * 256.0f, sy = (win[k][1] - 0.5f) * 256.0f;
         /* Clipping keeps positions within the window; anything else (NaN
         ** from a degenerate w) is dropped here. */
@@ -85,7 +85,7 @@ int ff_setup_triangle(const ff_context *ctx, const ff_clipvert *v0, const ff_cli
     if (area2 == 0) return 0;
     int order[3] = { 0, 1, 2 };
     if (area2 < 0) {
-        if (ctx->cull_face) return 0;           /* glCullFace(GL_BACK) */
+        if (rs->cull_face) return 0;            /* glCullFace(GL_BACK) */
         order[1] = 2;                           /* draw it, wound the other way */
         order[2] = 1;
     }
@@ -117,7 +117,7 @@ int ff_setup_triangle(const ff_context *ctx, const ff_clipvert *v0, const ff_cli
     int64_t j0 = ceil_div256(minY), j1 = floor_div256(maxY) + 1;
     if (i0 < 0) i0 = 0;
     if (j0 < 0) j0 = 0;
-    if (i1 > ctx->width) i1 = ctx->width;
+    if (i1 > rs->width) i1 = rs->width;
     if (j1 > H) j1 = H;
     if (i0 >= i1 || j0 >= j1) return 0;
     tri->x0 = (int)i0;
@@ -152,10 +152,8 @@ int ff_setup_triangle(const ff_context *ctx, const ff_clipvert *v0, const ff_cli
     const float z[3] = { win[a][2], win[b][2], win[c][2] };
     make_plane(z, geo, &tri->z);
 
-    tri->texture = NULL;
-    if (ctx->texture_2d && ctx->bound_texture)
-        tri->texture = ctx->textures[ctx->bound_texture - 1];
-    tri->tex_env = ctx->tex_env;
-    tri->depth_test = ctx->depth_test;
+    tri->texture = rs->texture;
+    tri->tex_env = rs->tex_env;
+    tri->depth_test = rs->depth_test;
     return 1;
 }

@@ -12,12 +12,22 @@
 
 void ff_vertex_begin(const ff_context *ctx, ff_vertex_state *vs)
 {
-    vs->ctx = ctx;
+    ff_raster_state *rs = &vs->raster;
+    rs->width = ctx->width;
+    rs->height = ctx->height;
+    rs->cull_face = ctx->cull_face;
+    rs->depth_test = ctx->depth_test;
+    rs->texture = ctx->texture_2d && ctx->bound_texture ? ctx->textures[ctx->bound_texture - 1] : NULL;
+    rs->tex_env = ctx->tex_env;
     vs->modelview = *ff_get_matrix(ctx, FF_MODELVIEW);
     ff_mat4_mul(&vs->mvp, ff_get_matrix(ctx, FF_PROJECTION), &vs->modelview);
     vs->lighting = ctx->lighting;
     vs->normalize = ctx->normalize;
-    if (vs->lighting) ff_mat4_normal_matrix(&vs->modelview, vs->normal_matrix);
+    memcpy(vs->current_color, ctx->current_color, sizeof vs->current_color);
+    if (vs->lighting) {
+        ff_mat4_normal_matrix(&vs->modelview, vs->normal_matrix);
+        ff_light_begin(ctx, vs);
+    }
 }
 
 void ff_vertex_run(const ff_vertex_state *vs, const float pos[3], const float *nrm,
@@ -28,7 +38,7 @@ void ff_vertex_run(const ff_vertex_state *vs, const float pos[3], const float *n
     out->tex[0] = uv ? uv[0] : 0.0f;
     out->tex[1] = uv ? uv[1] : 0.0f;
     if (!vs->lighting) {
-        memcpy(out->color, vs->ctx->current_color, sizeof out->color);
+        memcpy(out->color, vs->current_color, sizeof out->color);
         return;
     }
     float eye[4];
@@ -48,5 +58,5 @@ void ff_vertex_run(const ff_vertex_state *vs, const float pos[3], const float *n
     float v[3] = { eye[0], eye[1], eye[2] };
     if (eye[3] != 1.0f && eye[3] != 0.0f)
         for (int r = 0; r < 3; r++) v[r] = eye[r] / eye[3];
-    ff_light_vertex(vs->ctx, v, ne, out->color);
+    ff_light_vertex(vs, v, ne, out->color);
 }

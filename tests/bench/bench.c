@@ -2,7 +2,8 @@
 ** bench: time per frame of fixed workloads, ours against Mesa's llvmpipe and
 ** softpipe, measured in the same run (`make bench`).
 **
-** usage: bench [--threads N] [--runs R] [--only NAME] [--quick]
+** usage: bench [--threads N] [--runs R] [--only NAME] [--quick] [--no-mesa]
+**   --quick: no softpipe; --no-mesa: ours only (for profiling).
 **
 ** Every workload issues the same ff_gl calls to each renderer. Mesa runs in
 ** child processes of this program (`bench --worker DRIVER THREADS`), since
@@ -253,7 +254,7 @@ static int run_mesa(const char *self, const char *driver, int threads, const cha
 
 int main(int argc, char **argv)
 {
-    int threads = (int)sysconf(_SC_NPROCESSORS_ONLN), runs = 5, is_worker = 0, quick = 0;
+    int threads = (int)sysconf(_SC_NPROCESSORS_ONLN), runs = 5, is_worker = 0, quick = 0, no_mesa = 0;
     const char *only = NULL;
     for (int i = 1; i < argc; i++) {
         if (!strcmp(argv[i], "--threads") && i + 1 < argc) threads = atoi(argv[++i]);
@@ -261,8 +262,9 @@ int main(int argc, char **argv)
         else if (!strcmp(argv[i], "--only") && i + 1 < argc) only = argv[++i];
         else if (!strcmp(argv[i], "--worker")) is_worker = 1;
         else if (!strcmp(argv[i], "--quick")) quick = 1;
+        else if (!strcmp(argv[i], "--no-mesa")) no_mesa = 1;
         else {
-            fprintf(stderr, "usage: bench [--threads N] [--runs R] [--only NAME] [--quick]\n");
+            fprintf(stderr, "usage: bench [--threads N] [--runs R] [--only NAME] [--quick] [--no-mesa]\n");
             return 2;
         }
     }
@@ -293,8 +295,8 @@ int main(int argc, char **argv)
     const ssize_t n = readlink("/proc/self/exe", self, sizeof self - 1);
     if (n <= 0) return 1;
     self[n] = '\0';
-    run_mesa(self, "llvmpipe", threads, only, runs, lp);
-    if (!quick) run_mesa(self, "softpipe", 1, only, runs > 2 ? 2 : runs, sp);
+    if (!no_mesa) run_mesa(self, "llvmpipe", threads, only, runs, lp);
+    if (!quick && !no_mesa) run_mesa(self, "softpipe", 1, only, runs > 2 ? 2 : runs, sp);
 
     /* The previous run, for comparison. */
     double prev[N_WORKLOADS] = { 0 };

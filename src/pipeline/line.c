@@ -40,6 +40,11 @@ void ff_line_draw(const ff_context *ctx, const ff_clipvert *a, const ff_clipvert
     float pa[3], pb[3];
     ff_framebuffer_position(ctx->width, ctx->height, a, pa);
     ff_framebuffer_position(ctx->width, ctx->height, b, pb);
+    /* Clipping keeps both ends in the view in exact arithmetic; in float a
+    ** huge coordinate can still overflow (a fuzzed scene found a NaN here):
+    ** such a segment is not drawn. */
+    for (int k = 0; k < 3; k++)
+        if (!(fabsf(pa[k]) < 1e7f && fabsf(pb[k]) < 1e7f)) return;
     /* Snapped to 1/256 pixel as triangle vertices are (setup.c). */
     for (int k = 0; k < 2; k++) {
         pa[k] = rintf(pa[k] * 256.0f) / 256.0f;
@@ -51,8 +56,11 @@ void ff_line_draw(const ff_context *ctx, const ff_clipvert *a, const ff_clipvert
     if (major_len == 0.0f) return;
     const float start = xmajor ? pa[0] : pa[1], end = xmajor ? pb[0] : pb[1];
     const float lo = start < end ? start : end, hi = start < end ? end : start;
-    /* Columns (or rows) whose centre lies in [lo, hi). */
-    const int first = (int)ceilf(lo - 0.5f), last = (int)ceilf(hi - 0.5f) - 1;
+    /* Columns (or rows) whose centre lies in [lo, hi), within the framebuffer. */
+    const int size = xmajor ? ctx->width : ctx->height;
+    int first = (int)ceilf(lo - 0.5f), last = (int)ceilf(hi - 0.5f) - 1;
+    if (first < 0) first = 0;
+    if (last > size - 1) last = size - 1;
     for (int m = first; m <= last; m++) {
         const float t = (((float)m + 0.5f) - start) / major_len;
         const float minor = (xmajor ? pa[1] + t * dy : pa[0] + t * dx);
@@ -60,6 +68,7 @@ void ff_line_draw(const ff_context *ctx, const ff_clipvert *a, const ff_clipvert
         ** goes to the pixel on the left or bottom edge (GL orientation) of
         ** the segment's width-1 parallelogram: the triangle fill rule. In
         ** framebuffer rows, bottom is the larger row. */
+        if (!(fabsf(minor) < 1e7f)) continue;
         const int n = xmajor ? (int)floorf(minor) : (int)ceilf(minor) - 1;
         const float z = pa[2] + t * (pb[2] - pa[2]);
         float c[4];

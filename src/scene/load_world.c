@@ -209,19 +209,7 @@ static int read_light(loader *ld, const xmlNode *node, ff_light_desc *l)
     ld_known_attrs(ld, node, known);
     ld_light_defaults(l);
     l->line = xmlGetLineNo(node);
-    char *type = ld_attr(node, "type");
-    if (!type) return ld_fail(ld, node, "missing attribute 'type'");
-    const xmlChar *t = (const xmlChar *)type;
-    if (!xmlStrcasecmp(t, (const xmlChar *)"point")) l->kind = FF_LIGHT_POINT;
-    else if (!xmlStrcasecmp(t, (const xmlChar *)"directional")) l->kind = FF_LIGHT_DIRECTIONAL;
-    else if (!xmlStrcasecmp(t, (const xmlChar *)"spot") ||
-             !xmlStrcasecmp(t, (const xmlChar *)"spotlight")) l->kind = FF_LIGHT_SPOT;
-    else {
-        ld_fail(ld, node, "unknown light type '%s' (point, directional or spot)", type);
-        xmlFree(type);
-        return -1;
-    }
-    xmlFree(type);
+    if (ld_light_type(ld, node, l, "point, directional or spot")) return -1;
     const int pos = l->kind != FF_LIGHT_DIRECTIONAL, dir = l->kind != FF_LIGHT_POINT;
     static const char *p[3] = { "posx", "posy", "posz" }, *d[3] = { "dirx", "diry", "dirz" };
     double v;

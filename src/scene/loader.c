@@ -193,6 +193,21 @@ int ld_light_slot(loader *ld, const xmlNode *node)
     return 0;
 }
 
+int ld_light_type(loader *ld, const xmlNode *node, ff_light_desc *l, const char *spelling)
+{
+    char *type = ld_attr(node, "type");
+    if (!type) return ld_fail(ld, node, "missing attribute 'type'");
+    const xmlChar *t = (const xmlChar *)type;
+    int rc = 0;
+    if (!xmlStrcasecmp(t, (const xmlChar *)"point")) l->kind = FF_LIGHT_POINT;
+    else if (!xmlStrcasecmp(t, (const xmlChar *)"directional")) l->kind = FF_LIGHT_DIRECTIONAL;
+    else if (!xmlStrcasecmp(t, (const xmlChar *)"spot") ||
+             !xmlStrcasecmp(t, (const xmlChar *)"spotlight")) l->kind = FF_LIGHT_SPOT;
+    else rc = ld_fail(ld, node, "unknown light type '%s' (%s)", type, spelling);
+    xmlFree(type);
+    return rc;
+}
+
 void ld_light_defaults(ff_light_desc *l)
 {
     memset(l, 0, sizeof *l);
@@ -320,7 +335,7 @@ static int resolve(loader *ld, const char *file, char *out, size_t size)
     return -1;
 }
 
-static void where_looked(loader *ld, const char *file, char *buf, size_t size)
+static void where_looked(const loader *ld, const char *file, char *buf, size_t size)
 {
     int n = snprintf(buf, size, "looked in '%s'", ld->dir[0] ? ld->dir : ".");
     if (ld->dir[0] && n >= 0 && (size_t)n < size) n += snprintf(buf + n, size - (size_t)n, " and '.'");
@@ -329,13 +344,20 @@ static void where_looked(loader *ld, const char *file, char *buf, size_t size)
     (void)file;
 }
 
+/* Resolves `file` into path, or fails naming where it looked. */
+static int find_file(loader *ld, const xmlNode *node, const char *what, const char *file,
+                     char *path, size_t size)
+{
+    if (resolve(ld, file, path, size) == 0) return 0;
+    char looked[1024];
+    where_looked(ld, file, looked, sizeof looked);
+    return ld_fail(ld, node, "%s file '%s' not found (%s)", what, file, looked);
+}
+
 int ld_mesh(loader *ld, const xmlNode *node, const char *file, size_t *index)
 {
-    char path[4096], looked[1024];
-    if (resolve(ld, file, path, sizeof path) != 0) {
-        where_looked(ld, file, looked, sizeof looked);
-        return ld_fail(ld, node, "model file '%s' not found (%s)", file, looked);
-    }
+    char path[4096];
+    if (find_file(ld, node, "model", file, path, sizeof path) != 0) return -1;
     ff_scene *s = ld->scene;
     for (size_t i = 0; i < s->mesh_count; i++)
         if (!strcmp(s->mesh_paths[i], path)) {
@@ -363,11 +385,8 @@ int ld_mesh(loader *ld, const xmlNode *node, const char *file, size_t *index)
 
 int ld_texture(loader *ld, const xmlNode *node, const char *file, long *index)
 {
-    char path[4096], looked[1024];
-    if (resolve(ld, file, path, sizeof path) != 0) {
-        where_looked(ld, file, looked, sizeof looked);
-        return ld_fail(ld, node, "texture file '%s' not found (%s)", file, looked);
-    }
+    char path[4096];
+    if (find_file(ld, node, "texture", file, path, sizeof path) != 0) return -1;
     ff_scene *s = ld->scene;
     for (size_t i = 0; i < s->texture_count; i++)
         if (!strcmp(s->textures[i].path, path)) {

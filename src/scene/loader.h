@@ -71,6 +71,10 @@ int ld_light_slot(loader *ld, const xmlNode *node);
 /* Appends to a growing array (element size sz); returns the new element. */
 void *ld_push(loader *ld, void **array, size_t *count, size_t sz);
 
+/* Reads a light's type attribute (point, directional, spot or spotlight, any
+** case); `spelling` is the dialect's way of writing them, for the message. */
+int ld_light_type(loader *ld, const xmlNode *node, ff_light_desc *l, const char *spelling);
+
 /* A light's defaults from the contract: ambient 0, diffuse 1, specular 1,
 ** attenuation (1,0,0), cutoff 180 (no spot), exponent 0. */
 void ld_light_defaults(ff_light_desc *l);

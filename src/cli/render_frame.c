@@ -74,7 +74,8 @@ static int parse_double(const char *s, double *out)
     char *end;
     errno = 0;
     const double v = strtod(s, &end);
-    if (end == s || *end || errno == ERANGE || !isfinite(v)) return -1;
+    /* Finite and representable as a float, as every number in a scene. */
+    if (end == s || *end || errno == ERANGE || !isfinite(v) || !isfinite((float)v)) return -1;
     *out = v;
     return 0;
 }

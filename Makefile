@@ -204,7 +204,12 @@ $(FUZZ_DIR)/obj/%.o: %.c | $(BUILD)/config.mk
 	@mkdir -p $(dir $@)
 	$(FUZZ_CC) $(FUZZ_FLAGS) -fsanitize=fuzzer-no-link -c $< -o $@
 
-$(FUZZ_DIR)/fuzz_%: tests/fuzz/fuzz_%.c $(FUZZ_LIB_OBJ)
+# stb_image itself, instrumented (tests/fuzz/stb_image_impl.c), ahead of libstb.
+$(FUZZ_DIR)/obj/stb_image_impl.o: tests/fuzz/stb_image_impl.c | fuzz-deps
+	@mkdir -p $(dir $@)
+	$(FUZZ_CC) $(FUZZ_FLAGS) -w -fsanitize=fuzzer-no-link -c $< -o $@
+
+$(FUZZ_DIR)/fuzz_%: tests/fuzz/fuzz_%.c $(FUZZ_LIB_OBJ) $(FUZZ_DIR)/obj/stb_image_impl.o
 	$(FUZZ_CC) $(FUZZ_FLAGS) -fsanitize=fuzzer $^ $(LIB_LIBS) -o $@
 
 fuzz-deps:

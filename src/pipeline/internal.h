@@ -2,12 +2,16 @@
 ** internal.h: the render context and the records that flow between the
 ** pipeline's stages (not a public header).
 **
-**   ff_draw_triangles (context.c)
+**   ff_draw_triangles (context.c; small draw calls batched, see ff_draws_flush)
 **     -> vertex.c:   ff_vertex_run      object space -> ff_clipvert
 **     -> clip.c:     ff_clip_triangle   ff_clipvert[3] -> polygon of <= 9
 **     -> setup.c:    ff_setup_triangle  window space -> ff_tri (self-contained)
-**     -> raster.c:   ff_raster_triangle ff_tri x rectangle -> 2x2 quads
+**     -> bin.c:      ff_bins_add        ff_tri -> the 64x64 tiles it touches
+**   at a flush (ff_bins_flush), each tile on one thread (workers.c):
+**     -> raster.c:   ff_raster_triangle ff_tri x tile rectangle -> 2x2 quads
 **     -> fragment.c: ff_fragment_quad   quad -> texels, depth test, pixels
+** The vertex stage, clipping and set-up of chunks of triangles also run on
+** the threads; results are queued in submission order either way.
 */
 #ifndef FF_PIPELINE_INTERNAL_H
 #define FF_PIPELINE_INTERNAL_H

@@ -205,13 +205,14 @@ $(FUZZ_DIR)/obj/%.o: %.c | $(BUILD)/config.mk
 	$(FUZZ_CC) $(FUZZ_FLAGS) -fsanitize=fuzzer-no-link -c $< -o $@
 
 # stb_image itself, instrumented (tests/fuzz/stb_image_impl.c), ahead of libstb.
-# Without UBSan's pointer-overflow check: stb_image 2.27 computes NULL + 0
-# when a PNG's first IDAT chunk is empty (stbi__parse_png_file), which that
-# check reports; it is harmless, and in Debian's code, not ours
+# Without UBSan's pointer-overflow and nonnull-attribute checks: stb_image
+# 2.27 computes NULL + 0 and calls memcpy(NULL, p, 0) when a PNG's first IDAT
+# chunk is empty (stbi__parse_png_file), which they report; harmless, and in
+# Debian's code, not ours
 # (tests/fuzz/regressions/texture/empty-idat.png keeps the input).
 $(FUZZ_DIR)/obj/stb_image_impl.o: tests/fuzz/stb_image_impl.c | fuzz-deps
 	@mkdir -p $(dir $@)
-	$(FUZZ_CC) $(FUZZ_FLAGS) -fno-sanitize=pointer-overflow -w -fsanitize=fuzzer-no-link -c $< -o $@
+	$(FUZZ_CC) $(FUZZ_FLAGS) -fno-sanitize=pointer-overflow,nonnull-attribute -w -fsanitize=fuzzer-no-link -c $< -o $@
 
 $(FUZZ_DIR)/fuzz_%: tests/fuzz/fuzz_%.c $(FUZZ_LIB_OBJ) $(FUZZ_DIR)/obj/stb_image_impl.o
 	$(FUZZ_CC) $(FUZZ_FLAGS) -fsanitize=fuzzer $^ $(LIB_LIBS) -o $@

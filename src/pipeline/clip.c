@@ -52,11 +52,15 @@ int ff_clip_triangle(const ff_clipvert *in[3], ff_clipvert out[FF_CLIP_MAX_VERTS
 {
     unsigned outside_all = 0x3F, outside_any = 0;
     for (int i = 0; i < 3; i++) {
+        /* The six distances of plane_dist, written out: this test runs for
+        ** every triangle, and almost every triangle is wholly inside. */
+        const float *c = in[i]->clip;
+        const float dp[6] = { c[3] - c[0], c[3] + c[0], c[3] - c[1], c[3] + c[1],
+                              c[3] + c[2], c[3] - c[2] };
         unsigned mask = 0;
         for (int p = 0; p < 6; p++) {
-            float dp = plane_dist(p, in[i]->clip);
-            if (!(dp >= 0)) mask |= 1u << p;    /* NaN counts as outside */
-            if (dp != dp) return 0;             /* a NaN drops the triangle */
+            if (dp[p] != dp[p]) return 0;       /* a NaN drops the triangle */
+            if (!(dp[p] >= 0)) mask |= 1u << p;
         }
         outside_all &= mask;
         outside_any |= mask;

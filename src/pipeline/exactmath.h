@@ -19,9 +19,10 @@ static inline float ff_floorf(float x)
     return t > x ? t - 1.0f : t;
 }
 
-/* rintf(x) for 0 <= x < 2^22, rounding half to even in the default rounding
-** mode: adding 1.5 * 2^23 pushes the fraction out of the significand, where
-** the addition itself rounds it; subtracting gives the rounded value back. */
+/* rintf(x) for |x| < 2^22, rounding half to even in the default rounding
+** mode: adding 1.5 * 2^23 moves x into [2^23, 2^24), where the float's last
+** bit is 1, so the addition itself rounds away the fraction; subtracting
+** gives the rounded value back. Both steps are exact IEEE operations. */
 static inline float ff_rint_small(float x)
 {
     return (x + 12582912.0f) - 12582912.0f;

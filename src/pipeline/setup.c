@@ -77,9 +77,12 @@ int ff_setup_triangle(const ff_raster_state *rs, const ff_clipvert *v0, const ff
         /* Clipping keeps positions within the window; anything else (NaN
         ** from a degenerate w) is dropped here. */
         if (!(fabsf(sx) < 1e9f && fabsf(sy) < 1e9f)) return 0;
-        X[k] = (int64_t)rintf(sx);      /* ties to even, as cvtps2dq */
+        /* Ties to even, as cvtps2dq; ff_rint_small is exact below 2^22. */
+        const float rx = fabsf(sx) < 4194304.0f ? ff_rint_small(sx) : rintf(sx);
+        const float ry = fabsf(sy) < 4194304.0f ? ff_rint_small(sy) : rintf(sy);
+        X[k] = (int64_t)rx;
         /* Snapped in framebuffer rows, then turned exactly to GL's y-up. */
-        Y[k] = (int64_t)(H - 1) * 256 - (int64_t)rintf(sy);
+        Y[k] = (int64_t)(H - 1) * 256 - (int64_t)ry;
     }
     int64_t area2 = (X[1] - X[0]) * (Y[2] - Y[0]) - (X[2] - X[0]) * (Y[1] - Y[0]);
     if (area2 == 0) return 0;

@@ -70,7 +70,7 @@ while read -r status rest; do
     if [ "$status" = ok ]; then ok "$rest"; else bad "$rest"; fi
 done < "$out/files.txt"
 n_files=$(find "$peers" -name '*.xml' | wc -l)
-n_listed=$(grep -c '^file|' "$expected")
+n_listed=$(grep "^file|" "$expected" | cut -d"|" -f2 | sort -u | wc -l)
 if [ "$n_files" -eq "$n_listed" ]; then ok "all $n_files scene files are listed"; else bad "$n_files scene files, $n_listed listed in $expected"; fi
 
 # ---- the official tests against the teachers' screenshots --------------------------

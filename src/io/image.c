@@ -26,23 +26,48 @@ static int check_size(const char *path, int w, int h, size_t file_size, ff_error
     return 0;
 }
 
+/* stb_image refuses a PNG header it thinks too large with "too large", and
+** then, trying the other formats, reports "unknown image type". The header
+** itself says why: its size, read here (PNG signature, then IHDR's width and
+** height, big-endian), is checked against our limits for a clear message. */
+static int refuse_unreadable(const char *path, const uint8_t *head, size_t n, size_t file_size,
+                             ff_error *err)
+{
+    static const uint8_t png_signature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+    if (n >= 24 && memcmp(head, png_signature, 8) == 0 && memcmp(head + 12, "IHDR", 4) == 0) {
+        uint32_t w = (uint32_t)head[16] << 24 | (uint32_t)head[17] << 16 |
+                     (uint32_t)head[18] << 8 | head[19];
+        uint32_t h = (uint32_t)head[20] << 24 | (uint32_t)head[21] << 16 |
+                     (uint32_t)head[22] << 8 | head[23];
+        if (w > FF_IMAGE_MAX_SIDE || h > FF_IMAGE_MAX_SIDE ||
+            (uint64_t)w * h > FF_IMAGE_MAX_PIXELS)
+            return ff_fail(err, "%s: image size %ux%u is outside the limits (%d per side, %u "
+                           "pixels)", path, (unsigned)w, (unsigned)h, FF_IMAGE_MAX_SIDE,
+                           FF_IMAGE_MAX_PIXELS);
+        if (check_size(path, (int)w, (int)h, file_size, err) != 0) return -1;
+    }
+    const char *why = stbi_failure_reason();
+    return ff_fail(err, "%s: not an image stb_image can read (%s)", path,
+                   why ? why : "unknown format");
+}
+
 /* Decodes to `channels` channels after checking the header's size. */
 static int load(const char *path, int channels, int *w, int *h, uint8_t **out, ff_error *err)
 {
     *out = NULL;
     FILE *fp = fopen(path, "rb");
     if (!fp) return ff_fail(err, "%s: cannot open image", path);
-    int comp;
-    if (!stbi_info_from_file(fp, w, h, &comp)) {
-        const char *why = stbi_failure_reason();
-        fclose(fp);
-        return ff_fail(err, "%s: not an image stb_image can read (%s)", path,
-                       why ? why : "unknown format");
-    }
-    long here = ftell(fp);
     size_t file_size = 0;
     if (fseek(fp, 0, SEEK_END) == 0) file_size = (size_t)ftell(fp);
-    fseek(fp, here, SEEK_SET);
+    rewind(fp);
+    int comp;
+    if (!stbi_info_from_file(fp, w, h, &comp)) {
+        uint8_t head[24];
+        rewind(fp);
+        size_t n = fread(head, 1, sizeof head, fp);
+        fclose(fp);
+        return refuse_unreadable(path, head, n, file_size, err);
+    }
     if (check_size(path, *w, *h, file_size, err) != 0) {
         fclose(fp);
         return -1;
@@ -81,11 +106,8 @@ int ff_image_load_texture_buffer(const uint8_t *data, size_t size, const char *n
     *rgba = NULL;
     if (size > (size_t)1 << 30) return ff_fail(err, "%s: image file too large", name);
     int comp;
-    if (!stbi_info_from_memory(data, (int)size, width, height, &comp)) {
-        const char *why = stbi_failure_reason();
-        return ff_fail(err, "%s: not an image stb_image can read (%s)", name,
-                       why ? why : "unknown format");
-    }
+    if (!stbi_info_from_memory(data, (int)size, width, height, &comp))
+        return refuse_unreadable(name, data, size, size, err);
     if (check_size(name, *width, *height, size, err) != 0) return -1;
     int w2, h2;
     uint8_t *px = stbi_load_from_memory(data, (int)size, &w2, &h2, &comp, 4);

@@ -214,6 +214,9 @@ static void test_rejections(void **state)
         { "<world><group><models><model file='m.3d'><color><shininess value='200'/></color></model>"
           "</models></group></world>", "1: <shininess>: shininess must be from 0 to 128, got 200" },
         { "<world><group>", "1: not well-formed XML: Premature end of data in tag group line 1 (--lenient tries to recover)" },
+        /* libxml2 reports this one through its generic error function. */
+        { "<?xml version='1.0' encoding='SHIFT_JIS'?>\n<world>\xff\xfe</world>",
+          "2: cannot read the XML: input conversion failed due to input error, bytes 0xFF 0xFE 0x3C 0x2F" },
         { "<!DOCTYPE world [<!ENTITY a 'b'>]><world/>", "a DOCTYPE declaration is not allowed in a scene file" },
         { "<scene><group><translate X='1'><point X='1'/></translate></group></scene>",
           "1: <point>: points need a 'time' on their <translate>" },

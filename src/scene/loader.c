@@ -461,6 +461,33 @@ void ff_scene_count(const ff_scene *s, size_t *models, size_t *triangles)
 
 /* Is there a <!DOCTYPE before the root element? Skips the XML declaration,
 ** processing instructions, comments and white space. */
+/* libxml2 reports some errors (a failed encoding conversion, for one) not
+** through the parser context but through its generic error function, which
+** prints to stderr. While a scene is parsed that function is pointed here, so
+** the first such message becomes part of ours instead. (libxml2 keeps the
+** generic function per thread, so this touches no other thread's parse.) */
+typedef struct generic_errors {
+    char first[256];
+    size_t used;
+    int complete;                       /* the first message's line has ended */
+} generic_errors;
+
+static void collect_generic_error(void *ctx, const char *fmt, ...)
+{
+    generic_errors *ge = ctx;
+    if (ge->complete) return;
+    char part[256];
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(part, sizeof part, fmt, ap);
+    va_end(ap);
+    for (const char *c = part; *c && !ge->complete; c++) {
+        if (*c == '\n') ge->complete = 1;
+        else if (ge->used + 1 < sizeof ge->first) ge->first[ge->used++] = *c;
+    }
+    ge->first[ge->used] = '\0';
+}
+
 static int has_doctype(const char *p, size_t n)
 {
     size_t i = 0;
@@ -588,8 +615,13 @@ int ff_scene_load_buffer(ff_scene *s, const char *data, size_t size, const char 
         }
         data = repaired;
     }
+    generic_errors generic = {{0}, 0, 0};
+    xmlGenericErrorFunc saved_func = xmlGenericError;
+    void *saved_ctx = xmlGenericErrorContext;
+    xmlSetGenericErrorFunc(&generic, collect_generic_error);
     xmlParserCtxtPtr ctxt = xmlNewParserCtxt();
     xmlDocPtr doc = ctxt ? xmlCtxtReadMemory(ctxt, data, (int)size, path, NULL, options) : NULL;
+    xmlSetGenericErrorFunc(saved_ctx, saved_func);
     const xmlError *xe = ctxt ? xmlCtxtGetLastError(ctxt) : NULL;
     int rc = -1;
     if (!doc || (xe && xe->level >= XML_ERR_ERROR && !(opt && opt->lenient))) {
@@ -602,6 +634,10 @@ int ff_scene_load_buffer(ff_scene *s, const char *data, size_t size, const char 
                 /* libxml2's own limit; its message names an option of its API. */
                 ff_fail(err, "%s:%d: elements nested more than 256 deep (groups may nest %d "
                         "deep)", path, xe->line, FF_MAX_GROUP_DEPTH);
+            else if (generic.used)
+                /* The generic message says what went wrong (bad bytes for the
+                ** declared encoding); the context's is only the consequence. */
+                ff_fail(err, "%s:%d: cannot read the XML: %s", path, xe->line, generic.first);
             else
                 ff_fail(err, "%s:%d: not well-formed XML: %s%s", path, xe->line, msg,
                         opt && opt->lenient ? "" : " (--lenient tries to recover)");
@@ -615,7 +651,8 @@ int ff_scene_load_buffer(ff_scene *s, const char *data, size_t size, const char 
         snprintf(msg, sizeof msg, "%s", xe->message ? xe->message : "error");
         size_t n = strlen(msg);
         while (n && (msg[n - 1] == '\n' || msg[n - 1] == ' ')) msg[--n] = '\0';
-        ld_warn(&ld, NULL, "line %d: not well-formed XML, recovered (--lenient): %s", xe->line, msg);
+        ld_warn(&ld, NULL, "line %d: not well-formed XML, recovered (--lenient): %s", xe->line,
+                generic.used ? generic.first : msg);
     }
     if (doc->intSubset || doc->extSubset) {
         ff_fail(err, "%s: a DOCTYPE declaration is not allowed in a scene file", path);

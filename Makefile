@@ -225,14 +225,20 @@ $(FUZZ_LIB_OBJ): | fuzz-deps
 fuzz: fuzz-deps $(FUZZ_TARGETS:%=$(FUZZ_DIR)/fuzz_%)
 
 fuzz-ci: fuzz
-	@for t in $(FUZZ_TARGETS); do \
+	@mkdir -p $(FUZZ_DIR)/log; for t in $(FUZZ_TARGETS); do \
 	    dict=""; [ $$t = scene ] && dict=-dict=tests/fuzz/scene.dict; \
-	    echo "fuzz: $$t: replaying tests/fuzz/corpus/$$t"; \
-	    ./$(FUZZ_DIR)/fuzz_$$t -runs=0 $$dict tests/fuzz/corpus/$$t 2>&1 | tail -1 || exit 1; \
+	    seeds=tests/fuzz/corpus/$$t; \
+	    [ -d tests/fuzz/regressions/$$t ] && seeds="$$seeds tests/fuzz/regressions/$$t"; \
+	    log=$(FUZZ_DIR)/log/$$t.log; \
+	    echo "fuzz: $$t: replaying $$seeds"; \
+	    ./$(FUZZ_DIR)/fuzz_$$t -runs=0 $$dict $$seeds > $$log 2>&1 || \
+	        { tail -n 30 $$log; echo "fuzz: $$t: FAILED replaying (log: $$log)"; exit 1; }; \
 	    mkdir -p $(FUZZ_DIR)/work/$$t; \
 	    echo "fuzz: $$t: $(FUZZ_SECONDS) s"; \
 	    ./$(FUZZ_DIR)/fuzz_$$t -max_total_time=$(FUZZ_SECONDS) -rss_limit_mb=2048 -timeout=10 \
-	        -artifact_prefix=$(FUZZ_DIR)/ $$dict $(FUZZ_DIR)/work/$$t tests/fuzz/corpus/$$t 2>&1 | tail -1 || exit 1; \
+	        -artifact_prefix=$(FUZZ_DIR)/ $$dict $(FUZZ_DIR)/work/$$t $$seeds > $$log 2>&1 || \
+	        { tail -n 30 $$log; echo "fuzz: $$t: FAILED (log: $$log; input in $(FUZZ_DIR)/)"; exit 1; }; \
+	    grep -E '^#[0-9]+ +DONE' $$log | tail -n 1; \
 	done; echo "fuzz: no crash, leak or timeout"
 
 # ---- demo ------------------------------------------------------------------

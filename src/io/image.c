@@ -51,36 +51,67 @@ static int refuse_unreadable(const char *path, const uint8_t *head, size_t n, si
                    why ? why : "unknown format");
 }
 
-/* Decodes to `channels` channels after checking the header's size. */
-static int load(const char *path, int channels, int *w, int *h, uint8_t **out, ff_error *err)
+/* stb_image 2.27 (Debian's) reads a PNM header's numbers into an int with no
+** overflow check, which is undefined behaviour for a long number (stb 2.28
+** checks). So a PNM header is read here first, the way stb reads it (blanks
+** and #-comments between the numbers), and a width, height or maximum value
+** beyond 2^24, which stb refuses anyway, is refused before stb sees it. */
+static int pnm_header_fits(const uint8_t *p, size_t n)
+{
+    if (n < 2 || p[0] != 'P' || (p[1] != '5' && p[1] != '6')) return 1;
+    size_t i = 2;
+    for (int number = 0; number < 3; number++) {
+        for (;;) {
+            while (i < n && (p[i] == ' ' || (p[i] >= '\t' && p[i] <= '\r'))) i++;
+            if (i >= n || p[i] != '#') break;
+            while (i < n && p[i] != '\n' && p[i] != '\r') i++;
+        }
+        uint32_t value = 0;
+        for (; i < n && p[i] >= '0' && p[i] <= '9'; i++) {
+            value = value * 10 + (uint32_t)(p[i] - '0');
+            if (value > (1u << 24)) return 0;
+        }
+    }
+    return 1;
+}
+
+/* Decodes an image file held in memory to `channels` channels (4: RGBA, 3:
+** RGB), after checking the header's size against the limits. */
+static int decode(const uint8_t *data, size_t size, const char *name, int channels, int *w,
+                  int *h, uint8_t **out, ff_error *err)
 {
     *out = NULL;
-    FILE *fp = fopen(path, "rb");
-    if (!fp) return ff_fail(err, "%s: cannot open image", path);
-    size_t file_size = 0;
-    if (fseek(fp, 0, SEEK_END) == 0) file_size = (size_t)ftell(fp);
-    rewind(fp);
+    if (size > (size_t)1 << 30) return ff_fail(err, "%s: image file too large", name);
+    if (!pnm_header_fits(data, size))
+        return ff_fail(err, "%s: a number in the PNM header is larger than 16777216", name);
     int comp;
-    if (!stbi_info_from_file(fp, w, h, &comp)) {
-        uint8_t head[24];
-        rewind(fp);
-        size_t n = fread(head, 1, sizeof head, fp);
-        fclose(fp);
-        return refuse_unreadable(path, head, n, file_size, err);
-    }
-    if (check_size(path, *w, *h, file_size, err) != 0) {
-        fclose(fp);
-        return -1;
-    }
+    if (!stbi_info_from_memory(data, (int)size, w, h, &comp))
+        return refuse_unreadable(name, data, size, size, err);
+    if (check_size(name, *w, *h, size, err) != 0) return -1;
     int w2, h2;
-    uint8_t *px = stbi_load_from_file(fp, &w2, &h2, &comp, channels);
-    fclose(fp);
+    uint8_t *px = stbi_load_from_memory(data, (int)size, &w2, &h2, &comp, channels);
     if (!px) {
         const char *why = stbi_failure_reason();
-        return ff_fail(err, "%s: cannot decode image (%s)", path, why ? why : "corrupt");
+        return ff_fail(err, "%s: cannot decode image (%s)", name, why ? why : "corrupt");
+    }
+    if (w2 != *w || h2 != *h) {
+        stbi_image_free(px);
+        return ff_fail(err, "%s: the image's size changed while decoding", name);
     }
     *out = px;
     return 0;
+}
+
+/* Reads an image file whole, then decodes it. */
+static int load(const char *path, int channels, int *w, int *h, uint8_t **out, ff_error *err)
+{
+    char *data;
+    size_t size;
+    *out = NULL;
+    if (ff_read_file(path, (size_t)1 << 30, &data, &size, err) != 0) return -1;
+    int rc = decode((const uint8_t *)data, size, path, channels, w, h, out, err);
+    free(data);
+    return rc;
 }
 
 /* Flips decoded RGBA rows so that the file's first row comes last (t = 1). */
@@ -103,23 +134,10 @@ static int flip_rows(const char *name, uint8_t *px, int width, int height, uint8
 int ff_image_load_texture_buffer(const uint8_t *data, size_t size, const char *name, int *width,
                                  int *height, uint8_t **rgba, ff_error *err)
 {
+    uint8_t *px;
     *rgba = NULL;
-    if (size > (size_t)1 << 30) return ff_fail(err, "%s: image file too large", name);
-    int comp;
-    if (!stbi_info_from_memory(data, (int)size, width, height, &comp))
-        return refuse_unreadable(name, data, size, size, err);
-    if (check_size(name, *width, *height, size, err) != 0) return -1;
-    int w2, h2;
-    uint8_t *px = stbi_load_from_memory(data, (int)size, &w2, &h2, &comp, 4);
-    if (!px) {
-        const char *why = stbi_failure_reason();
-        return ff_fail(err, "%s: cannot decode image (%s)", name, why ? why : "corrupt");
-    }
-    if (w2 != *width || h2 != *height) {
-        stbi_image_free(px);
-        return ff_fail(err, "%s: the image's size changed while decoding", name);
-    }
-    return flip_rows(name, px, w2, h2, rgba, err);
+    if (decode(data, size, name, 4, width, height, &px, err) != 0) return -1;
+    return flip_rows(name, px, *width, *height, rgba, err);
 }
 
 int ff_image_load_texture(const char *path, int *width, int *height, uint8_t **rgba,

@@ -154,6 +154,24 @@ static void test_warnings(void **state)
     snprintf(expect, sizeof expect, "%s/s.xml:1: <group>: unknown attribute 'colour' ignored", dir);
     assert_string_equal(s.warnings[0], expect);
     ff_scene_free(&s);
+
+    /* Degenerate cameras are drawn as GL would (nothing), with a warning. */
+    static const char *cameras[][2] = {
+        { "<world><camera><position x='1' y='2' z='3'/><lookAt x='1' y='2' z='3'/></camera></world>",
+          "the camera's position and lookAt are the same point: no view direction" },
+        { "<world><camera><position x='0' y='5' z='0'/><lookAt x='0' y='0' z='0'/></camera></world>",
+          "the camera's up vector is zero or along its view direction" },
+        { "<world><camera><position x='0' y='0' z='5'/><lookAt x='0' y='0' z='0'/>"
+          "<up x='0' y='0' z='0'/></camera></world>",
+          "the camera's up vector is zero or along its view direction" },
+    };
+    for (size_t i = 0; i < sizeof cameras / sizeof cameras[0]; i++) {
+        if (load(cameras[i][0], &s, &err)) fail_msg("%s", err.msg);
+        assert_int_equal(s.warning_count, 1);
+        snprintf(expect, sizeof expect, "%s/s.xml:1: <camera>: %s", dir, cameras[i][1]);
+        assert_string_equal(s.warnings[0], expect);
+        ff_scene_free(&s);
+    }
 }
 
 typedef struct bad_case {

@@ -198,6 +198,18 @@ static int read_camera(loader *ld, const xmlNode *node)
     }
     if (!have_pos) return ld_fail(ld, node, "missing <position>");
     if (!have_at) return ld_fail(ld, node, "missing <lookAt>");
+    /* gluLookAt needs a view direction and an up vector not along it; without
+    ** them its matrix has zero rows and the frame shows nothing. Such a
+    ** camera is legal GL, so it is drawn as GL would, with a warning. */
+    double d[3], side[3];
+    for (int k = 0; k < 3; k++) d[k] = (double)cam->look_at[k] - cam->position[k];
+    side[0] = d[1] * cam->up[2] - d[2] * cam->up[1];
+    side[1] = d[2] * cam->up[0] - d[0] * cam->up[2];
+    side[2] = d[0] * cam->up[1] - d[1] * cam->up[0];
+    if (d[0] == 0 && d[1] == 0 && d[2] == 0)
+        ld_warn(ld, node, "the camera's position and lookAt are the same point: no view direction");
+    else if (side[0] == 0 && side[1] == 0 && side[2] == 0)
+        ld_warn(ld, node, "the camera's up vector is zero or along its view direction");
     ld->scene->has_camera = 1;
     return 0;
 }

@@ -238,7 +238,7 @@ fuzz-ci: fuzz
 	    ./$(FUZZ_DIR)/fuzz_$$t -max_total_time=$(FUZZ_SECONDS) -rss_limit_mb=2048 -timeout=10 \
 	        -artifact_prefix=$(FUZZ_DIR)/ $$dict $(FUZZ_DIR)/work/$$t $$seeds > $$log 2>&1 || \
 	        { tail -n 30 $$log; echo "fuzz: $$t: FAILED (log: $$log; input in $(FUZZ_DIR)/)"; exit 1; }; \
-	    grep -E '^#[0-9]+ +DONE' $$log | tail -n 1; \
+	    grep -E '^#[0-9]+[[:space:]]+DONE' $$log | tail -n 1; \
 	done; echo "fuzz: no crash, leak or timeout"
 
 # ---- demo ------------------------------------------------------------------

@@ -51,28 +51,48 @@ static int refuse_unreadable(const char *path, const uint8_t *head, size_t n, si
                    why ? why : "unknown format");
 }
 
-/* stb_image 2.27 (Debian's) reads a PNM header's numbers into an int with no
-** overflow check, which is undefined behaviour for a long number (stb 2.28
-** checks). So a PNM header is read here first, the way stb reads it (blanks
-** and #-comments between the numbers), and a width, height or maximum value
-** beyond 2^24, which stb refuses anyway, is refused before stb sees it. */
-static int pnm_header_fits(const uint8_t *p, size_t n)
+/* The formats a texture may be in, and what stb_image 2.27 (Debian's) gets
+** wrong, both checked before stb sees the bytes (fuzzing found both bugs):
+** - PNG, JPEG, BMP, TGA and 8-bit PNM are read. GIF, PSD, HDR and Softimage
+**   PIC are refused: no texture needs them, and they are the least tested of
+**   stb's decoders.
+** - A PNM header's numbers are read by stb into an int without an overflow
+**   check (undefined behaviour); here they are read the way stb reads them
+**   (blanks and #-comments between) and refused beyond 2^24, which stb
+**   refuses anyway.
+** - A 16-bit PNM (maximum value above 255) makes stb read past its buffer
+**   when converting to 8 bits; refused. */
+static int check_format(const uint8_t *p, size_t n, const char *name, ff_error *err)
 {
-    if (n < 2 || p[0] != 'P' || (p[1] != '5' && p[1] != '6')) return 1;
+    static const struct { const char *magic; size_t len; const char *format; } refused[] = {
+        { "GIF8", 4, "GIF" }, { "8BPS", 4, "PSD" }, { "#?RADIANCE", 10, "HDR" },
+        { "#?RGBE", 6, "HDR" }, { "\x53\x80\xf6\x34", 4, "Softimage PIC" },
+    };
+    for (size_t k = 0; k < sizeof refused / sizeof refused[0]; k++)
+        if (n >= refused[k].len && memcmp(p, refused[k].magic, refused[k].len) == 0)
+            return ff_fail(err, "%s: %s images are not read as textures (PNG, JPEG, BMP, TGA "
+                           "and 8-bit PNM are)", name, refused[k].format);
+    if (n < 2 || p[0] != 'P' || (p[1] != '5' && p[1] != '6')) return 0;
     size_t i = 2;
+    uint32_t value = 0;                 /* width, then height, then maximum value */
     for (int number = 0; number < 3; number++) {
         for (;;) {
             while (i < n && (p[i] == ' ' || (p[i] >= '\t' && p[i] <= '\r'))) i++;
             if (i >= n || p[i] != '#') break;
             while (i < n && p[i] != '\n' && p[i] != '\r') i++;
         }
-        uint32_t value = 0;
+        value = 0;
         for (; i < n && p[i] >= '0' && p[i] <= '9'; i++) {
             value = value * 10 + (uint32_t)(p[i] - '0');
-            if (value > (1u << 24)) return 0;
+            if (value > (1u << 24))
+                return ff_fail(err, "%s: a number in the PNM header is larger than 16777216",
+                               name);
         }
     }
-    return 1;
+    if (value > 255)
+        return ff_fail(err, "%s: 16-bit PNM (maximum value %u) is not read as a texture; "
+                       "8-bit PNM is", name, (unsigned)value);
+    return 0;
 }
 
 /* Decodes an image file held in memory to `channels` channels (4: RGBA, 3:
@@ -82,8 +102,7 @@ static int decode(const uint8_t *data, size_t size, const char *name, int channe
 {
     *out = NULL;
     if (size > (size_t)1 << 30) return ff_fail(err, "%s: image file too large", name);
-    if (!pnm_header_fits(data, size))
-        return ff_fail(err, "%s: a number in the PNM header is larger than 16777216", name);
+    if (check_format(data, size, name, err) != 0) return -1;
     int comp;
     if (!stbi_info_from_memory(data, (int)size, w, h, &comp))
         return refuse_unreadable(name, data, size, size, err);

@@ -194,6 +194,8 @@ check-valgrind: $(TEST_BIN) $(BUILD)/render-frame models
 # FUZZ_SECONDS (new inputs go to build/fuzz/work/, the seeds stay as they are).
 FUZZ_CC      ?= clang
 FUZZ_SECONDS ?= 60
+# A fixed seed makes the CI run repeatable (FUZZ_SEED=0: a random one).
+FUZZ_SEED    ?= 1
 FUZZ_DIR     := $(BUILD)/fuzz
 FUZZ_FLAGS    = -std=c11 -O1 -g -fsanitize=address,undefined -fno-sanitize-recover=undefined \
                 -ffp-contract=off -Iinclude $(XML_CFLAGS) $(STB_CFLAGS)
@@ -235,7 +237,7 @@ fuzz-ci: fuzz
 	        { tail -n 30 $$log; echo "fuzz: $$t: FAILED replaying (log: $$log)"; exit 1; }; \
 	    mkdir -p $(FUZZ_DIR)/work/$$t; \
 	    echo "fuzz: $$t: $(FUZZ_SECONDS) s"; \
-	    ./$(FUZZ_DIR)/fuzz_$$t -max_total_time=$(FUZZ_SECONDS) -rss_limit_mb=2048 -timeout=10 \
+	    ./$(FUZZ_DIR)/fuzz_$$t -max_total_time=$(FUZZ_SECONDS) -seed=$(FUZZ_SEED) -rss_limit_mb=2048 -timeout=10 \
 	        -artifact_prefix=$(FUZZ_DIR)/ $$dict $(FUZZ_DIR)/work/$$t $$seeds > $$log 2>&1 || \
 	        { tail -n 30 $$log; echo "fuzz: $$t: FAILED (log: $$log; input in $(FUZZ_DIR)/)"; exit 1; }; \
 	    grep -E '^#[0-9]+[[:space:]]+DONE' $$log | tail -n 1; \

@@ -123,6 +123,7 @@ typedef struct ff_light_prep {
     float cos_cutoff, spot_exponent;
     float attenuation[3];
     float ambient[4], diffuse[4], specular[4];
+    int specular_lit;           /* some material x light specular product != 0 */
 } ff_light_prep;
 
 /* What set-up takes from the context, captured with the draw call. */

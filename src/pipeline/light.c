@@ -67,6 +67,8 @@ void ff_light_begin(const ff_context *ctx, ff_vertex_state *vs)
         memcpy(p->ambient, l->ambient, sizeof p->ambient);
         memcpy(p->diffuse, l->diffuse, sizeof p->diffuse);
         memcpy(p->specular, l->specular, sizeof p->specular);
+        for (int ch = 0; ch < 3; ch++)
+            if (ctx->material.specular[ch] * l->specular[ch] != 0.0f) p->specular_lit = 1;
     }
 }
 
@@ -100,8 +102,11 @@ void ff_light_vertex(const ff_vertex_state *vs, const float V[3], const float n[
         if (k == 0.0f) continue;
         const float ndotl = dot3(n, L);
         const float diff = ndotl > 0.0f ? ndotl : 0.0f;
+        /* With a black specular product the term is +0 whatever spec is
+        ** (spec is finite and >= +0), so its pow is skipped: GL's default
+        ** material has no specular colour. */
         float spec = 0.0f;
-        if (ndotl > 0.0f) {
+        if (ndotl > 0.0f && l->specular_lit) {
             const float hv[3] = { L[0], L[1], L[2] + 1.0f };
             float h[3];
             normalize3(hv, h);

@@ -51,6 +51,43 @@ static int refuse_unreadable(const char *path, const uint8_t *head, size_t n, si
                    why ? why : "unknown format");
 }
 
+/* stb_image 2.27 builds a JPEG Huffman table from its 16 code counts
+** without checking that they add up to at most 256 symbols, and writes past
+** the table when they do not (stb 2.28 checks). So every DHT segment a
+** decoder could reach is checked here first: the file is walked segment by
+** segment the way stb walks it (lengths skipped, entropy-coded data scanned
+** for the next marker, lost sync recovered at the next 0xFF). Returns 0 if
+** every table is sound. */
+static int jpeg_tables_sound(const uint8_t *p, size_t n)
+{
+    size_t i = 2;                                   /* after SOI */
+    while (i < n) {
+        if (p[i] != 0xFF) { i++; continue; }        /* garbage: resynchronise */
+        while (i < n && p[i] == 0xFF) i++;          /* fill bytes */
+        if (i >= n) break;
+        const uint8_t marker = p[i++];
+        if (marker == 0xD9) break;                  /* EOI */
+        if (marker == 0x00 || marker == 0x01 || (marker >= 0xD0 && marker <= 0xD7)) continue;
+        if (i + 2 > n) break;
+        const size_t length = (size_t)p[i] << 8 | p[i + 1];
+        const size_t end = i + length < n ? i + length : n;
+        if (marker == 0xC4) {
+            for (size_t t = i + 2; t + 17 <= end;) {
+                unsigned symbols = 0;
+                for (int k = 1; k <= 16; k++) symbols += p[t + (size_t)k];
+                if (symbols > 256) return -1;
+                t += 17 + symbols;
+            }
+        }
+        i = length >= 2 ? i + length : i + 2;
+        if (marker == 0xDA)                         /* SOS: skip the entropy-coded data */
+            while (i + 1 < n && !(p[i] == 0xFF && p[i + 1] != 0x00 &&
+                                  !(p[i + 1] >= 0xD0 && p[i + 1] <= 0xD7)))
+                i++;
+    }
+    return 0;
+}
+
 /* The formats a texture may be in, and what stb_image 2.27 (Debian's) gets
 ** wrong, both checked before stb sees the bytes (fuzzing found both bugs):
 ** - PNG, JPEG, BMP, TGA and 8-bit PNM are read. GIF, PSD, HDR and Softimage
@@ -61,7 +98,8 @@ static int refuse_unreadable(const char *path, const uint8_t *head, size_t n, si
 **   (blanks and #-comments between) and refused beyond 2^24, which stb
 **   refuses anyway.
 ** - A 16-bit PNM (maximum value above 255) makes stb read past its buffer
-**   when converting to 8 bits; refused. */
+**   when converting to 8 bits; refused.
+** - A JPEG Huffman table of more than 256 codes (jpeg_tables_sound). */
 static int check_format(const uint8_t *p, size_t n, const char *name, ff_error *err)
 {
     static const struct { const char *magic; size_t len; const char *format; } refused[] = {
@@ -72,6 +110,8 @@ static int check_format(const uint8_t *p, size_t n, const char *name, ff_error *
         if (n >= refused[k].len && memcmp(p, refused[k].magic, refused[k].len) == 0)
             return ff_fail(err, "%s: %s images are not read as textures (PNG, JPEG, BMP, TGA "
                            "and 8-bit PNM are)", name, refused[k].format);
+    if (n >= 2 && p[0] == 0xFF && p[1] == 0xD8 && jpeg_tables_sound(p, n) != 0)
+        return ff_fail(err, "%s: a JPEG Huffman table with more than 256 codes", name);
     if (n < 2 || p[0] != 'P' || (p[1] != '5' && p[1] != '6')) return 0;
     size_t i = 2;
     uint32_t value = 0;                 /* width, then height, then maximum value */

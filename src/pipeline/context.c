@@ -5,6 +5,7 @@
 #include "internal.h"
 #include "workers.h"
 
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -364,12 +365,48 @@ static void setup_and_emit(const ff_vertex_state *vs, const ff_clipvert *a, cons
     if (ff_setup_triangle(&vs->raster, a, b, c, &tri)) emit(sink, &tri);
 }
 
-static void vertex3(const ff_vertex_state *vs, size_t t, const float *pos, const float *nrm,
-                    const float *uv, ff_clipvert cv[3])
+/* A .3d model is a triangle soup: a vertex that six triangles of a grid
+** share comes six times, three of them within a few triangles of each
+** other. The vertex stage is a function of the vertex's inputs alone, so a
+** small cache of recent vertices, keyed by the bits of position, normal and
+** texture coordinate, gives back the very result it computed before: not a
+** pixel changes, and a tessellated surface is transformed and lit about half
+** as often. (llvmpipe has no such reuse for glDrawArrays.) */
+#define VERTEX_CACHE_SIZE 256       /* a power of two; 19 KB on the stack */
+
+typedef struct vertex_cache {
+    uint32_t key[VERTEX_CACHE_SIZE][8];
+    ff_clipvert out[VERTEX_CACHE_SIZE];
+    unsigned char valid[VERTEX_CACHE_SIZE];
+} vertex_cache;
+
+static void vertex_cached(vertex_cache *cache, const ff_vertex_state *vs, const float *pos,
+                          const float *nrm, const float *uv, ff_clipvert *out)
+{
+    uint32_t key[8] = { 0 };
+    memcpy(key, pos, 3 * sizeof *pos);
+    if (nrm) memcpy(key + 3, nrm, 3 * sizeof *nrm);
+    if (uv) memcpy(key + 6, uv, 2 * sizeof *uv);
+    const uint32_t h = key[0] * 0x9E3779B1u ^ key[1] * 0x85EBCA77u ^ key[2] * 0xC2B2AE3Du ^
+                       key[3] * 0x27D4EB2Fu ^ key[4] ^ key[5] * 0x165667B1u ^ key[6] ^ key[7];
+    const unsigned slot = (h ^ h >> 15 ^ h >> 23) & (VERTEX_CACHE_SIZE - 1);
+    if (cache->valid[slot] && memcmp(cache->key[slot], key, sizeof key) == 0) {
+        *out = cache->out[slot];
+        return;
+    }
+    ff_vertex_run(vs, pos, nrm, uv, out);
+    memcpy(cache->key[slot], key, sizeof key);
+    cache->out[slot] = *out;
+    cache->valid[slot] = 1;
+}
+
+static void vertex3(vertex_cache *cache, const ff_vertex_state *vs, size_t t, const float *pos,
+                    const float *nrm, const float *uv, ff_clipvert cv[3])
 {
     for (int k = 0; k < 3; k++) {
         const size_t j = 3 * t + (size_t)k;
-        ff_vertex_run(vs, pos + 3 * j, nrm ? nrm + 3 * j : NULL, uv ? uv + 2 * j : NULL, &cv[k]);
+        vertex_cached(cache, vs, pos + 3 * j, nrm ? nrm + 3 * j : NULL, uv ? uv + 2 * j : NULL,
+                      &cv[k]);
     }
 }
 
@@ -378,10 +415,12 @@ static void vertex3(const ff_vertex_state *vs, size_t t, const float *pos, const
 static void process_triangles(const ff_vertex_state *vs, size_t first, size_t last,
                               const float *pos, const float *nrm, const float *uv, tri_sink *sink)
 {
+    vertex_cache cache;
+    memset(cache.valid, 0, sizeof cache.valid);
     for (size_t t = first; t < last; t++) {
         ff_clipvert cv[3];
         const ff_clipvert *v[3] = { &cv[0], &cv[1], &cv[2] };
-        vertex3(vs, t, pos, nrm, uv, cv);
+        vertex3(&cache, vs, t, pos, nrm, uv, cv);
         ff_clipvert poly[FF_CLIP_MAX_VERTS];
         const int n = ff_clip_triangle(v, poly);
         if (n == FF_CLIP_INSIDE) {
@@ -590,10 +629,12 @@ void ff_draw_triangles(ff_context *ctx, size_t count, const float *pos, const fl
     const size_t triangles = count / 3;
     if (ctx->polygon_mode == FF_LINE) {
         ff_bins_flush(ctx);         /* lines are drawn at once: keep the order */
+        vertex_cache cache;
+        memset(cache.valid, 0, sizeof cache.valid);
         for (size_t t = 0; t < triangles; t++) {
             ff_clipvert cv[3];
             const ff_clipvert *v[3] = { &cv[0], &cv[1], &cv[2] };
-            vertex3(&vs, t, pos, nrm, uv, cv);
+            vertex3(&cache, &vs, t, pos, nrm, uv, cv);
             draw_triangle_edges(ctx, v);
         }
         return;

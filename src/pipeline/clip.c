@@ -48,23 +48,33 @@ static void crossing(const ff_clipvert *out_v, float dp_out, const ff_clipvert *
     lerp_vert(out_v, in_v, dp_out / (dp_out - dp_in), res);
 }
 
+unsigned ff_clip_outcode(const float c[4])
+{
+    /* The six distances of plane_dist, written out: this test runs for
+    ** every vertex, and almost every vertex is inside. */
+    const float dp[6] = { c[3] - c[0], c[3] + c[0], c[3] - c[1], c[3] + c[1],
+                          c[3] + c[2], c[3] - c[2] };
+    unsigned mask = 0;
+    for (int p = 0; p < 6; p++) {
+        if (dp[p] != dp[p]) return FF_CLIP_NAN;
+        if (!(dp[p] >= 0)) mask |= 1u << p;
+    }
+    return mask;
+}
+
 int ff_clip_triangle(const ff_clipvert *in[3], ff_clipvert out[FF_CLIP_MAX_VERTS])
 {
-    unsigned outside_all = 0x3F, outside_any = 0;
-    for (int i = 0; i < 3; i++) {
-        /* The six distances of plane_dist, written out: this test runs for
-        ** every triangle, and almost every triangle is wholly inside. */
-        const float *c = in[i]->clip;
-        const float dp[6] = { c[3] - c[0], c[3] + c[0], c[3] - c[1], c[3] + c[1],
-                              c[3] + c[2], c[3] - c[2] };
-        unsigned mask = 0;
-        for (int p = 0; p < 6; p++) {
-            if (dp[p] != dp[p]) return 0;       /* a NaN drops the triangle */
-            if (!(dp[p] >= 0)) mask |= 1u << p;
-        }
-        outside_all &= mask;
-        outside_any |= mask;
-    }
+    const unsigned code[3] = { ff_clip_outcode(in[0]->clip), ff_clip_outcode(in[1]->clip),
+                               ff_clip_outcode(in[2]->clip) };
+    return ff_clip_triangle_coded(in, code, out);
+}
+
+int ff_clip_triangle_coded(const ff_clipvert *in[3], const unsigned code[3],
+                           ff_clipvert out[FF_CLIP_MAX_VERTS])
+{
+    if ((code[0] | code[1] | code[2]) & FF_CLIP_NAN) return 0;  /* a NaN drops the triangle */
+    const unsigned outside_all = code[0] & code[1] & code[2];
+    const unsigned outside_any = code[0] | code[1] | code[2];
     if (outside_all) return 0;                  /* all three outside one plane */
     if (!outside_any) return FF_CLIP_INSIDE;    /* untouched */
     for (int i = 0; i < 3; i++) out[i] = *in[i];

@@ -369,19 +369,21 @@ static void setup_and_emit(const ff_vertex_state *vs, const ff_clipvert *a, cons
 ** share comes six times, three of them within a few triangles of each
 ** other. The vertex stage is a function of the vertex's inputs alone, so a
 ** small cache of recent vertices, keyed by the bits of position, normal and
-** texture coordinate, gives back the very result it computed before: not a
-** pixel changes, and a tessellated surface is transformed and lit about half
-** as often. (llvmpipe has no such reuse for glDrawArrays.) */
+** texture coordinate, gives back the very result it computed before, with
+** its clipping outcode: not a pixel changes, and a tessellated surface is
+** transformed, lit and tested against the view volume about a third as
+** often. (llvmpipe has no such reuse for glDrawArrays.) */
 #define VERTEX_CACHE_SIZE 256       /* a power of two; 19 KB on the stack */
 
 typedef struct vertex_cache {
     uint32_t key[VERTEX_CACHE_SIZE][8];
     ff_clipvert out[VERTEX_CACHE_SIZE];
+    unsigned char code[VERTEX_CACHE_SIZE];      /* ff_clip_outcode of out */
     unsigned char valid[VERTEX_CACHE_SIZE];
 } vertex_cache;
 
-static void vertex_cached(vertex_cache *cache, const ff_vertex_state *vs, const float *pos,
-                          const float *nrm, const float *uv, ff_clipvert *out)
+static unsigned vertex_cached(vertex_cache *cache, const ff_vertex_state *vs, const float *pos,
+                              const float *nrm, const float *uv, ff_clipvert *out)
 {
     uint32_t key[8] = { 0 };
     memcpy(key, pos, 3 * sizeof *pos);
@@ -392,21 +394,24 @@ static void vertex_cached(vertex_cache *cache, const ff_vertex_state *vs, const 
     const unsigned slot = (h ^ h >> 15 ^ h >> 23) & (VERTEX_CACHE_SIZE - 1);
     if (cache->valid[slot] && memcmp(cache->key[slot], key, sizeof key) == 0) {
         *out = cache->out[slot];
-        return;
+        return cache->code[slot];
     }
     ff_vertex_run(vs, pos, nrm, uv, out);
     memcpy(cache->key[slot], key, sizeof key);
     cache->out[slot] = *out;
+    cache->code[slot] = (unsigned char)ff_clip_outcode(out->clip);
     cache->valid[slot] = 1;
+    return cache->code[slot];
 }
 
+/* Triangle t's three vertices, with their outcodes. */
 static void vertex3(vertex_cache *cache, const ff_vertex_state *vs, size_t t, const float *pos,
-                    const float *nrm, const float *uv, ff_clipvert cv[3])
+                    const float *nrm, const float *uv, ff_clipvert cv[3], unsigned code[3])
 {
     for (int k = 0; k < 3; k++) {
         const size_t j = 3 * t + (size_t)k;
-        vertex_cached(cache, vs, pos + 3 * j, nrm ? nrm + 3 * j : NULL, uv ? uv + 2 * j : NULL,
-                      &cv[k]);
+        code[k] = vertex_cached(cache, vs, pos + 3 * j, nrm ? nrm + 3 * j : NULL,
+                                uv ? uv + 2 * j : NULL, &cv[k]);
     }
 }
 
@@ -420,9 +425,10 @@ static void process_triangles(const ff_vertex_state *vs, size_t first, size_t la
     for (size_t t = first; t < last; t++) {
         ff_clipvert cv[3];
         const ff_clipvert *v[3] = { &cv[0], &cv[1], &cv[2] };
-        vertex3(&cache, vs, t, pos, nrm, uv, cv);
+        unsigned code[3];
+        vertex3(&cache, vs, t, pos, nrm, uv, cv, code);
         ff_clipvert poly[FF_CLIP_MAX_VERTS];
-        const int n = ff_clip_triangle(v, poly);
+        const int n = ff_clip_triangle_coded(v, code, poly);
         if (n == FF_CLIP_INSIDE) {
             setup_and_emit(vs, v[0], v[1], v[2], sink);
             continue;
@@ -634,7 +640,8 @@ void ff_draw_triangles(ff_context *ctx, size_t count, const float *pos, const fl
         for (size_t t = 0; t < triangles; t++) {
             ff_clipvert cv[3];
             const ff_clipvert *v[3] = { &cv[0], &cv[1], &cv[2] };
-            vertex3(&cache, &vs, t, pos, nrm, uv, cv);
+            unsigned code[3];
+            vertex3(&cache, &vs, t, pos, nrm, uv, cv, code);
             draw_triangle_edges(ctx, v);
         }
         return;

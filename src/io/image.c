@@ -60,7 +60,11 @@ static int refuse_unreadable(const char *path, const uint8_t *head, size_t n, si
 ** every table is sound. */
 static int jpeg_tables_sound(const uint8_t *p, size_t n)
 {
-    size_t i = 2;                                   /* after SOI */
+    /* stb takes any run of 0xFF before SOI's D8 as fill bytes. */
+    size_t i = 0;
+    while (i < n && p[i] == 0xFF) i++;
+    if (i == 0 || i >= n || p[i] != 0xD8) return 0;    /* not a JPEG */
+    i++;
     while (i < n) {
         if (p[i] != 0xFF) { i++; continue; }        /* garbage: resynchronise */
         while (i < n && p[i] == 0xFF) i++;          /* fill bytes */
@@ -110,7 +114,7 @@ static int check_format(const uint8_t *p, size_t n, const char *name, ff_error *
         if (n >= refused[k].len && memcmp(p, refused[k].magic, refused[k].len) == 0)
             return ff_fail(err, "%s: %s images are not read as textures (PNG, JPEG, BMP, TGA "
                            "and 8-bit PNM are)", name, refused[k].format);
-    if (n >= 2 && p[0] == 0xFF && p[1] == 0xD8 && jpeg_tables_sound(p, n) != 0)
+    if (jpeg_tables_sound(p, n) != 0)
         return ff_fail(err, "%s: a JPEG Huffman table with more than 256 codes", name);
     if (n < 2 || p[0] != 'P' || (p[1] != '5' && p[1] != '6')) return 0;
     size_t i = 2;

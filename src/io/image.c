@@ -74,13 +74,16 @@ static int jpeg_tables_sound(const uint8_t *p, size_t n)
         if (marker == 0x00 || marker == 0x01 || (marker >= 0xD0 && marker <= 0xD7)) continue;
         if (i + 2 > n) break;
         const size_t length = (size_t)p[i] << 8 | p[i + 1];
-        const size_t end = i + length < n ? i + length : n;
         if (marker == 0xC4) {
-            for (size_t t = i + 2; t + 17 <= end;) {
+            /* As stb reads it: tables while the segment's length lasts, and
+            ** zeros past the end of a truncated file. */
+            long left = (long)length - 2;
+            for (size_t t = i + 2; left > 0;) {
                 unsigned symbols = 0;
-                for (int k = 1; k <= 16; k++) symbols += p[t + (size_t)k];
+                for (size_t k = 1; k <= 16; k++) symbols += t + k < n ? p[t + k] : 0;
                 if (symbols > 256) return -1;
                 t += 17 + symbols;
+                left -= 17 + (long)symbols;
             }
         }
         i = length >= 2 ? i + length : i + 2;

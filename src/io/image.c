@@ -51,39 +51,61 @@ static int refuse_unreadable(const char *path, const uint8_t *head, size_t n, si
                    why ? why : "unknown format");
 }
 
-/* stb_image 2.27 builds a JPEG Huffman table from its 16 code counts
-** without checking that they add up to at most 256 symbols, and writes past
-** the table when they do not (stb 2.28 checks). So every DHT segment a
-** decoder could reach is checked here first: the file is walked segment by
-** segment the way stb walks it (lengths skipped, entropy-coded data scanned
-** for the next marker, lost sync recovered at the next 0xFF). Returns 0 if
-** every table is sound. */
-static int jpeg_tables_sound(const uint8_t *p, size_t n)
+/* A byte of the file, or 0 past its end (what stb's reader gives there). */
+static unsigned byte_at(const uint8_t *p, size_t n, size_t i) { return i < n ? p[i] : 0; }
+
+/* Two faults of stb_image 2.27's JPEG decoder (stb 2.28 guards both):
+** - it builds a Huffman table from its 16 code counts without checking that
+**   they add up to at most 256 symbols, and writes past the table if not;
+** - a scan may name a table no DHT segment defined, and stb then decodes
+**   with uninitialised memory (wild reads).
+** So the file is walked here first, segment by segment as stb walks it
+** (lengths skipped, entropy-coded data scanned for the next marker, lost
+** sync recovered at the next 0xFF, zeros past the end), keeping which tables
+** are defined. Returns NULL if stb may decode it, else what is wrong. */
+static const char *jpeg_fault(const uint8_t *p, size_t n)
 {
     /* stb takes any run of 0xFF before SOI's D8 as fill bytes. */
     size_t i = 0;
     while (i < n && p[i] == 0xFF) i++;
-    if (i == 0 || i >= n || p[i] != 0xD8) return 0;    /* not a JPEG */
+    if (i == 0 || i >= n || p[i] != 0xD8) return NULL;     /* not a JPEG */
     i++;
+    unsigned defined[2] = { 0, 0 };     /* bit th: DC (0) / AC (1) table th defined */
+    int progressive = 0;
     while (i < n) {
         if (p[i] != 0xFF) { i++; continue; }        /* garbage: resynchronise */
         while (i < n && p[i] == 0xFF) i++;          /* fill bytes */
         if (i >= n) break;
-        const uint8_t marker = p[i++];
+        const unsigned marker = p[i++];
         if (marker == 0xD9) break;                  /* EOI */
         if (marker == 0x00 || marker == 0x01 || (marker >= 0xD0 && marker <= 0xD7)) continue;
-        if (i + 2 > n) break;
-        const size_t length = (size_t)p[i] << 8 | p[i + 1];
+        const size_t length = byte_at(p, n, i) << 8 | byte_at(p, n, i + 1);
+        if (marker == 0xC2) progressive = 1;
         if (marker == 0xC4) {
-            /* As stb reads it: tables while the segment's length lasts, and
-            ** zeros past the end of a truncated file. */
+            /* Tables while the segment's length lasts, as stb reads them. */
             long left = (long)length - 2;
             for (size_t t = i + 2; left > 0;) {
+                const unsigned q = byte_at(p, n, t);
                 unsigned symbols = 0;
-                for (size_t k = 1; k <= 16; k++) symbols += t + k < n ? p[t + k] : 0;
-                if (symbols > 256) return -1;
+                for (size_t k = 1; k <= 16; k++) symbols += byte_at(p, n, t + k);
+                if (symbols > 256) return "a JPEG Huffman table with more than 256 codes";
+                if ((q >> 4) <= 1) defined[q >> 4] |= 1u << (q & 15);
                 t += 17 + symbols;
                 left -= 17 + (long)symbols;
+            }
+        }
+        if (marker == 0xDA) {
+            /* A baseline scan decodes with both tables of each component; a
+            ** progressive one with the DC table (Ss = 0) or the AC (Se > 0). */
+            const unsigned components = byte_at(p, n, i + 2);
+            const unsigned ss = byte_at(p, n, i + 3 + 2 * components);
+            const unsigned se = byte_at(p, n, i + 4 + 2 * components);
+            for (unsigned c = 0; c < components; c++) {
+                const unsigned tables = byte_at(p, n, i + 4 + 2 * c);
+                const int dc = !progressive || ss == 0, ac = !progressive || se > 0;
+                if ((dc && !(defined[0] >> (tables >> 4) & 1)) ||
+                    (ac && !(defined[1] >> (tables & 15) & 1)))
+                    return "a JPEG scan uses a Huffman table that was never defined";
             }
         }
         i = length >= 2 ? i + length : i + 2;
@@ -92,7 +114,25 @@ static int jpeg_tables_sound(const uint8_t *p, size_t n)
                                   !(p[i + 1] >= 0xD0 && p[i + 1] <= 0xD7)))
                 i++;
     }
-    return 0;
+    return NULL;
+}
+
+/* stb_image 2.27 grows its buffer for a PNG's IDAT chunk to the length the
+** chunk claims before it reads a byte of it: a 40-byte file can make it ask
+** for 2 GB. So the chunks are walked first (length, type, data, CRC, up to
+** IEND) and a chunk longer than what is left of the file is refused. */
+static const char *png_fault(const uint8_t *p, size_t n)
+{
+    static const uint8_t signature[8] = { 0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n' };
+    if (n < 8 || memcmp(p, signature, 8) != 0) return NULL;    /* not a PNG */
+    for (size_t i = 8; i + 8 <= n;) {
+        const uint32_t length = (uint32_t)p[i] << 24 | (uint32_t)p[i + 1] << 16 |
+                                (uint32_t)p[i + 2] << 8 | p[i + 3];
+        if ((uint64_t)length + 12 > n - i) return "a PNG chunk is longer than the file";
+        if (memcmp(p + i + 4, "IEND", 4) == 0) break;
+        i += (size_t)length + 12;
+    }
+    return NULL;
 }
 
 /* The formats a texture may be in, and what stb_image 2.27 (Debian's) gets
@@ -106,7 +146,8 @@ static int jpeg_tables_sound(const uint8_t *p, size_t n)
 **   refuses anyway.
 ** - A 16-bit PNM (maximum value above 255) makes stb read past its buffer
 **   when converting to 8 bits; refused.
-** - A JPEG Huffman table of more than 256 codes (jpeg_tables_sound). */
+** - JPEG Huffman tables of more than 256 codes, and scans that use tables
+**   never defined (jpeg_fault); PNG chunks longer than the file (png_fault). */
 static int check_format(const uint8_t *p, size_t n, const char *name, ff_error *err)
 {
     static const struct { const char *magic; size_t len; const char *format; } refused[] = {
@@ -117,8 +158,9 @@ static int check_format(const uint8_t *p, size_t n, const char *name, ff_error *
         if (n >= refused[k].len && memcmp(p, refused[k].magic, refused[k].len) == 0)
             return ff_fail(err, "%s: %s images are not read as textures (PNG, JPEG, BMP, TGA "
                            "and 8-bit PNM are)", name, refused[k].format);
-    if (jpeg_tables_sound(p, n) != 0)
-        return ff_fail(err, "%s: a JPEG Huffman table with more than 256 codes", name);
+    const char *fault = jpeg_fault(p, n);
+    if (!fault) fault = png_fault(p, n);
+    if (fault) return ff_fail(err, "%s: %s", name, fault);
     if (n < 2 || p[0] != 'P' || (p[1] != '5' && p[1] != '6')) return 0;
     size_t i = 2;
     uint32_t value = 0;                 /* width, then height, then maximum value */

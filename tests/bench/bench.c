@@ -10,7 +10,7 @@
 ** Mesa reads GALLIUM_DRIVER and LP_NUM_THREADS once, when it starts; llvmpipe
 ** gets the same thread count as we do. A frame is timed from the first call
 ** to the pixels read back (glFinish for Mesa); the median of R runs after one
-** warm-up frame is reported. Results are kept in build/bench/last-tN.txt (N
+** warm-up frame is reported. Results are kept in build/bench-results/last-tN.txt (N
 ** threads) and the previous run's figures for ours are shown beside the new.
 */
 #define _POSIX_C_SOURCE 200809L
@@ -300,11 +300,11 @@ int main(int argc, char **argv)
 
     /* The previous run, for comparison. */
     double prev[N_WORKLOADS] = { 0 };
-    mkdir("build/bench", 0777);
+    mkdir("build/bench-results", 0777);
     char key[64];
     double v;
     char last_path[64];
-    snprintf(last_path, sizeof last_path, "build/bench/last-t%d.txt", threads);
+    snprintf(last_path, sizeof last_path, "build/bench-results/last-t%d.txt", threads);
     FILE *pf = fopen(last_path, "r");
     while (pf && fscanf(pf, "%63s %lf%*[^\n]", key, &v) == 2)
         for (int i = 0; i < N_WORKLOADS; i++)
@@ -316,6 +316,7 @@ int main(int argc, char **argv)
     printf("%-10s %10s %10s %10s %9s %9s %9s %9s %11s\n", "workload", "ours ms", "llvmpipe", "softpipe",
            "/llvmpipe", "/softpipe", "Mtri/s", "Mpix/s", "last ours");
     FILE *out = fopen(last_path, "w");
+    if (!out) fprintf(stderr, "bench: cannot write %s: this run is not kept\n", last_path);
     for (int i = 0; i < N_WORKLOADS; i++) {
         const workload *w = &workloads[i];
         if (only && strcmp(only, w->name)) continue;

@@ -211,10 +211,16 @@ $(FUZZ_DIR)/obj/%.o: %.c | $(BUILD)/config.mk
 # 2.27 computes NULL + 0 and calls memcpy(NULL, p, 0) when a PNG's first IDAT
 # chunk is empty (stbi__parse_png_file), which they report; harmless, and in
 # Debian's code, not ours
-# (tests/fuzz/regressions/texture/empty-idat.png keeps the input).
+# (tests/fuzz/regressions/texture/empty-idat.png keeps the input). Without
+# the shift check either: on corrupt entropy-coded data stb 2.27's JPEG bit
+# reader lets its bit count go negative and shifts by more than 31
+# (stbi__grow_buffer_unsafe; guarded in stb 2.28). That gives wrong bits,
+# which no header check of ours can foresee, and no memory access: ASan still
+# watches every access stb makes
+# (tests/fuzz/regressions/texture/jpeg-bit-count-shift.jpg).
 $(FUZZ_DIR)/obj/stb_image_impl.o: tests/fuzz/stb_image_impl.c | fuzz-deps
 	@mkdir -p $(dir $@)
-	$(FUZZ_CC) $(FUZZ_FLAGS) -fno-sanitize=pointer-overflow,nonnull-attribute -w -fsanitize=fuzzer-no-link -c $< -o $@
+	$(FUZZ_CC) $(FUZZ_FLAGS) -fno-sanitize=pointer-overflow,nonnull-attribute,shift -w -fsanitize=fuzzer-no-link -c $< -o $@
 
 $(FUZZ_DIR)/fuzz_%: tests/fuzz/fuzz_%.c $(FUZZ_LIB_OBJ) $(FUZZ_DIR)/obj/stb_image_impl.o
 	$(FUZZ_CC) $(FUZZ_FLAGS) -fsanitize=fuzzer $^ $(LIB_LIBS) -o $@

@@ -26,25 +26,28 @@ static int check_size(const char *path, int w, int h, size_t file_size, ff_error
     return 0;
 }
 
+static const uint8_t png_signature[8] = { 0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n' };
+
+/* A big-endian 32-bit number, as PNG stores them. */
+static uint32_t be32(const uint8_t *p)
+{
+    return (uint32_t)p[0] << 24 | (uint32_t)p[1] << 16 | (uint32_t)p[2] << 8 | p[3];
+}
+
 /* stb_image refuses a PNG header it thinks too large with "too large", and
 ** then, trying the other formats, reports "unknown image type". The header
 ** itself says why: its size, read here (PNG signature, then IHDR's width and
 ** height, big-endian), is checked against our limits for a clear message. */
-static int refuse_unreadable(const char *path, const uint8_t *head, size_t n, size_t file_size,
-                             ff_error *err)
+static int refuse_unreadable(const char *path, const uint8_t *head, size_t n, ff_error *err)
 {
-    static const uint8_t png_signature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
     if (n >= 24 && memcmp(head, png_signature, 8) == 0 && memcmp(head + 12, "IHDR", 4) == 0) {
-        uint32_t w = (uint32_t)head[16] << 24 | (uint32_t)head[17] << 16 |
-                     (uint32_t)head[18] << 8 | head[19];
-        uint32_t h = (uint32_t)head[20] << 24 | (uint32_t)head[21] << 16 |
-                     (uint32_t)head[22] << 8 | head[23];
+        const uint32_t w = be32(head + 16), h = be32(head + 20);
         if (w > FF_IMAGE_MAX_SIDE || h > FF_IMAGE_MAX_SIDE ||
             (uint64_t)w * h > FF_IMAGE_MAX_PIXELS)
             return ff_fail(err, "%s: image size %ux%u is outside the limits (%d per side, %u "
                            "pixels)", path, (unsigned)w, (unsigned)h, FF_IMAGE_MAX_SIDE,
                            FF_IMAGE_MAX_PIXELS);
-        if (check_size(path, (int)w, (int)h, file_size, err) != 0) return -1;
+        if (check_size(path, (int)w, (int)h, n, err) != 0) return -1;
     }
     const char *why = stbi_failure_reason();
     return ff_fail(err, "%s: not an image stb_image can read (%s)", path,
@@ -123,11 +126,9 @@ static const char *jpeg_fault(const uint8_t *p, size_t n)
 ** IEND) and a chunk longer than what is left of the file is refused. */
 static const char *png_fault(const uint8_t *p, size_t n)
 {
-    static const uint8_t signature[8] = { 0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n' };
-    if (n < 8 || memcmp(p, signature, 8) != 0) return NULL;    /* not a PNG */
+    if (n < 8 || memcmp(p, png_signature, 8) != 0) return NULL;    /* not a PNG */
     for (size_t i = 8; i + 8 <= n;) {
-        const uint32_t length = (uint32_t)p[i] << 24 | (uint32_t)p[i + 1] << 16 |
-                                (uint32_t)p[i + 2] << 8 | p[i + 3];
+        const uint32_t length = be32(p + i);
         if ((uint64_t)length + 12 > n - i) return "a PNG chunk is longer than the file";
         if (memcmp(p + i + 4, "IEND", 4) == 0) break;
         i += (size_t)length + 12;
@@ -194,7 +195,7 @@ static int decode(const uint8_t *data, size_t size, const char *name, int channe
     if (check_format(data, size, name, err) != 0) return -1;
     int comp;
     if (!stbi_info_from_memory(data, (int)size, w, h, &comp))
-        return refuse_unreadable(name, data, size, size, err);
+        return refuse_unreadable(name, data, size, err);
     if (check_size(name, *w, *h, size, err) != 0) return -1;
     int w2, h2;
     uint8_t *px = stbi_load_from_memory(data, (int)size, &w2, &h2, &comp, channels);

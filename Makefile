@@ -217,10 +217,15 @@ $(FUZZ_DIR)/obj/%.o: %.c | $(BUILD)/config.mk
 # (stbi__grow_buffer_unsafe; guarded in stb 2.28). That gives wrong bits,
 # which no header check of ours can foresee, and no memory access: ASan still
 # watches every access stb makes
-# (tests/fuzz/regressions/texture/jpeg-bit-count-shift.jpg).
-$(FUZZ_DIR)/obj/stb_image_impl.o: tests/fuzz/stb_image_impl.c | fuzz-deps
+# (tests/fuzz/regressions/texture/jpeg-bit-count-shift.jpg). Nor the signed
+# overflow check: stb 2.27 multiplies a corrupt JPEG's accumulated DC value by
+# its quantiser in int (stbi__jpeg_decode_block; range-checked in 2.28); the
+# product only becomes a (wrong) coefficient, clamped by the IDCT, never an
+# index (tests/fuzz/regressions/texture/jpeg-dequant-overflow.jpg). These
+# exemptions apply to stb's copy alone: our own code keeps every check.
+$(FUZZ_DIR)/obj/stb_image_impl.o: tests/fuzz/stb_image_impl.c Makefile | fuzz-deps
 	@mkdir -p $(dir $@)
-	$(FUZZ_CC) $(FUZZ_FLAGS) -fno-sanitize=pointer-overflow,nonnull-attribute,shift -w -fsanitize=fuzzer-no-link -c $< -o $@
+	$(FUZZ_CC) $(FUZZ_FLAGS) -fno-sanitize=pointer-overflow,nonnull-attribute,shift,signed-integer-overflow -w -fsanitize=fuzzer-no-link -c $< -o $@
 
 $(FUZZ_DIR)/fuzz_%: tests/fuzz/fuzz_%.c $(FUZZ_LIB_OBJ) $(FUZZ_DIR)/obj/stb_image_impl.o
 	$(FUZZ_CC) $(FUZZ_FLAGS) -fsanitize=fuzzer $^ $(LIB_LIBS) -o $@

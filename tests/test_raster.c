@@ -45,12 +45,15 @@ static ff_clipvert at(float x, float y)
     return v;
 }
 
-static void count_quad(void *user, const ff_tri *tri, int fx, int fy, unsigned mask)
+static void count_block(void *user, const ff_tri *tri, int bx, int by, uint64_t covered)
 {
     (void)user;
     (void)tri;
-    for (int k = 0; k < 4; k++)
-        if (mask & (1u << k)) counts[(fy + (k >> 1)) * W + fx + (k & 1)]++;
+    assert_true(covered != 0);
+    for (int q = 0; q < 16; q++)
+        for (int k = 0; k < 4; k++)
+            if (FF_QUAD_MASK(covered, q) & (1u << k))
+                counts[(by + 2 * (q / 4) + (k >> 1)) * W + bx + 2 * (q % 4) + (k & 1)]++;
 }
 
 /* Rasterises the window-space triangle into counts; returns its pixels. */
@@ -64,7 +67,7 @@ static int raster(float x0, float y0, float x1, float y1, float x2, float y2)
     int before = 0, after = 0;
     for (int i = 0; i < W * H; i++) before += counts[i];
     ff_rect all = { 0, 0, W, H };
-    ff_raster_triangle(&tri, &all, count_quad, NULL);
+    ff_raster_triangle(&tri, &all, count_block, NULL);
     for (int i = 0; i < W * H; i++) after += counts[i];
     return after - before;
 }
@@ -170,12 +173,12 @@ static void test_tiles_cover_the_same(void **state)
     assert_int_equal(ff_setup_triangle(&vs.raster, &a, &b, &c, &tri), 1);
     memset(counts, 0, sizeof counts);
     ff_rect all = { 0, 0, W, H };
-    ff_raster_triangle(&tri, &all, count_quad, NULL);
+    ff_raster_triangle(&tri, &all, count_block, NULL);
     int whole[W * H];
     memcpy(whole, counts, sizeof whole);
     memset(counts, 0, sizeof counts);
     const ff_rect tiles[4] = { { 0, 0, 14, 10 }, { 14, 0, W, 10 }, { 0, 10, 14, H }, { 14, 10, W, H } };
-    for (int t = 0; t < 4; t++) ff_raster_triangle(&tri, &tiles[t], count_quad, NULL);
+    for (int t = 0; t < 4; t++) ff_raster_triangle(&tri, &tiles[t], count_block, NULL);
     assert_memory_equal(whole, counts, sizeof whole);
 }
 

@@ -55,7 +55,7 @@ static void raster_tile(void *arg, int item)
     if (rect.y1 > job->ctx->height) rect.y1 = job->ctx->height;
     const ff_tile_list *list = &b->tiles[tile];
     for (uint32_t i = 0; i < list->count; i++)
-        ff_raster_triangle(&b->tris[list->index[i]], &rect, ff_fragment_quad, (void *)&job->target);
+        ff_raster_triangle(&b->tris[list->index[i]], &rect, ff_fragment_block, (void *)&job->target);
 }
 
 void ff_bins_flush(ff_context *ctx)
@@ -107,7 +107,7 @@ void ff_bins_add(ff_context *ctx, const ff_tri *tri)
                 ff_bins_flush(ctx);
                 ff_fragment_target target = { ctx->width, ctx->height, ctx->color, ctx->depth };
                 ff_rect all = { 0, 0, ctx->width, ctx->height };
-                ff_raster_triangle(tri, &all, ff_fragment_quad, &target);
+                ff_raster_triangle(tri, &all, ff_fragment_block, &target);
                 return;
             }
 }

@@ -1,61 +1,87 @@
 /*
-** fragment.c: shading one 2x2 quad (FF §5, §6, §7).
+** fragment.c: shading the 2x2 quads of a block (FF §5, §6, §7).
 **
 ** For each pixel centre (x + 1/2, y + 1/2) in GL window coordinates, every
 ** attribute comes from the triangle's planes by one fixed expression,
 **     plane(x, y) = v0 + dx * (x - x0) + dy * (y - y0),
 ** never accumulated from a neighbour, so a pixel's value does not depend on
-** where a tile starts. Colour and texture coordinates are perspective-correct:
-** a = plane(a q) / plane(q) with q = 1/w. Depth is screen-linear, clamped to
-** [0,1] and stored as round(z (2^24 - 1)); GL_LESS passes iff it is below the
-** stored value. Texturing sees all four pixel centres of the quad, covered or
-** not, for its level of detail. The colour is rounded to 8 bits as Mesa does.
+** where a tile or a block starts. Colour and texture coordinates are
+** perspective-correct: a = plane(a q) / plane(q) with q = 1/w. Depth is
+** screen-linear, clamped to [0,1] and stored as round(z (2^24 - 1)); GL_LESS
+** passes iff it is below the stored value. Texturing sees all four pixel
+** centres of the quad, covered or not, for its level of detail. The colour is
+** rounded to 8 bits as Mesa does.
 */
 #include "internal.h"
+#include "vec4.h"
 
-/* The four pixels of a quad as the four lanes of a vector, in the order
-** top-left, top-right, bottom-left, bottom-right. Each lane does exactly the
-** scalar IEEE operation (GCC and Clang vector extensions: SSE on x86, NEON
-** on ARM, plain code elsewhere), so the bytes do not depend on the machine. */
-typedef float v4f __attribute__((vector_size(16)));
+#include <string.h>
 
+/* The four pixels of a quad are the four lanes of a vector (vec4.h), in
+** the order top-left, top-right, bottom-left, bottom-right. */
 static const v4f OX = { 0, 1, 0, 1 }, OY = { 0, 0, 1, 1 };
 
-/* A plane at the four pixels of the quad whose top-left pixel is (qx, qy):
-** the value at the quad's corner plus each pixel's offset, as llvmpipe's
-** interpolator forms them. */
-static inline v4f eval4(const ff_plane *p, float qx, float qy)
+/* A plane at the four pixels of a quad: its value at the quad's top-left
+** pixel (qx, qy) plus each pixel's offset, as llvmpipe's interpolator forms
+** them. The offsets, dx * OX + dy * OY, are the same for every quad. */
+typedef struct quad_plane {
+    float v0, dx, dy;
+    v4f offset;
+} quad_plane;
+
+static inline quad_plane quad_plane_of(const ff_plane *p)
 {
-    const float base = p->v0 + p->dx * qx + p->dy * qy;
-    return base + (p->dx * OX + p->dy * OY);
+    return (quad_plane){ p->v0, p->dx, p->dy, p->dx * OX + p->dy * OY };
 }
 
-void ff_fragment_quad(void *target, const ff_tri *tri, int fx, int fy, unsigned mask)
+static inline v4f eval4(const quad_plane *p, float qx, float qy)
 {
-    const ff_fragment_target *t = target;
-    const float qx = (float)fx, qy = (float)fy;
-    const size_t row0 = (size_t)fy * (size_t)t->width + (size_t)fx;
-    const size_t index[4] = { row0, row0 + 1, row0 + (size_t)t->width, row0 + (size_t)t->width + 1 };
-    /* Depth first: it needs no division, and it decides which pixels need
-    ** colour and texels at all. */
-    const v4f z = eval4(&tri->z, qx, qy);
-    if (tri->depth_test) {
-        for (int k = 0; k < 4; k++) {
-            if (!(mask & (1u << k))) continue;
-            const float zk = z[k] > 0.0f ? (z[k] < 1.0f ? z[k] : 1.0f) : 0.0f;
-            const uint32_t Z = (uint32_t)rintf(zk * 16777215.0f);   /* up to 2^24: libm's */
-            if (Z < t->depth[index[k]]) t->depth[index[k]] = Z;
-            else mask &= ~(1u << k);
-        }
-        if (!mask) return;
+    const float base = p->v0 + p->dx * qx + p->dy * qy;
+    return base + p->offset;
+}
+
+/* The planes of one triangle, ready for its quads. */
+typedef struct quad_planes {
+    quad_plane z, q, color[4], s, t;
+} quad_planes;
+
+/* Depth test of the covered pixels of the quad at (fx, fy) whose top-left
+** pixel is buffer element row0; returns the pixels that pass, their new
+** depth already stored. */
+static inline unsigned depth_test(const ff_fragment_target *t, const quad_planes *qp,
+                                  float qx, float qy, size_t row0, unsigned mask)
+{
+    /* Clamped to [0,1], scaled to 24 bits and rounded to nearest even
+    ** (FF §5); GL_LESS against the stored values. */
+    const v4i z = v4_rint_to_int(v4_clamp(eval4(&qp->z, qx, qy), 1.0f) * V4F(16777215.0f));
+    uint32_t *d0 = t->depth + row0, *d1 = d0 + t->width;
+    v4i stored;
+    if (mask == 0xF) {
+        stored = (v4i){ (int32_t)d0[0], (int32_t)d0[1], (int32_t)d1[0], (int32_t)d1[1] };
+    } else {
+        /* Uncovered pixels may lie outside the buffer: not read; 0 fails. */
+        stored = (v4i){ mask & 1 ? (int32_t)d0[0] : 0, mask & 2 ? (int32_t)d0[1] : 0,
+                        mask & 4 ? (int32_t)d1[0] : 0, mask & 8 ? (int32_t)d1[1] : 0 };
     }
-    const v4f q = eval4(&tri->attr[FF_ATTR_Q], qx, qy);
+    mask &= v4_movemask(z < stored);
+    if (mask & 1) d0[0] = (uint32_t)z[0];
+    if (mask & 2) d0[1] = (uint32_t)z[1];
+    if (mask & 4) d1[0] = (uint32_t)z[2];
+    if (mask & 8) d1[1] = (uint32_t)z[3];
+    return mask;
+}
+
+/* Colour (and texture) of the pixels in mask, written to the buffer. */
+static void shade(const ff_fragment_target *t, const ff_tri *tri, const quad_planes *qp,
+                  float qx, float qy, size_t row0, unsigned mask)
+{
+    const v4f q = eval4(&qp->q, qx, qy);
     v4f c[4];
-    for (int ch = 0; ch < 4; ch++) c[ch] = eval4(&tri->attr[FF_ATTR_R + ch], qx, qy) / q;
+    for (int ch = 0; ch < 4; ch++) c[ch] = eval4(&qp->color[ch], qx, qy) / q;
     if (tri->texture) {
         /* Texture coordinates at all four pixels: the level of detail needs them. */
-        const v4f s = eval4(&tri->attr[FF_ATTR_S], qx, qy) / q;
-        const v4f tt = eval4(&tri->attr[FF_ATTR_T], qx, qy) / q;
+        const v4f s = eval4(&qp->s, qx, qy) / q;
+        const v4f tt = eval4(&qp->t, qx, qy) / q;
         const float sa[4] = { s[0], s[1], s[2], s[3] }, ta[4] = { tt[0], tt[1], tt[2], tt[3] };
         uint8_t texel[4][4];
         ff_texture_sample_quad(tri->texture, sa, ta, mask, texel);
@@ -68,9 +94,102 @@ void ff_fragment_quad(void *target, const ff_tri *tri, int fx, int fy, unsigned 
             else c[ch] *= tex / 255.0f;
         }
     }
-    for (int k = 0; k < 4; k++) {
-        if (!(mask & (1u << k))) continue;
-        t->color[index[k]] = ff_unorm8(c[0][k]) | ff_unorm8(c[1][k]) << 8 |
-                             ff_unorm8(c[2][k]) << 16 | ff_unorm8(c[3][k]) << 24;
+    /* 8-bit colour as ff_unorm8 makes it, four pixels at once. */
+    v4u packed = { 0, 0, 0, 0 };
+    for (int ch = 0; ch < 4; ch++)
+        packed |= (v4u)v4_rint_to_int(v4_clamp(c[ch], 1.0f) * V4F(255.0f)) << (8 * ch);
+    uint32_t *p0 = t->color + row0, *p1 = p0 + t->width;
+    if (mask & 1) p0[0] = packed[0];
+    if (mask & 2) p0[1] = packed[1];
+    if (mask & 4) p1[0] = packed[2];
+    if (mask & 8) p1[1] = packed[3];
+}
+
+/* Four horizontally adjacent pixels' depths z against the stored values
+** at d (all four in the buffer): the passing ones are stored; returns them
+** as bits, leftmost pixel in bit 0. */
+static inline unsigned depth_test_row4(v4f z, uint32_t *d)
+{
+    const v4i zi = v4_rint_to_int(v4_clamp(z, 1.0f) * V4F(16777215.0f));
+    v4i stored;
+    memcpy(&stored, d, sizeof stored);
+    const v4i pass = zi < stored;
+    const unsigned bits = v4_movemask(pass);
+    if (bits) {
+        const v4i merged = (pass & zi) | (~pass & stored);
+        memcpy(d, &merged, sizeof merged);
+    }
+    return bits;
+}
+
+/* The depth test of a block whose 64 pixels are all covered, done a row of
+** four pixels at a time, as the buffer holds them; returns the passing
+** pixels in the layout of `covered`. Each pixel's depth is the same
+** expression as in depth_test, base(quad) + offset(pixel), only gathered
+** differently, so the values and the outcome are the same. */
+static uint64_t depth_test_block(const ff_fragment_target *t, const quad_plane *p, int bx, int by)
+{
+    const v4f qx = __builtin_convertvector(((v4i){ bx, bx + 2, bx + 4, bx + 6 }), v4f);
+    const v4f o = p->offset;
+    const v4f top_offset = { o[0], o[1], o[0], o[1] }, bottom_offset = { o[2], o[3], o[2], o[3] };
+    uint64_t passed = 0;
+    for (int row = 0; row < 4; row++) {
+        const int fy = by + 2 * row;
+        /* The corner values of this row's four quads. */
+        const v4f base = (V4F(p->v0) + V4F(p->dx) * qx) + V4F(p->dy * (float)fy);
+        const v4f left = { base[0], base[0], base[1], base[1] };
+        const v4f right = { base[2], base[2], base[3], base[3] };
+        uint32_t *top = t->depth + (size_t)fy * (size_t)t->width + (size_t)bx;
+        uint32_t *bottom = top + t->width;
+        const unsigned upper = depth_test_row4(left + top_offset, top) |
+                               depth_test_row4(right + top_offset, top + 4) << 4;
+        const unsigned lower = depth_test_row4(left + bottom_offset, bottom) |
+                               depth_test_row4(right + bottom_offset, bottom + 4) << 4;
+        /* Quad c of the row: pixels 2c, 2c + 1 of the upper row are its
+        ** top-left and top-right, of the lower row its bottom pair. */
+        if ((upper | lower) == 0) continue;
+        if ((upper & lower) == 0xFFu) {
+            passed |= (uint64_t)0xFFFFu << (16 * row);
+            continue;
+        }
+        for (int c = 0; c < 4; c++) {
+            const unsigned quad = (upper >> (2 * c) & 3u) | (lower >> (2 * c) & 3u) << 2;
+            passed |= (uint64_t)quad << (4 * (4 * row + c));
+        }
+    }
+    return passed;
+}
+
+void ff_fragment_block(void *target, const ff_tri *tri, int bx, int by, uint64_t covered)
+{
+    const ff_fragment_target *t = target;
+    quad_planes qp;
+    qp.z = quad_plane_of(&tri->z);
+    /* Depth first: it needs no division, and it decides which pixels need
+    ** colour and texels at all. A whole covered block is tested at once;
+    ** otherwise quad by quad, below. */
+    int tested = 0;
+    if (tri->depth_test && covered == ~(uint64_t)0) {
+        covered = depth_test_block(t, &qp.z, bx, by);
+        if (!covered) return;
+        tested = 1;
+    }
+    qp.q = quad_plane_of(&tri->attr[FF_ATTR_Q]);
+    for (int ch = 0; ch < 4; ch++) qp.color[ch] = quad_plane_of(&tri->attr[FF_ATTR_R + ch]);
+    qp.s = quad_plane_of(&tri->attr[FF_ATTR_S]);
+    qp.t = quad_plane_of(&tri->attr[FF_ATTR_T]);
+    for (int row = 0; row < 4; row++) {
+        if (!((covered >> (16 * row)) & 0xFFFFu)) continue;
+        const int fy = by + 2 * row;
+        for (int col = 0; col < 4; col++) {
+            unsigned mask = FF_QUAD_MASK(covered, 4 * row + col);
+            if (!mask) continue;
+            const int fx = bx + 2 * col;
+            const float qx = (float)fx, qy = (float)fy;
+            const size_t row0 = (size_t)fy * (size_t)t->width + (size_t)fx;
+            if (tri->depth_test && !tested && !(mask = depth_test(t, &qp, qx, qy, row0, mask)))
+                continue;
+            shade(t, tri, &qp, qx, qy, row0, mask);
+        }
     }
 }

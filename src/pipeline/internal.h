@@ -8,8 +8,8 @@
 **     -> setup.c:    ff_setup_triangle  window space -> ff_tri (self-contained)
 **     -> bin.c:      ff_bins_add        ff_tri -> the 64x64 tiles it touches
 **   at a flush (ff_bins_flush), each tile on one thread (workers.c):
-**     -> raster.c:   ff_raster_triangle ff_tri x tile rectangle -> 2x2 quads
-**     -> fragment.c: ff_fragment_quad   quad -> texels, depth test, pixels
+**     -> raster.c:   ff_raster_triangle ff_tri x tile rectangle -> 8x8 blocks of 2x2 quads
+**     -> fragment.c: ff_fragment_block  quads -> depth test, texels, pixels
 ** The vertex stage, clipping and set-up of chunks of triangles also run on
 ** the threads; results are queued in submission order either way.
 */
@@ -249,12 +249,17 @@ typedef struct ff_rect {
     int x0, y0, x1, y1;
 } ff_rect;
 
-/* Called for each 2x2 quad with at least one covered pixel. (fx, fy) is its
-** top-left pixel (both even); bit k of mask is pixel k in the order
-** top-left, top-right, bottom-left, bottom-right. */
-typedef void (*ff_quad_fn)(void *user, const ff_tri *tri, int fx, int fy, unsigned mask);
+/* Coverage is handed on a block of 8x8 pixels at a time: (bx, by) is the
+** block's top-left pixel (both even), and bit 4 q + k of `covered` is pixel
+** k of quad q, with q = 4 * row + column of the 2x2 quad in the block and k
+** in the order top-left, top-right, bottom-left, bottom-right. Called only
+** for blocks with at least one covered pixel. One call per block lets the
+** fragment stage work out what is the same for all its quads once. */
+typedef void (*ff_block_fn)(void *user, const ff_tri *tri, int bx, int by, uint64_t covered);
 
-void ff_raster_triangle(const ff_tri *tri, const ff_rect *rect, ff_quad_fn fn, void *user);
+#define FF_QUAD_MASK(covered, q) ((unsigned)((covered) >> (4 * (q))) & 0xFu)
+
+void ff_raster_triangle(const ff_tri *tri, const ff_rect *rect, ff_block_fn fn, void *user);
 
 /* ---- fragments (fragment.c, texture.c) ---------------------------------------- */
 
@@ -263,8 +268,8 @@ typedef struct ff_fragment_target {
     uint32_t *color, *depth;
 } ff_fragment_target;
 
-/* The ff_quad_fn that shades and writes pixels into an ff_fragment_target. */
-void ff_fragment_quad(void *target, const ff_tri *tri, int fx, int fy, unsigned mask);
+/* The ff_block_fn that shades and writes pixels into an ff_fragment_target. */
+void ff_fragment_block(void *target, const ff_tri *tri, int bx, int by, uint64_t covered);
 
 /* Texture sampling for one 2x2 quad: s and t at the four pixel centres
 ** (for the level of detail), RGBA8 results for the pixels in mask. */

@@ -1,5 +1,6 @@
 /*
-** raster.c: which pixels a set-up triangle covers, walked as 2x2 quads.
+** raster.c: which pixels a set-up triangle covers, walked as 2x2 quads and
+** handed on as blocks of 4x4 quads.
 **
 ** Quads sit at even columns and even framebuffer rows (rows counted from
 ** the top of the image), where llvmpipe puts them for an OSMesa buffer (FF
@@ -40,7 +41,7 @@ static inline unsigned quad_mask(const ff_tri *t, int fx, int fy)
     return mask;
 }
 
-void ff_raster_triangle(const ff_tri *tri, const ff_rect *rect, ff_quad_fn fn, void *user)
+void ff_raster_triangle(const ff_tri *tri, const ff_rect *rect, ff_block_fn fn, void *user)
 {
     const int x0 = tri->x0 > rect->x0 ? tri->x0 : rect->x0;
     const int y0 = tri->y0 > rect->y0 ? tri->y0 : rect->y0;
@@ -64,6 +65,11 @@ void ff_raster_triangle(const ff_tri *tri, const ff_rect *rect, ff_quad_fn fn, v
             if (outside) continue;
             const int ey1 = by + BLOCK < y1 ? by + BLOCK : y1;
             const int ex1 = bx + BLOCK < x1 ? bx + BLOCK : x1;
+            uint64_t covered = 0;
+            if (inside_all && bx >= x0 && by >= y0 && ex1 - bx == BLOCK && ey1 - by == BLOCK) {
+                fn(user, tri, bx, by, ~(uint64_t)0);     /* the common case: all 64 */
+                continue;
+            }
             for (int fy = by; fy < ey1; fy += 2) {
                 /* Rows of this quad inside the rectangle and the box. */
                 unsigned rows = 0;
@@ -74,8 +80,10 @@ void ff_raster_triangle(const ff_tri *tri, const ff_rect *rect, ff_quad_fn fn, v
                     if (fx >= x0) cols |= 0x5;
                     if (fx + 1 < x1) cols |= 0xA;
                     const unsigned mask = (inside_all ? 0xFu : quad_mask(tri, fx, fy)) & rows & cols;
-                    if (mask) fn(user, tri, fx, fy, mask);
+                    const int q = 4 * ((fy - by) / 2) + (fx - bx) / 2;     /* quad in the block */
+                    covered |= (uint64_t)mask << (4 * q);
                 }
             }
+            if (covered) fn(user, tri, bx, by, covered);
         }
 }

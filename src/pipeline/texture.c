@@ -18,6 +18,7 @@
 ** powers of two, up to 0.043 off between them).
 */
 #include "internal.h"
+#include "vec4.h"
 
 #include <stdlib.h>
 #include <string.h>
@@ -58,21 +59,21 @@ static inline int fixed_coord(float u)
     return (int)rintf(f < 1e9f ? f : 1e9f) - 128;
 }
 
-static void sample_nearest(const ff_mip_level *l, ff_wrap ws, ff_wrap wt, float s, float t,
-                           uint8_t out[4])
-{
-    const float u = texel_coord(s, l->width, ws), v = texel_coord(t, l->height, wt);
-    const int i = wrap_index((int)ff_floorf(u), l->width, ws);
-    const int j = wrap_index((int)ff_floorf(v), l->height, wt);
-    memcpy(out, texel(l, i, j), 4);
-}
-
 /* The four channels of a texel in the four 16-bit lanes of a uint64, so
 ** that one lerp filters them all (SWAR). A lane holds at most
 ** 255 * 256 + 128 < 2^16 during a lerp, so lanes never carry into each other. */
 static inline uint64_t expand(const uint8_t *t)
 {
+#if defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__
+    /* One 32-bit load, bytes spread out in two steps. */
+    uint32_t x;
+    memcpy(&x, t, 4);
+    uint64_t v = x;
+    v = (v | v << 16) & 0x0000FFFF0000FFFFu;
+    return (v | v << 8) & 0x00FF00FF00FF00FFu;
+#else
     return (uint64_t)t[0] | (uint64_t)t[1] << 16 | (uint64_t)t[2] << 32 | (uint64_t)t[3] << 48;
+#endif
 }
 
 /* The lerp on every lane: (a (256 - w) + b w + 128) >> 8 equals
@@ -110,15 +111,6 @@ static void sample_linear(const ff_mip_level *l, ff_wrap ws, ff_wrap wt, float s
     pack(sample_linear4(l, ws, wt, s, t), out);
 }
 
-static uint64_t sample_level(const ff_texture *tex, int level, int linear, float s, float t)
-{
-    const ff_mip_level *l = &tex->level[level];
-    if (linear) return sample_linear4(l, tex->wrap_s, tex->wrap_t, s, t);
-    uint8_t texel4[4];
-    sample_nearest(l, tex->wrap_s, tex->wrap_t, s, t, texel4);
-    return expand(texel4);
-}
-
 /* fastlog2(x) = e + m - 1 for x = m 2^e, 1 <= m < 2 (llvmpipe's lp_build_fast_log2). */
 static float fast_log2(float x)
 {
@@ -127,6 +119,51 @@ static float fast_log2(float x)
     int e;
     const float m = frexpf(x, &e);      /* x = m 2^e with 1/2 <= m < 1 */
     return (float)(e - 1) + (2.0f * m - 1.0f);
+}
+
+/* texel_coord and fixed_coord for the four pixels of a quad at once. */
+static inline v4f texel_coord4(v4f s, int size, ff_wrap mode)
+{
+    if (mode == FF_REPEAT) s -= v4_floor(s);
+    else s = v4_clamp(s, 1.0f);
+    return s * V4F((float)size);
+}
+
+static inline v4i fixed_coord4(v4f u)
+{
+    /* u >= 0 or NaN, as in fixed_coord: NaN and huge values go to 1e9. */
+    return v4_rint_to_int(v4_min(u * V4F(256.0f), V4F(1e9f))) - 128;
+}
+
+/* One level sampled at the covered pixels of a quad; out[k] as lerp4 gives. */
+static void sample_level4(const ff_texture *tex, int level, int linear, v4f s, v4f t,
+                          unsigned mask, uint64_t out[4])
+{
+    const ff_mip_level *l = &tex->level[level];
+    const ff_wrap ws = tex->wrap_s, wt = tex->wrap_t;
+    const v4f u = texel_coord4(s, l->width, ws), v = texel_coord4(t, l->height, wt);
+    if (!linear) {
+        /* GL §3.8.8: the texel containing (u, v). */
+        const v4f fu = v4_min(v4_floor(u), V4F(1e9f)), fv = v4_min(v4_floor(v), V4F(1e9f));
+        const v4i i = __builtin_convertvector(fu, v4i), j = __builtin_convertvector(fv, v4i);
+        for (int k = 0; k < 4; k++)
+            if (mask & (1u << k))
+                out[k] = expand(texel(l, wrap_index(i[k], l->width, ws),
+                                      wrap_index(j[k], l->height, wt)));
+        return;
+    }
+    const v4i u8 = fixed_coord4(u), v8 = fixed_coord4(v);
+    const v4i i0 = u8 >> 8, j0 = v8 >> 8;      /* arithmetic: floor for negatives */
+    const v4i wu = u8 & 255, wv = v8 & 255;
+    for (int k = 0; k < 4; k++) {
+        if (!(mask & (1u << k))) continue;
+        const int ia = wrap_index(i0[k], l->width, ws), ib = wrap_index(i0[k] + 1, l->width, ws);
+        const int ja = wrap_index(j0[k], l->height, wt), jb = wrap_index(j0[k] + 1, l->height, wt);
+        /* Along s first, then along t. */
+        const uint64_t lo = lerp4(expand(texel(l, ia, ja)), expand(texel(l, ib, ja)), (unsigned)wu[k]);
+        const uint64_t hi = lerp4(expand(texel(l, ia, jb)), expand(texel(l, ib, jb)), (unsigned)wu[k]);
+        out[k] = lerp4(lo, hi, (unsigned)wv[k]);
+    }
 }
 
 void ff_texture_sample_quad(const ff_texture *tex, const float s[4], const float t[4],
@@ -160,13 +197,15 @@ void ff_texture_sample_quad(const ff_texture *tex, const float s[4], const float
             }
         }
     }
-    for (int k = 0; k < 4; k++) {
-        if (!(mask & (1u << k))) continue;
-        uint64_t v = sample_level(tex, level_a, linear, s[k], t[k]);
-        if (level_b >= 0 && blend > 0)
-            v = lerp4(v, sample_level(tex, level_b, linear, s[k], t[k]), (unsigned)blend);
-        pack(v, out[k]);
+    const v4f s4 = { s[0], s[1], s[2], s[3] }, t4 = { t[0], t[1], t[2], t[3] };
+    uint64_t a[4], b[4];
+    sample_level4(tex, level_a, linear, s4, t4, mask, a);
+    if (level_b >= 0 && blend > 0) {
+        sample_level4(tex, level_b, linear, s4, t4, mask, b);
+        for (int k = 0; k < 4; k++) a[k] = lerp4(a[k], b[k], (unsigned)blend);
     }
+    for (int k = 0; k < 4; k++)
+        if (mask & (1u << k)) pack(a[k], out[k]);
 }
 
 int ff_texture_init(ff_texture *tex, int width, int height, const uint8_t *rgba,

@@ -97,9 +97,9 @@ static void test_chain_sizes(void **state)
 static int sample(const ff_texture *t, float s)
 {
     const float S[4] = { s, s, s, s }, T[4] = { 0.5f, 0.5f, 0.5f, 0.5f };
-    uint8_t out[4][4];
+    uint32_t out[4];
     ff_texture_sample_quad(t, S, T, 0xF, out);
-    return out[0][0];
+    return (int)(out[0] & 0xFF);     /* red */
 }
 
 static void test_wrap_and_bilinear(void **state)
@@ -136,9 +136,9 @@ static int sample_lod(const ff_texture *t, float ds_x, float dt_x, float ds_y, f
     const float s0 = 0.3f, t0 = 0.6f;
     const float S[4] = { s0, s0 + ds_x, s0 + ds_y, s0 + ds_x + ds_y };
     const float T[4] = { t0, t0 + dt_x, t0 + dt_y, t0 + dt_x + dt_y };
-    uint8_t out[4][4];
+    uint32_t out[4];
     ff_texture_sample_quad(t, S, T, 0x1, out);
-    return out[0][0];
+    return (int)(out[0] & 0xFF);     /* red */
 }
 
 static void test_level_of_detail(void **state)

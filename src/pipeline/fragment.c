@@ -83,11 +83,12 @@ static void shade(const ff_fragment_target *t, const ff_tri *tri, const quad_pla
         const v4f s = eval4(&qp->s, qx, qy) / q;
         const v4f tt = eval4(&qp->t, qx, qy) / q;
         const float sa[4] = { s[0], s[1], s[2], s[3] }, ta[4] = { tt[0], tt[1], tt[2], tt[3] };
-        uint8_t texel[4][4];
+        uint32_t texel[4];
         ff_texture_sample_quad(tri->texture, sa, ta, mask, texel);
+        v4u texels;
+        memcpy(&texels, texel, sizeof texels);
         for (int ch = 0; ch < 4; ch++) {
-            const v4f tex = { (float)texel[0][ch], (float)texel[1][ch], (float)texel[2][ch],
-                              (float)texel[3][ch] };
+            const v4f tex = __builtin_convertvector((v4i)((texels >> (8 * ch)) & 255u), v4f);
             /* GL_MODULATE (GL §3.8.13): C = Cf Ct with Ct = texel / 255;
             ** GL_REPLACE: C = Ct. */
             if (tri->tex_env == FF_REPLACE) c[ch] = tex / 255.0f;

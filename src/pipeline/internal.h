@@ -272,9 +272,11 @@ typedef struct ff_fragment_target {
 void ff_fragment_block(void *target, const ff_tri *tri, int bx, int by, uint64_t covered);
 
 /* Texture sampling for one 2x2 quad: s and t at the four pixel centres
-** (for the level of detail), RGBA8 results for the pixels in mask. */
+** (for the level of detail); out[k] is the RGBA8 result for pixel k, packed
+** as in the colour buffer (R in the low byte), for the pixels in mask, and 0
+** for the others. */
 void ff_texture_sample_quad(const ff_texture *tex, const float s[4], const float t[4],
-                            unsigned mask, uint8_t out[4][4]);
+                            unsigned mask, uint32_t out[4]);
 
 /* Builds level 0 (copied) and the mipmap chain. */
 int ff_texture_init(ff_texture *tex, int width, int height, const uint8_t *rgba,

@@ -7,8 +7,8 @@
 ** bits, u8 = round(u * 256) - 128, so i0 = u8 >> 8 and the weight is u8 & 255;
 ** each linear step rounds as lerp(a, b, w) = a + ((b - a) w + 128) >> 8 (half
 ** up), first along s, then along t, then between mipmap levels with an 8-bit
-** weight. The four channels are filtered at once (lerp4). The mipmap chain is made, as Mesa's glGenerateMipmap makes it, by a
-** bilinear clamp-to-edge blit of each level into the next through that same
+** weight (filter.h, all four channels at once). The mipmap chain is made, as
+** Mesa's glGenerateMipmap makes it, by a bilinear clamp-to-edge blit of each level into the next through that same
 ** filter: an exact 2x2 average for even sizes, not for odd ones.
 **
 ** Level of detail, once per 2x2 quad, as llvmpipe computes it: derivatives in
@@ -19,6 +19,7 @@
 */
 #include "internal.h"
 #include "vec4.h"
+#include "filter.h"
 
 #include <stdlib.h>
 #include <string.h>
@@ -59,39 +60,8 @@ static inline int fixed_coord(float u)
     return (int)rintf(f < 1e9f ? f : 1e9f) - 128;
 }
 
-/* The four channels of a texel in the four 16-bit lanes of a uint64, so
-** that one lerp filters them all (SWAR). A lane holds at most
-** 255 * 256 + 128 < 2^16 during a lerp, so lanes never carry into each other. */
-static inline uint64_t expand(const uint8_t *t)
-{
-#if defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__
-    /* One 32-bit load, bytes spread out in two steps. */
-    uint32_t x;
-    memcpy(&x, t, 4);
-    uint64_t v = x;
-    v = (v | v << 16) & 0x0000FFFF0000FFFFu;
-    return (v | v << 8) & 0x00FF00FF00FF00FFu;
-#else
-    return (uint64_t)t[0] | (uint64_t)t[1] << 16 | (uint64_t)t[2] << 32 | (uint64_t)t[3] << 48;
-#endif
-}
-
-/* The lerp on every lane: (a (256 - w) + b w + 128) >> 8 equals
-** a + ((b - a) w + 128) >> 8, with every term non-negative. */
-static inline uint64_t lerp4(uint64_t a, uint64_t b, unsigned w)
-{
-    return ((a * (256u - w) + b * w + 0x0080008000800080u) >> 8) & 0x00FF00FF00FF00FFu;
-}
-
-static void pack(uint64_t v, uint8_t out[4])
-{
-    out[0] = (uint8_t)v;
-    out[1] = (uint8_t)(v >> 16);
-    out[2] = (uint8_t)(v >> 32);
-    out[3] = (uint8_t)(v >> 48);
-}
-
-static uint64_t sample_linear4(const ff_mip_level *l, ff_wrap ws, ff_wrap wt, float s, float t)
+/* The bilinear sample of one level at (s, t): the 2x2 texels around it. */
+static uint32_t sample_linear(const ff_mip_level *l, ff_wrap ws, ff_wrap wt, float s, float t)
 {
     const int u8 = fixed_coord(texel_coord(s, l->width, ws));
     const int v8 = fixed_coord(texel_coord(t, l->height, wt));
@@ -99,16 +69,8 @@ static uint64_t sample_linear4(const ff_mip_level *l, ff_wrap ws, ff_wrap wt, fl
     const unsigned wu = (unsigned)u8 & 255, wv = (unsigned)v8 & 255;
     const int ia = wrap_index(i0, l->width, ws), ib = wrap_index(i0 + 1, l->width, ws);
     const int ja = wrap_index(j0, l->height, wt), jb = wrap_index(j0 + 1, l->height, wt);
-    /* Along s first, then along t. */
-    const uint64_t lo = lerp4(expand(texel(l, ia, ja)), expand(texel(l, ib, ja)), wu);
-    const uint64_t hi = lerp4(expand(texel(l, ia, jb)), expand(texel(l, ib, jb)), wu);
-    return lerp4(lo, hi, wv);
-}
-
-static void sample_linear(const ff_mip_level *l, ff_wrap ws, ff_wrap wt, float s, float t,
-                          uint8_t out[4])
-{
-    pack(sample_linear4(l, ws, wt, s, t), out);
+    return ff_bilinear(ff_rgba_load(texel(l, ia, ja)), ff_rgba_load(texel(l, ib, ja)),
+                       ff_rgba_load(texel(l, ia, jb)), ff_rgba_load(texel(l, ib, jb)), wu, wv);
 }
 
 /* fastlog2(x) = e + m - 1 for x = m 2^e, 1 <= m < 2 (llvmpipe's lp_build_fast_log2). */
@@ -135,9 +97,9 @@ static inline v4i fixed_coord4(v4f u)
     return v4_rint_to_int(v4_min(u * V4F(256.0f), V4F(1e9f))) - 128;
 }
 
-/* One level sampled at the covered pixels of a quad; out[k] as lerp4 gives. */
+/* One level sampled at the covered pixels of a quad, packed RGBA8. */
 static void sample_level4(const ff_texture *tex, int level, int linear, v4f s, v4f t,
-                          unsigned mask, uint64_t out[4])
+                          unsigned mask, uint32_t out[4])
 {
     const ff_mip_level *l = &tex->level[level];
     const ff_wrap ws = tex->wrap_s, wt = tex->wrap_t;
@@ -148,8 +110,8 @@ static void sample_level4(const ff_texture *tex, int level, int linear, v4f s, v
         const v4i i = __builtin_convertvector(fu, v4i), j = __builtin_convertvector(fv, v4i);
         for (int k = 0; k < 4; k++)
             if (mask & (1u << k))
-                out[k] = expand(texel(l, wrap_index(i[k], l->width, ws),
-                                      wrap_index(j[k], l->height, wt)));
+                out[k] = ff_rgba_load(texel(l, wrap_index(i[k], l->width, ws),
+                                            wrap_index(j[k], l->height, wt)));
         return;
     }
     const v4i u8 = fixed_coord4(u), v8 = fixed_coord4(v);
@@ -159,15 +121,14 @@ static void sample_level4(const ff_texture *tex, int level, int linear, v4f s, v
         if (!(mask & (1u << k))) continue;
         const int ia = wrap_index(i0[k], l->width, ws), ib = wrap_index(i0[k] + 1, l->width, ws);
         const int ja = wrap_index(j0[k], l->height, wt), jb = wrap_index(j0[k] + 1, l->height, wt);
-        /* Along s first, then along t. */
-        const uint64_t lo = lerp4(expand(texel(l, ia, ja)), expand(texel(l, ib, ja)), (unsigned)wu[k]);
-        const uint64_t hi = lerp4(expand(texel(l, ia, jb)), expand(texel(l, ib, jb)), (unsigned)wu[k]);
-        out[k] = lerp4(lo, hi, (unsigned)wv[k]);
+        out[k] = ff_bilinear(ff_rgba_load(texel(l, ia, ja)), ff_rgba_load(texel(l, ib, ja)),
+                             ff_rgba_load(texel(l, ia, jb)), ff_rgba_load(texel(l, ib, jb)),
+                             (unsigned)wu[k], (unsigned)wv[k]);
     }
 }
 
 void ff_texture_sample_quad(const ff_texture *tex, const float s[4], const float t[4],
-                            unsigned mask, uint8_t out[4][4])
+                            unsigned mask, uint32_t out[4])
 {
     const float w0 = (float)tex->level[0].width, h0 = (float)tex->level[0].height;
     /* Derivatives in image orientation: x = TR - TL, y = BL - TL. */
@@ -198,14 +159,14 @@ void ff_texture_sample_quad(const ff_texture *tex, const float s[4], const float
         }
     }
     const v4f s4 = { s[0], s[1], s[2], s[3] }, t4 = { t[0], t[1], t[2], t[3] };
-    uint64_t a[4], b[4];
+    uint32_t a[4] = { 0, 0, 0, 0 }, b[4];
     sample_level4(tex, level_a, linear, s4, t4, mask, a);
     if (level_b >= 0 && blend > 0) {
         sample_level4(tex, level_b, linear, s4, t4, mask, b);
-        for (int k = 0; k < 4; k++) a[k] = lerp4(a[k], b[k], (unsigned)blend);
+        for (int k = 0; k < 4; k++)
+            if (mask & (1u << k)) a[k] = ff_lerp_rgba(a[k], b[k], (unsigned)blend);
     }
-    for (int k = 0; k < 4; k++)
-        if (mask & (1u << k)) pack(a[k], out[k]);
+    memcpy(out, a, sizeof a);
 }
 
 int ff_texture_init(ff_texture *tex, int width, int height, const uint8_t *rgba,
@@ -239,8 +200,9 @@ int ff_texture_init(ff_texture *tex, int width, int height, const uint8_t *rgba,
             for (int j = 0; j < h; j++)
                 for (int i = 0; i < w; i++) {
                     const float s = ((float)i + 0.5f) / (float)w, t = ((float)j + 0.5f) / (float)h;
-                    sample_linear(prev, FF_CLAMP_TO_EDGE, FF_CLAMP_TO_EDGE, s, t,
-                                  l->texels + 4 * ((size_t)j * (size_t)w + (size_t)i));
+                    const uint32_t c = sample_linear(prev, FF_CLAMP_TO_EDGE, FF_CLAMP_TO_EDGE, s, t);
+                    uint8_t *out = l->texels + 4 * ((size_t)j * (size_t)w + (size_t)i);
+                    for (int ch = 0; ch < 4; ch++) out[ch] = (uint8_t)(c >> (8 * ch));
                 }
         }
         if (w == 1 && h == 1) break;

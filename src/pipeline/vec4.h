@@ -82,7 +82,7 @@ static inline v4i v4_rint_to_int(v4f x)
 
 /* floorf(x) in each lane (ff_floorf of exactmath.h): truncation corrects by
 ** one below zero; a float of magnitude 2^23 or more is whole already, and
-** NaN passes through. */
+** NaN passes through; so do both zeros (truncation would make -0 into +0). */
 static inline v4f v4_floor(v4f x)
 {
     const v4i magnitude_bits = { 0x7fffffff, 0x7fffffff, 0x7fffffff, 0x7fffffff };
@@ -90,7 +90,7 @@ static inline v4f v4_floor(v4f x)
     const v4f t = __builtin_convertvector(__builtin_convertvector(
         v4_select(ax < V4F(8388608.0f), x, V4F(0.0f)), v4i), v4f);
     const v4f f = v4_select(t > x, t - V4F(1.0f), t);
-    return v4_select(ax < V4F(8388608.0f), f, x);
+    return v4_select((ax < V4F(8388608.0f)) & (ax != V4F(0.0f)), f, x);
 }
 
 #endif

@@ -372,47 +372,96 @@ static void setup_and_emit(const ff_vertex_state *vs, const ff_clipvert *a, cons
 ** texture coordinate, gives back the very result it computed before, with
 ** its clipping outcode: not a pixel changes, and a tessellated surface is
 ** transformed, lit and tested against the view volume about a third as
-** often. (llvmpipe has no such reuse for glDrawArrays.) */
-#define VERTEX_CACHE_SIZE 256       /* a power of two; 19 KB on the stack */
+** often. (llvmpipe has no such reuse for glDrawArrays.)
+**
+** A vertex is also lit only when a triangle that uses it is drawn: the
+** clip position comes first, and colour and texture coordinates are added
+** once set-up has found that the triangle is not culled, not outside the
+** view and covers a pixel centre. On a finely tessellated model most
+** triangles are one of those, and lighting is the vertex stage's dearest
+** part. The colour is the same whenever it is computed. */
+#define VERTEX_CACHE_SIZE 256       /* a power of two; 26 KB on the stack */
 
 typedef struct vertex_cache {
     uint32_t key[VERTEX_CACHE_SIZE][8];
     ff_clipvert out[VERTEX_CACHE_SIZE];
+    size_t owner[VERTEX_CACHE_SIZE];            /* the vertex (index in the draw call) last given */
     unsigned char code[VERTEX_CACHE_SIZE];      /* ff_clip_outcode of out */
-    unsigned char valid[VERTEX_CACHE_SIZE];
+    unsigned char valid[VERTEX_CACHE_SIZE];     /* out->clip and code are set */
+    unsigned char shaded[VERTEX_CACHE_SIZE];    /* so are out->color and out->tex */
 } vertex_cache;
 
-static unsigned vertex_cached(vertex_cache *cache, const ff_vertex_state *vs, const float *pos,
-                              const float *nrm, const float *uv, ff_clipvert *out)
+/* The inputs of one draw call. */
+typedef struct vertex_input {
+    const float *pos, *nrm, *uv;
+} vertex_input;
+
+/* Vertex j's clip position (and, if the cache has them, colour and texture
+** coordinates: returns 1 then) into out, its outcode into code, the cache
+** slot that holds it into slot. */
+static int vertex_position_cached(vertex_cache *cache, const ff_vertex_state *vs,
+                                  const vertex_input *in, size_t j, ff_clipvert *out,
+                                  unsigned *code, unsigned *slot)
 {
+    const float *pos = in->pos + 3 * j;
     uint32_t key[8] = { 0 };
     memcpy(key, pos, 3 * sizeof *pos);
-    if (nrm) memcpy(key + 3, nrm, 3 * sizeof *nrm);
-    if (uv) memcpy(key + 6, uv, 2 * sizeof *uv);
+    if (in->nrm) memcpy(key + 3, in->nrm + 3 * j, 3 * sizeof *pos);
+    if (in->uv) memcpy(key + 6, in->uv + 2 * j, 2 * sizeof *pos);
     const uint32_t h = key[0] * 0x9E3779B1u ^ key[1] * 0x85EBCA77u ^ key[2] * 0xC2B2AE3Du ^
                        key[3] * 0x27D4EB2Fu ^ key[4] ^ key[5] * 0x165667B1u ^ key[6] ^ key[7];
-    const unsigned slot = (h ^ h >> 15 ^ h >> 23) & (VERTEX_CACHE_SIZE - 1);
-    if (cache->valid[slot] && memcmp(cache->key[slot], key, sizeof key) == 0) {
-        *out = cache->out[slot];
-        return cache->code[slot];
+    const unsigned s = (h ^ h >> 15 ^ h >> 23) & (VERTEX_CACHE_SIZE - 1);
+    *slot = s;
+    cache->owner[s] = j;
+    if (cache->valid[s] && memcmp(cache->key[s], key, sizeof key) == 0) {
+        *out = cache->out[s];
+        *code = cache->code[s];
+        return cache->shaded[s];
     }
-    ff_vertex_run(vs, pos, nrm, uv, out);
-    memcpy(cache->key[slot], key, sizeof key);
-    cache->out[slot] = *out;
-    cache->code[slot] = (unsigned char)ff_clip_outcode(out->clip);
-    cache->valid[slot] = 1;
-    return cache->code[slot];
+    ff_vertex_position(vs, pos, out->clip);
+    memcpy(cache->key[s], key, sizeof key);
+    cache->out[s] = *out;
+    *code = cache->code[s] = (unsigned char)ff_clip_outcode(out->clip);
+    cache->valid[s] = 1;
+    cache->shaded[s] = 0;
+    return 0;
 }
 
-/* Triangle t's three vertices, with their outcodes. */
-static void vertex3(vertex_cache *cache, const ff_vertex_state *vs, size_t t, const float *pos,
-                    const float *nrm, const float *uv, ff_clipvert cv[3], unsigned code[3])
+/* Adds colour and texture coordinates to vertex j's out, and to its cache
+** slot if the slot still holds it (another vertex of the same triangle may
+** have taken it since). */
+static void vertex_shade_cached(vertex_cache *cache, const ff_vertex_state *vs,
+                                const vertex_input *in, size_t j, unsigned slot, ff_clipvert *out)
 {
-    for (int k = 0; k < 3; k++) {
-        const size_t j = 3 * t + (size_t)k;
-        code[k] = vertex_cached(cache, vs, pos + 3 * j, nrm ? nrm + 3 * j : NULL,
-                                uv ? uv + 2 * j : NULL, &cv[k]);
+    ff_vertex_shade(vs, in->pos + 3 * j, in->nrm ? in->nrm + 3 * j : NULL,
+                    in->uv ? in->uv + 2 * j : NULL, out);
+    if (cache->owner[slot] == j) {
+        cache->out[slot] = *out;
+        cache->shaded[slot] = 1;
     }
+}
+
+/* Triangle t's three vertices as the cache has them. */
+typedef struct tri_vertices {
+    ff_clipvert cv[3];
+    unsigned code[3], slot[3];
+    int shaded[3];
+} tri_vertices;
+
+static void positions3(vertex_cache *cache, const ff_vertex_state *vs, const vertex_input *in,
+                       size_t t, tri_vertices *tv)
+{
+    for (int k = 0; k < 3; k++)
+        tv->shaded[k] = vertex_position_cached(cache, vs, in, 3 * t + (size_t)k, &tv->cv[k],
+                                               &tv->code[k], &tv->slot[k]);
+}
+
+static void shade3(vertex_cache *cache, const ff_vertex_state *vs, const vertex_input *in,
+                   size_t t, tri_vertices *tv)
+{
+    for (int k = 0; k < 3; k++)
+        if (!tv->shaded[k])
+            vertex_shade_cached(cache, vs, in, 3 * t + (size_t)k, tv->slot[k], &tv->cv[k]);
 }
 
 /* Triangles [first, last) of a draw call through the vertex stage, clipping
@@ -420,19 +469,30 @@ static void vertex3(vertex_cache *cache, const ff_vertex_state *vs, size_t t, co
 static void process_triangles(const ff_vertex_state *vs, size_t first, size_t last,
                               const float *pos, const float *nrm, const float *uv, tri_sink *sink)
 {
+    const vertex_input in = { pos, nrm, uv };
     vertex_cache cache;
     memset(cache.valid, 0, sizeof cache.valid);
     for (size_t t = first; t < last; t++) {
-        ff_clipvert cv[3];
-        const ff_clipvert *v[3] = { &cv[0], &cv[1], &cv[2] };
-        unsigned code[3];
-        vertex3(&cache, vs, t, pos, nrm, uv, cv, code);
-        ff_clipvert poly[FF_CLIP_MAX_VERTS];
-        const int n = ff_clip_triangle_coded(v, code, poly);
-        if (n == FF_CLIP_INSIDE) {
-            setup_and_emit(vs, v[0], v[1], v[2], sink);
+        tri_vertices tv;
+        positions3(&cache, vs, &in, t, &tv);
+        const unsigned *code = tv.code;
+        const unsigned outside_any = code[0] | code[1] | code[2];
+        /* What ff_clip_triangle_coded decides from the outcodes alone. */
+        if ((outside_any & FF_CLIP_NAN) || (code[0] & code[1] & code[2])) continue;
+        if (!outside_any) {
+            /* Wholly inside: set-up's first half decides before lighting. */
+            ff_tri tri;
+            ff_setup_geometry g;
+            if (!ff_setup_coverage(&vs->raster, &tv.cv[0], &tv.cv[1], &tv.cv[2], &tri, &g)) continue;
+            shade3(&cache, vs, &in, t, &tv);
+            ff_setup_attributes(&g, &tv.cv[0], &tv.cv[1], &tv.cv[2], &tri);
+            emit(sink, &tri);
             continue;
         }
+        shade3(&cache, vs, &in, t, &tv);
+        const ff_clipvert *v[3] = { &tv.cv[0], &tv.cv[1], &tv.cv[2] };
+        ff_clipvert poly[FF_CLIP_MAX_VERTS];
+        const int n = ff_clip_triangle_coded(v, code, poly);
         /* The clipped polygon as the fan (p[k-1], p[k], p[0]), Mesa's order with
         ** the last-vertex provoking convention (FF §3 "Output"). */
         for (int k = 2; k < n; k++) setup_and_emit(vs, &poly[k - 1], &poly[k], &poly[0], sink);
@@ -637,11 +697,12 @@ void ff_draw_triangles(ff_context *ctx, size_t count, const float *pos, const fl
         ff_bins_flush(ctx);         /* lines are drawn at once: keep the order */
         vertex_cache cache;
         memset(cache.valid, 0, sizeof cache.valid);
+        const vertex_input in = { pos, nrm, uv };
         for (size_t t = 0; t < triangles; t++) {
-            ff_clipvert cv[3];
-            const ff_clipvert *v[3] = { &cv[0], &cv[1], &cv[2] };
-            unsigned code[3];
-            vertex3(&cache, &vs, t, pos, nrm, uv, cv, code);
+            tri_vertices tv;
+            positions3(&cache, &vs, &in, t, &tv);
+            shade3(&cache, &vs, &in, t, &tv);
+            const ff_clipvert *v[3] = { &tv.cv[0], &tv.cv[1], &tv.cv[2] };
             draw_triangle_edges(ctx, v);
         }
         return;

@@ -152,6 +152,11 @@ typedef struct ff_vertex_state {
 void ff_vertex_begin(const ff_context *ctx, ff_vertex_state *vs);
 void ff_vertex_run(const ff_vertex_state *vs, const float pos[3], const float *nrm,
                    const float *uv, ff_clipvert *out);
+/* ff_vertex_run in two parts: the clip position, and the rest of the
+** ff_clipvert (colour, lit or not, and texture coordinates). */
+void ff_vertex_position(const ff_vertex_state *vs, const float pos[3], float clip[4]);
+void ff_vertex_shade(const ff_vertex_state *vs, const float pos[3], const float *nrm,
+                     const float *uv, ff_clipvert *out);
 
 /* Fills the lights and material of vs from the context (light.c). */
 void ff_light_begin(const ff_context *ctx, ff_vertex_state *vs);
@@ -217,6 +222,23 @@ typedef struct ff_tri {
 ** nothing is to be drawn (zero area after snapping, culled, or outside). */
 int ff_setup_triangle(const ff_raster_state *rs, const ff_clipvert *v0, const ff_clipvert *v1,
                       const ff_clipvert *v2, ff_tri *tri);
+
+/* ff_setup_triangle in two halves. The first looks at the clip positions
+** only: it decides whether anything is drawn and fills all of `tri` but the
+** colour and texture planes, which the second adds from the vertices'
+** colours and texture coordinates. So the vertex stage can leave lighting
+** out for the many triangles that are culled or cover no pixel centre
+** (context.c); the result is the same record. */
+typedef struct ff_setup_geometry {
+    float geo[7];               /* dx01, dy01, dx20, dy20, x0c, y0c, 1/area */
+    float q[3];                 /* 1/w of the vertices, in drawing order */
+    int order[3];               /* the drawing order (the winding of a back face swapped) */
+} ff_setup_geometry;
+
+int ff_setup_coverage(const ff_raster_state *rs, const ff_clipvert *v0, const ff_clipvert *v1,
+                      const ff_clipvert *v2, ff_tri *tri, ff_setup_geometry *g);
+void ff_setup_attributes(const ff_setup_geometry *g, const ff_clipvert *v0, const ff_clipvert *v1,
+                         const ff_clipvert *v2, ff_tri *tri);
 
 /* Window-space (GL orientation) position of a clipped vertex in a
 ** width x height viewport: FF §4. */

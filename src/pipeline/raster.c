@@ -26,19 +26,54 @@ static inline int64_t edge_at(const ff_tri *t, int k, int fx, int fy)
     return t->ex[k] * fx + t->ey[k] * fy + t->e0[k];
 }
 
-/* Covered-pixel mask of the quad at (fx, fy). */
-static inline unsigned quad_mask(const ff_tri *t, int fx, int fy)
+/* The pixels of the block at (bx, by) inside all three edges, quads up to
+** column ex1 and row ey1 (exclusive). The edge values are stepped from the
+** block's corner, exactly (int64), so they are the values edge_at gives. */
+static uint64_t block_coverage(const ff_tri *t, int bx, int by, int ex1, int ey1)
 {
-    unsigned mask = 0;
-    const int64_t a0 = edge_at(t, 0, fx, fy), a1 = edge_at(t, 1, fx, fy), a2 = edge_at(t, 2, fx, fy);
-    for (int k = 0; k < 4; k++) {
-        const int dx = k & 1, dy = k >> 1;
-        const int64_t a = a0 + dx * t->ex[0] + dy * t->ey[0];
-        const int64_t b = a1 + dx * t->ex[1] + dy * t->ey[1];
-        const int64_t c = a2 + dx * t->ex[2] + dy * t->ey[2];
-        if ((a | b | c) >= 0) mask |= 1u << k;
+    const int64_t ax = t->ex[0], bx_ = t->ex[1], cx = t->ex[2];
+    const int64_t ay = t->ey[0], by_ = t->ey[1], cy = t->ey[2];
+    int64_t ra = edge_at(t, 0, bx, by), rb = edge_at(t, 1, bx, by), rc = edge_at(t, 2, bx, by);
+    uint64_t covered = 0;
+    for (int fy = by, q = 0; fy < ey1; fy += 2, q += 4) {
+        int64_t a = ra, b = rb, c = rc;
+        for (int fx = bx, qc = q; fx < ex1; fx += 2, qc++) {
+            /* A pixel is covered iff no edge value is negative: the sign
+            ** bit of their OR. */
+            unsigned m = (a | b | c) >= 0;
+            m |= (unsigned)(((a + ax) | (b + bx_) | (c + cx)) >= 0) << 1;
+            m |= (unsigned)(((a + ay) | (b + by_) | (c + cy)) >= 0) << 2;
+            m |= (unsigned)(((a + ax + ay) | (b + bx_ + by_) | (c + cx + cy)) >= 0) << 3;
+            covered |= (uint64_t)m << (4 * qc);
+            a += 2 * ax;
+            b += 2 * bx_;
+            c += 2 * cx;
+        }
+        ra += 2 * ay;
+        rb += 2 * by_;
+        rc += 2 * cy;
     }
-    return mask;
+    return covered;
+}
+
+/* The pixels of the block at (bx, by) inside the rectangle r. */
+static uint64_t block_bounds(int bx, int by, const ff_rect *r)
+{
+    /* Bit i of cols: column bx + i is inside; of rows likewise. */
+    const int c0 = r->x0 - bx > 0 ? r->x0 - bx : 0, c1 = r->x1 - bx < BLOCK ? r->x1 - bx : BLOCK;
+    const int r0 = r->y0 - by > 0 ? r->y0 - by : 0, r1 = r->y1 - by < BLOCK ? r->y1 - by : BLOCK;
+    if (c0 >= c1 || r0 >= r1) return 0;
+    const unsigned cols = ((1u << c1) - 1) & ~((1u << c0) - 1);
+    const unsigned rows = ((1u << r1) - 1) & ~((1u << r0) - 1);
+    /* The upper pixels of the four quads of a row: columns 2c, 2c + 1 to bits 4c, 4c + 1. */
+    uint64_t upper = 0;
+    for (int c = 0; c < 4; c++) upper |= (uint64_t)(cols >> (2 * c) & 3u) << (4 * c);
+    uint64_t inside = 0;
+    for (int q = 0; q < 4; q++) {
+        if (rows >> (2 * q) & 1u) inside |= upper << (16 * q);
+        if (rows >> (2 * q + 1) & 1u) inside |= upper << (16 * q + 2);
+    }
+    return inside;
 }
 
 void ff_raster_triangle(const ff_tri *tri, const ff_rect *rect, ff_block_fn fn, void *user)
@@ -63,27 +98,20 @@ void ff_raster_triangle(const ff_tri *tri, const ff_rect *rect, ff_block_fn fn, 
                 else if (lo < 0) inside_all = 0;
             }
             if (outside) continue;
-            const int ey1 = by + BLOCK < y1 ? by + BLOCK : y1;
-            const int ex1 = bx + BLOCK < x1 ? bx + BLOCK : x1;
-            uint64_t covered = 0;
-            if (inside_all && bx >= x0 && by >= y0 && ex1 - bx == BLOCK && ey1 - by == BLOCK) {
+            /* Edge tests never pass outside the triangle's bounding box
+            ** (it holds every sample point inside the triangle), so only
+            ** the rectangle's bounds need masking, and only if the block
+            ** reaches past them. */
+            const int whole = bx >= rect->x0 && by >= rect->y0 && bx + BLOCK <= rect->x1 &&
+                              by + BLOCK <= rect->y1;
+            if (inside_all && whole) {
                 fn(user, tri, bx, by, ~(uint64_t)0);     /* the common case: all 64 */
                 continue;
             }
-            for (int fy = by; fy < ey1; fy += 2) {
-                /* Rows of this quad inside the rectangle and the box. */
-                unsigned rows = 0;
-                if (fy >= y0) rows |= 0x3;
-                if (fy + 1 < y1) rows |= 0xC;
-                for (int fx = bx; fx < ex1; fx += 2) {
-                    unsigned cols = 0;
-                    if (fx >= x0) cols |= 0x5;
-                    if (fx + 1 < x1) cols |= 0xA;
-                    const unsigned mask = (inside_all ? 0xFu : quad_mask(tri, fx, fy)) & rows & cols;
-                    const int q = 4 * ((fy - by) / 2) + (fx - bx) / 2;     /* quad in the block */
-                    covered |= (uint64_t)mask << (4 * q);
-                }
-            }
+            const int ex1 = bx + BLOCK < x1 ? bx + BLOCK : x1;
+            const int ey1 = by + BLOCK < y1 ? by + BLOCK : y1;
+            uint64_t covered = inside_all ? ~(uint64_t)0 : block_coverage(tri, bx, by, ex1, ey1);
+            if (!whole) covered &= block_bounds(bx, by, rect);
             if (covered) fn(user, tri, bx, by, covered);
         }
 }

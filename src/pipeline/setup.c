@@ -64,8 +64,8 @@ static void make_plane(const float a[3], const float geo[7], ff_plane *p)
 static int64_t ceil_div256(int64_t x) { return -((-x) >> 8); }
 static int64_t floor_div256(int64_t x) { return x >> 8; }
 
-int ff_setup_triangle(const ff_raster_state *rs, const ff_clipvert *v0, const ff_clipvert *v1,
-                      const ff_clipvert *v2, ff_tri *tri)
+int ff_setup_coverage(const ff_raster_state *rs, const ff_clipvert *v0, const ff_clipvert *v1,
+                      const ff_clipvert *v2, ff_tri *tri, ff_setup_geometry *g)
 {
     const ff_clipvert *v[3] = { v0, v1, v2 };
     float win[3][3];
@@ -131,7 +131,7 @@ int ff_setup_triangle(const ff_raster_state *rs, const ff_clipvert *v0, const ff
     /* Attribute planes over the float positions (framebuffer orientation),
     ** in the possibly reordered winding. */
     const int a = order[0], b = order[1], c = order[2];
-    float geo[7];
+    float *geo = g->geo;
     geo[0] = win[a][0] - win[b][0];                 /* dx01 */
     geo[1] = win[a][1] - win[b][1];                 /* dy01 */
     geo[2] = win[c][0] - win[a][0];                 /* dx20 */
@@ -142,21 +142,43 @@ int ff_setup_triangle(const ff_raster_state *rs, const ff_clipvert *v0, const ff
     if (area == 0.0f) return 0;     /* collinear in float: no plane (sub-ulp sliver) */
     geo[6] = 1.0f / area;
     const ff_clipvert *va = v[a], *vb = v[b], *vc = v[c];
-    const float q[3] = { 1.0f / va->clip[3], 1.0f / vb->clip[3], 1.0f / vc->clip[3] };
-    make_plane(q, geo, &tri->attr[FF_ATTR_Q]);
-    for (int ch = 0; ch < 4; ch++) {
-        const float val[3] = { va->color[ch] * q[0], vb->color[ch] * q[1], vc->color[ch] * q[2] };
-        make_plane(val, geo, &tri->attr[FF_ATTR_R + ch]);
-    }
-    for (int ch = 0; ch < 2; ch++) {
-        const float val[3] = { va->tex[ch] * q[0], vb->tex[ch] * q[1], vc->tex[ch] * q[2] };
-        make_plane(val, geo, &tri->attr[FF_ATTR_S + ch]);
-    }
+    g->order[0] = a;
+    g->order[1] = b;
+    g->order[2] = c;
+    g->q[0] = 1.0f / va->clip[3];
+    g->q[1] = 1.0f / vb->clip[3];
+    g->q[2] = 1.0f / vc->clip[3];
+    make_plane(g->q, geo, &tri->attr[FF_ATTR_Q]);
     const float z[3] = { win[a][2], win[b][2], win[c][2] };
     make_plane(z, geo, &tri->z);
 
     tri->texture = rs->texture;
     tri->tex_env = rs->tex_env;
     tri->depth_test = rs->depth_test;
+    return 1;
+}
+
+void ff_setup_attributes(const ff_setup_geometry *g, const ff_clipvert *v0, const ff_clipvert *v1,
+                         const ff_clipvert *v2, ff_tri *tri)
+{
+    const ff_clipvert *v[3] = { v0, v1, v2 };
+    const ff_clipvert *va = v[g->order[0]], *vb = v[g->order[1]], *vc = v[g->order[2]];
+    const float *q = g->q;
+    for (int ch = 0; ch < 4; ch++) {
+        const float val[3] = { va->color[ch] * q[0], vb->color[ch] * q[1], vc->color[ch] * q[2] };
+        make_plane(val, g->geo, &tri->attr[FF_ATTR_R + ch]);
+    }
+    for (int ch = 0; ch < 2; ch++) {
+        const float val[3] = { va->tex[ch] * q[0], vb->tex[ch] * q[1], vc->tex[ch] * q[2] };
+        make_plane(val, g->geo, &tri->attr[FF_ATTR_S + ch]);
+    }
+}
+
+int ff_setup_triangle(const ff_raster_state *rs, const ff_clipvert *v0, const ff_clipvert *v1,
+                      const ff_clipvert *v2, ff_tri *tri)
+{
+    ff_setup_geometry g;
+    if (!ff_setup_coverage(rs, v0, v1, v2, tri, &g)) return 0;
+    ff_setup_attributes(&g, v0, v1, v2, tri);
     return 1;
 }

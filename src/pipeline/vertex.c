@@ -30,17 +30,22 @@ void ff_vertex_begin(const ff_context *ctx, ff_vertex_state *vs)
     }
 }
 
-void ff_vertex_run(const ff_vertex_state *vs, const float pos[3], const float *nrm,
-                   const float *uv, ff_clipvert *out)
+void ff_vertex_position(const ff_vertex_state *vs, const float pos[3], float clip[4])
 {
     const float p[4] = { pos[0], pos[1], pos[2], 1.0f };
-    ff_mat4_apply(&vs->mvp, p, out->clip);
+    ff_mat4_apply(&vs->mvp, p, clip);
+}
+
+void ff_vertex_shade(const ff_vertex_state *vs, const float pos[3], const float *nrm,
+                     const float *uv, ff_clipvert *out)
+{
     out->tex[0] = uv ? uv[0] : 0.0f;
     out->tex[1] = uv ? uv[1] : 0.0f;
     if (!vs->lighting) {
         memcpy(out->color, vs->current_color, sizeof out->color);
         return;
     }
+    const float p[4] = { pos[0], pos[1], pos[2], 1.0f };
     float eye[4];
     ff_mat4_apply(&vs->modelview, p, eye);
     /* GL's current normal is (0,0,1) for a model without normals. */
@@ -59,4 +64,11 @@ void ff_vertex_run(const ff_vertex_state *vs, const float pos[3], const float *n
     if (eye[3] != 1.0f && eye[3] != 0.0f)
         for (int r = 0; r < 3; r++) v[r] = eye[r] / eye[3];
     ff_light_vertex(vs, v, ne, out->color);
+}
+
+void ff_vertex_run(const ff_vertex_state *vs, const float pos[3], const float *nrm,
+                   const float *uv, ff_clipvert *out)
+{
+    ff_vertex_position(vs, pos, out->clip);
+    ff_vertex_shade(vs, pos, nrm, uv, out);
 }

@@ -380,11 +380,12 @@ static void setup_and_emit(const ff_vertex_state *vs, const ff_clipvert *a, cons
 ** view and covers a pixel centre. On a finely tessellated model most
 ** triangles are one of those, and lighting is the vertex stage's dearest
 ** part. The colour is the same whenever it is computed. */
-#define VERTEX_CACHE_SIZE 256       /* a power of two; 26 KB on the stack */
+#define VERTEX_CACHE_SIZE 256       /* a power of two; 31 KB on the stack */
 
 typedef struct vertex_cache {
     uint32_t key[VERTEX_CACHE_SIZE][8];
     ff_clipvert out[VERTEX_CACHE_SIZE];
+    ff_window_vertex win[VERTEX_CACHE_SIZE];    /* set if code is 0 (inside the view) */
     size_t owner[VERTEX_CACHE_SIZE];            /* the vertex (index in the draw call) last given */
     unsigned char code[VERTEX_CACHE_SIZE];      /* ff_clip_outcode of out */
     unsigned char valid[VERTEX_CACHE_SIZE];     /* out->clip and code are set */
@@ -397,11 +398,12 @@ typedef struct vertex_input {
 } vertex_input;
 
 /* Vertex j's clip position (and, if the cache has them, colour and texture
-** coordinates: returns 1 then) into out, its outcode into code, the cache
-** slot that holds it into slot. */
+** coordinates: returns 1 then) into out, its outcode into code, its window
+** position into win if it is inside the view (code 0), the cache slot that
+** holds it into slot. */
 static int vertex_position_cached(vertex_cache *cache, const ff_vertex_state *vs,
                                   const vertex_input *in, size_t j, ff_clipvert *out,
-                                  unsigned *code, unsigned *slot)
+                                  ff_window_vertex *win, unsigned *code, unsigned *slot)
 {
     const float *pos = in->pos + 3 * j;
     uint32_t key[8] = { 0 };
@@ -416,12 +418,17 @@ static int vertex_position_cached(vertex_cache *cache, const ff_vertex_state *vs
     if (cache->valid[s] && memcmp(cache->key[s], key, sizeof key) == 0) {
         *out = cache->out[s];
         *code = cache->code[s];
+        if (*code == 0) *win = cache->win[s];
         return cache->shaded[s];
     }
     ff_vertex_position(vs, pos, out->clip);
     memcpy(cache->key[s], key, sizeof key);
     cache->out[s] = *out;
     *code = cache->code[s] = (unsigned char)ff_clip_outcode(out->clip);
+    if (*code == 0) {
+        ff_setup_vertex(&vs->raster, out, win);
+        cache->win[s] = *win;
+    }
     cache->valid[s] = 1;
     cache->shaded[s] = 0;
     return 0;
@@ -444,6 +451,7 @@ static void vertex_shade_cached(vertex_cache *cache, const ff_vertex_state *vs,
 /* Triangle t's three vertices as the cache has them. */
 typedef struct tri_vertices {
     ff_clipvert cv[3];
+    ff_window_vertex win[3];    /* when the triangle is wholly inside */
     unsigned code[3], slot[3];
     int shaded[3];
 } tri_vertices;
@@ -453,7 +461,7 @@ static void positions3(vertex_cache *cache, const ff_vertex_state *vs, const ver
 {
     for (int k = 0; k < 3; k++)
         tv->shaded[k] = vertex_position_cached(cache, vs, in, 3 * t + (size_t)k, &tv->cv[k],
-                                               &tv->code[k], &tv->slot[k]);
+                                               &tv->win[k], &tv->code[k], &tv->slot[k]);
 }
 
 static void shade3(vertex_cache *cache, const ff_vertex_state *vs, const vertex_input *in,
@@ -483,7 +491,8 @@ static void process_triangles(const ff_vertex_state *vs, size_t first, size_t la
             /* Wholly inside: set-up's first half decides before lighting. */
             ff_tri tri;
             ff_setup_geometry g;
-            if (!ff_setup_coverage(&vs->raster, &tv.cv[0], &tv.cv[1], &tv.cv[2], &tri, &g)) continue;
+            if (!ff_setup_coverage(&vs->raster, &tv.win[0], &tv.win[1], &tv.win[2], &tri, &g))
+                continue;
             shade3(&cache, vs, &in, t, &tv);
             ff_setup_attributes(&g, &tv.cv[0], &tv.cv[1], &tv.cv[2], &tri);
             emit(sink, &tri);

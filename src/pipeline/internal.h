@@ -223,8 +223,8 @@ typedef struct ff_tri {
 int ff_setup_triangle(const ff_raster_state *rs, const ff_clipvert *v0, const ff_clipvert *v1,
                       const ff_clipvert *v2, ff_tri *tri);
 
-/* ff_setup_triangle in two halves. The first looks at the clip positions
-** only: it decides whether anything is drawn and fills all of `tri` but the
+/* ff_setup_triangle in two halves. The first looks at the window positions
+** only (ff_setup_vertex): it decides whether anything is drawn and fills all of `tri` but the
 ** colour and texture planes, which the second adds from the vertices'
 ** colours and texture coordinates. So the vertex stage can leave lighting
 ** out for the many triangles that are culled or cover no pixel centre
@@ -235,8 +235,22 @@ typedef struct ff_setup_geometry {
     int order[3];               /* the drawing order (the winding of a back face swapped) */
 } ff_setup_geometry;
 
-int ff_setup_coverage(const ff_raster_state *rs, const ff_clipvert *v0, const ff_clipvert *v1,
-                      const ff_clipvert *v2, ff_tri *tri, ff_setup_geometry *g);
+/* A vertex as set-up's first half needs it: its framebuffer position (x,
+** y down from the top row, depth), q = 1/w, and x and y snapped to 1/256
+** pixel (FF §4); ok = 0 when it cannot be snapped (NaN, or far outside,
+** which clipping rules out). A function of the clip position alone, so the
+** vertex cache keeps it too. */
+typedef struct ff_window_vertex {
+    float win[3];
+    float q;
+    int64_t X, Y;
+    int ok;
+} ff_window_vertex;
+
+void ff_setup_vertex(const ff_raster_state *rs, const ff_clipvert *v, ff_window_vertex *out);
+int ff_setup_coverage(const ff_raster_state *rs, const ff_window_vertex *w0,
+                      const ff_window_vertex *w1, const ff_window_vertex *w2, ff_tri *tri,
+                      ff_setup_geometry *g);
 void ff_setup_attributes(const ff_setup_geometry *g, const ff_clipvert *v0, const ff_clipvert *v1,
                          const ff_clipvert *v2, ff_tri *tri);
 

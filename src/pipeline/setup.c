@@ -64,26 +64,34 @@ static void make_plane(const float a[3], const float geo[7], ff_plane *p)
 static int64_t ceil_div256(int64_t x) { return -((-x) >> 8); }
 static int64_t floor_div256(int64_t x) { return x >> 8; }
 
-int ff_setup_coverage(const ff_raster_state *rs, const ff_clipvert *v0, const ff_clipvert *v1,
-                      const ff_clipvert *v2, ff_tri *tri, ff_setup_geometry *g)
+void ff_setup_vertex(const ff_raster_state *rs, const ff_clipvert *v, ff_window_vertex *out)
 {
-    const ff_clipvert *v[3] = { v0, v1, v2 };
-    float win[3][3];
-    int64_t X[3], Y[3];
-    const int H = rs->height;
-    for (int k = 0; k < 3; k++) {
-        ff_framebuffer_position(rs->width, rs->height, v[k], win[k]);
-        const float sx = (win[k][0] - 0.5f) * 256.0f, sy = (win[k][1] - 0.5f) * 256.0f;
-        /* Clipping keeps positions within the window; anything else (NaN
-        ** from a degenerate w) is dropped here. */
-        if (!(fabsf(sx) < 1e9f && fabsf(sy) < 1e9f)) return 0;
-        /* Ties to even, as cvtps2dq; ff_rint_small is exact below 2^22. */
-        const float rx = fabsf(sx) < 4194304.0f ? ff_rint_small(sx) : rintf(sx);
-        const float ry = fabsf(sy) < 4194304.0f ? ff_rint_small(sy) : rintf(sy);
-        X[k] = (int64_t)rx;
-        /* Snapped in framebuffer rows, then turned exactly to GL's y-up. */
-        Y[k] = (int64_t)(H - 1) * 256 - (int64_t)ry;
+    ff_framebuffer_position(rs->width, rs->height, v, out->win);
+    out->q = 1.0f / v->clip[3];
+    const float sx = (out->win[0] - 0.5f) * 256.0f, sy = (out->win[1] - 0.5f) * 256.0f;
+    /* Clipping keeps positions within the window; anything else (NaN
+    ** from a degenerate w) is dropped. */
+    out->ok = fabsf(sx) < 1e9f && fabsf(sy) < 1e9f;
+    if (!out->ok) {
+        out->X = out->Y = 0;
+        return;
     }
+    /* Ties to even, as cvtps2dq; ff_rint_small is exact below 2^22. */
+    const float rx = fabsf(sx) < 4194304.0f ? ff_rint_small(sx) : rintf(sx);
+    const float ry = fabsf(sy) < 4194304.0f ? ff_rint_small(sy) : rintf(sy);
+    out->X = (int64_t)rx;
+    /* Snapped in framebuffer rows, then turned exactly to GL's y-up. */
+    out->Y = (int64_t)(rs->height - 1) * 256 - (int64_t)ry;
+}
+
+int ff_setup_coverage(const ff_raster_state *rs, const ff_window_vertex *w0,
+                      const ff_window_vertex *w1, const ff_window_vertex *w2, ff_tri *tri,
+                      ff_setup_geometry *g)
+{
+    const ff_window_vertex *wv[3] = { w0, w1, w2 };
+    if (!(w0->ok && w1->ok && w2->ok)) return 0;
+    const int64_t X[3] = { w0->X, w1->X, w2->X }, Y[3] = { w0->Y, w1->Y, w2->Y };
+    const int H = rs->height;
     int64_t area2 = (X[1] - X[0]) * (Y[2] - Y[0]) - (X[2] - X[0]) * (Y[1] - Y[0]);
     if (area2 == 0) return 0;
     int order[3] = { 0, 1, 2 };
@@ -132,24 +140,23 @@ int ff_setup_coverage(const ff_raster_state *rs, const ff_clipvert *v0, const ff
     ** in the possibly reordered winding. */
     const int a = order[0], b = order[1], c = order[2];
     float *geo = g->geo;
-    geo[0] = win[a][0] - win[b][0];                 /* dx01 */
-    geo[1] = win[a][1] - win[b][1];                 /* dy01 */
-    geo[2] = win[c][0] - win[a][0];                 /* dx20 */
-    geo[3] = win[c][1] - win[a][1];                 /* dy20 */
-    geo[4] = win[a][0] - 0.5f;                      /* x0c */
-    geo[5] = win[a][1] - 0.5f;                      /* y0c */
+    geo[0] = wv[a]->win[0] - wv[b]->win[0];                 /* dx01 */
+    geo[1] = wv[a]->win[1] - wv[b]->win[1];                 /* dy01 */
+    geo[2] = wv[c]->win[0] - wv[a]->win[0];                 /* dx20 */
+    geo[3] = wv[c]->win[1] - wv[a]->win[1];                 /* dy20 */
+    geo[4] = wv[a]->win[0] - 0.5f;                      /* x0c */
+    geo[5] = wv[a]->win[1] - 0.5f;                      /* y0c */
     float area = geo[0] * geo[3] - geo[2] * geo[1];
     if (area == 0.0f) return 0;     /* collinear in float: no plane (sub-ulp sliver) */
     geo[6] = 1.0f / area;
-    const ff_clipvert *va = v[a], *vb = v[b], *vc = v[c];
     g->order[0] = a;
     g->order[1] = b;
     g->order[2] = c;
-    g->q[0] = 1.0f / va->clip[3];
-    g->q[1] = 1.0f / vb->clip[3];
-    g->q[2] = 1.0f / vc->clip[3];
+    g->q[0] = wv[a]->q;
+    g->q[1] = wv[b]->q;
+    g->q[2] = wv[c]->q;
     make_plane(g->q, geo, &tri->attr[FF_ATTR_Q]);
-    const float z[3] = { win[a][2], win[b][2], win[c][2] };
+    const float z[3] = { wv[a]->win[2], wv[b]->win[2], wv[c]->win[2] };
     make_plane(z, geo, &tri->z);
 
     tri->texture = rs->texture;
@@ -177,8 +184,12 @@ void ff_setup_attributes(const ff_setup_geometry *g, const ff_clipvert *v0, cons
 int ff_setup_triangle(const ff_raster_state *rs, const ff_clipvert *v0, const ff_clipvert *v1,
                       const ff_clipvert *v2, ff_tri *tri)
 {
+    ff_window_vertex w[3];
+    ff_setup_vertex(rs, v0, &w[0]);
+    ff_setup_vertex(rs, v1, &w[1]);
+    ff_setup_vertex(rs, v2, &w[2]);
     ff_setup_geometry g;
-    if (!ff_setup_coverage(rs, v0, v1, v2, tri, &g)) return 0;
+    if (!ff_setup_coverage(rs, &w[0], &w[1], &w[2], tri, &g)) return 0;
     ff_setup_attributes(&g, v0, v1, v2, tri);
     return 1;
 }

@@ -78,9 +78,19 @@ static float fast_log2(float x)
 {
     if (!(x > 0.0f)) return -1000.0f;
     if (x > 3.0e38f) return 128.0f;
-    int e;
-    const float m = frexpf(x, &e);      /* x = m 2^e with 1/2 <= m < 1 */
-    return (float)(e - 1) + (2.0f * m - 1.0f);
+    uint32_t bits;
+    memcpy(&bits, &x, sizeof bits);
+    const int biased = (int)(bits >> 23);
+    if (biased == 0) {                  /* subnormal: frexpf normalises it */
+        int e;
+        const float m = frexpf(x, &e);  /* x = m 2^e with 1/2 <= m < 1 */
+        return (float)(e - 1) + (2.0f * m - 1.0f);
+    }
+    /* A normal float is 1.f 2^(biased - 127): m - 1 from its own bits. */
+    const uint32_t one_f = (bits & 0x7FFFFFu) | 0x3F800000u;
+    float m;
+    memcpy(&m, &one_f, sizeof m);
+    return (float)(biased - 127) + (m - 1.0f);
 }
 
 /* texel_coord and fixed_coord for the four pixels of a quad at once. */

@@ -1,6 +1,7 @@
 /*
 ** bin.c: set-up triangles wait here, sorted into screen tiles, until they
 ** are rasterised (at the latest before a clear, a read-back or a line).
+** A clear waits with them and is done tile by tile at the next flush.
 **
 ** Every tile keeps the indices of the triangles that touch it, in the order
 ** they were drawn. A flush hands each non-empty tile to one thread, which
@@ -53,6 +54,17 @@ static void raster_tile(void *arg, int item)
     ff_rect rect = { tx * FF_TILE, ty * FF_TILE, (tx + 1) * FF_TILE, (ty + 1) * FF_TILE };
     if (rect.x1 > job->ctx->width) rect.x1 = job->ctx->width;
     if (rect.y1 > job->ctx->height) rect.y1 = job->ctx->height;
+    if (b->clear_pending) {
+        const int w = rect.x1 - rect.x0;
+        for (int y = rect.y0; y < rect.y1; y++) {
+            const size_t row = (size_t)y * (size_t)job->ctx->width + (size_t)rect.x0;
+            uint32_t *color = job->target.color + row, *depth = job->target.depth + row;
+            for (int x = 0; x < w; x++) {
+                color[x] = b->clear_rgba;
+                depth[x] = 0xFFFFFFu;       /* depth 1.0 in 24 bits */
+            }
+        }
+    }
     const ff_tile_list *list = &b->tiles[tile];
     for (uint32_t i = 0; i < list->count; i++)
         ff_raster_triangle(&b->tris[list->index[i]], &rect, ff_fragment_block, (void *)&job->target);
@@ -62,14 +74,22 @@ void ff_bins_flush(ff_context *ctx)
 {
     ff_draws_flush(ctx);        /* draw calls still waiting come first */
     ff_bins *b = &ctx->bins;
-    if (b->count == 0) return;
+    if (b->count == 0 && !b->clear_pending) return;
     int used = 0;
     for (int i = 0; i < b->tiles_x * b->tiles_y; i++)
-        if (b->tiles[i].count) b->used[used++] = i;
+        if (b->tiles[i].count || b->clear_pending) b->used[used++] = i;
     flush_job job = { ctx, { ctx->width, ctx->height, ctx->color, ctx->depth } };
     ff_workers_run(ctx->workers, raster_tile, &job, used);
     for (int i = 0; i < used; i++) b->tiles[b->used[i]].count = 0;
     b->count = 0;
+    b->clear_pending = 0;
+}
+
+void ff_bins_clear(ff_context *ctx, uint32_t rgba)
+{
+    ff_bins_flush(ctx);         /* what was drawn before the clear, and an earlier clear */
+    ctx->bins.clear_pending = 1;
+    ctx->bins.clear_rgba = rgba;
 }
 
 static int push_index(ff_tile_list *list, uint32_t index)

@@ -115,27 +115,41 @@ void ff_clear_color(ff_context *ctx, float r, float g, float b, float a)
 
 void ff_clear(ff_context *ctx)
 {
-    ff_bins_flush(ctx);
     const float *c = ctx->clear_color;
-    uint32_t rgba = ff_unorm8(c[0]) | ff_unorm8(c[1]) << 8 | ff_unorm8(c[2]) << 16 |
-                    ff_unorm8(c[3]) << 24;
-    size_t n = (size_t)ctx->width * (size_t)ctx->height;
-    for (size_t i = 0; i < n; i++) {
-        ctx->color[i] = rgba;
-        ctx->depth[i] = 0xFFFFFFu;      /* depth 1.0 in 24 bits */
+    const uint32_t rgba = ff_unorm8(c[0]) | ff_unorm8(c[1]) << 8 | ff_unorm8(c[2]) << 16 |
+                          ff_unorm8(c[3]) << 24;
+    ff_bins_clear(ctx, rgba);   /* done tile by tile, on the threads, at the next flush */
+}
+
+/* ff_read_rgb converts bands of rows on the threads: the frame is large
+** (8 MB at 1920x1080) and the work is only memory traffic. */
+enum { READ_BAND_ROWS = 64 };
+
+typedef struct read_job {
+    const ff_context *ctx;
+    uint8_t *rgb;
+} read_job;
+
+static void read_band(void *arg, int item)
+{
+    const read_job *job = arg;
+    const ff_context *ctx = job->ctx;
+    const size_t w = (size_t)ctx->width;
+    const int y0 = item * READ_BAND_ROWS;
+    const int y1 = y0 + READ_BAND_ROWS < ctx->height ? y0 + READ_BAND_ROWS : ctx->height;
+    for (size_t i = (size_t)y0 * w; i < (size_t)y1 * w; i++) {
+        const uint32_t p = ctx->color[i];
+        job->rgb[3 * i] = (uint8_t)p;
+        job->rgb[3 * i + 1] = (uint8_t)(p >> 8);
+        job->rgb[3 * i + 2] = (uint8_t)(p >> 16);
     }
 }
 
 void ff_read_rgb(ff_context *ctx, uint8_t *rgb)
 {
     ff_bins_flush(ctx);
-    size_t n = (size_t)ctx->width * (size_t)ctx->height;
-    for (size_t i = 0; i < n; i++) {
-        uint32_t p = ctx->color[i];
-        rgb[3 * i] = (uint8_t)p;
-        rgb[3 * i + 1] = (uint8_t)(p >> 8);
-        rgb[3 * i + 2] = (uint8_t)(p >> 16);
-    }
+    read_job job = { ctx, rgb };
+    ff_workers_run(ctx->workers, read_band, &job, (ctx->height + READ_BAND_ROWS - 1) / READ_BAND_ROWS);
 }
 
 /* ---- matrices -------------------------------------------------------------- */

@@ -71,7 +71,12 @@ typedef struct ff_bins {
     size_t count;
     int tiles_x, tiles_y;
     ff_tile_list *tiles;
-    int *used;                  /* scratch: the non-empty tiles of a flush */
+    int *used;                  /* scratch: the tiles a flush works on */
+    /* A clear waits here too: each tile is cleared by the thread that draws
+    ** it, at the next flush, just before its triangles (and while it is in
+    ** that thread's cache); tiles with nothing to draw are cleared then too. */
+    int clear_pending;
+    uint32_t clear_rgba;
 } ff_bins;
 
 struct ff_workers;
@@ -274,8 +279,11 @@ int ff_bins_init(ff_bins *b, int width, int height);
 void ff_bins_free(ff_bins *b);
 /* Queues a set-up triangle (flushing first when the queue is full). */
 void ff_bins_add(ff_context *ctx, const ff_tri *tri);
-/* Rasterises everything queued, tiles on the context's threads. */
+/* Rasterises everything queued (after the pending clear, if any), tiles on
+** the context's threads. */
 void ff_bins_flush(ff_context *ctx);
+/* Queues a clear of every pixel to rgba and depth 1, after what is queued. */
+void ff_bins_clear(ff_context *ctx, uint32_t rgba);
 
 /* ---- rasterisation (raster.c) ----------------------------------------------- */
 

@@ -161,7 +161,7 @@ void ff_texture_sample_quad(const ff_texture *tex, const float s[4], const float
             if (lambda >= (float)qmax) {
                 level_a = qmax;
             } else {
-                const float fl = floorf(lambda);
+                const float fl = ff_floorf(lambda);
                 level_a = (int)fl;
                 level_b = level_a + 1;
                 blend = (int)((lambda - fl) * 256.0f);     /* 8-bit weight */

@@ -1,7 +1,7 @@
 /*
 ** bin.c: set-up triangles wait here, sorted into screen tiles, until they
 ** are rasterised (at the latest before a clear, a read-back or a line).
-** A clear waits with them and is done tile by tile at the next flush.
+** A clear waits with them and is done at the next flush, on all threads.
 **
 ** Every tile keeps the indices of the triangles that touch it, in the order
 ** they were drawn. A flush hands each non-empty tile to one thread, which
@@ -45,6 +45,21 @@ typedef struct flush_job {
     ff_fragment_target target;
 } flush_job;
 
+/* A pending clear, done in bands of FF_TILE whole rows (one per item):
+** long runs of stores, which the memory system likes better than tile-sized
+** pieces of many rows, on all threads. */
+static void clear_band(void *arg, int item)
+{
+    const flush_job *job = arg;
+    const ff_context *ctx = job->ctx;
+    const size_t w = (size_t)ctx->width;
+    const int y0 = item * FF_TILE, y1 = y0 + FF_TILE < ctx->height ? y0 + FF_TILE : ctx->height;
+    const uint32_t rgba = ctx->bins.clear_rgba;
+    uint32_t *color = job->target.color, *depth = job->target.depth;
+    for (size_t i = (size_t)y0 * w; i < (size_t)y1 * w; i++) color[i] = rgba;
+    for (size_t i = (size_t)y0 * w; i < (size_t)y1 * w; i++) depth[i] = 0xFFFFFFu;  /* depth 1.0 */
+}
+
 static void raster_tile(void *arg, int item)
 {
     const flush_job *job = arg;
@@ -54,17 +69,6 @@ static void raster_tile(void *arg, int item)
     ff_rect rect = { tx * FF_TILE, ty * FF_TILE, (tx + 1) * FF_TILE, (ty + 1) * FF_TILE };
     if (rect.x1 > job->ctx->width) rect.x1 = job->ctx->width;
     if (rect.y1 > job->ctx->height) rect.y1 = job->ctx->height;
-    if (b->clear_pending) {
-        const int w = rect.x1 - rect.x0;
-        for (int y = rect.y0; y < rect.y1; y++) {
-            const size_t row = (size_t)y * (size_t)job->ctx->width + (size_t)rect.x0;
-            uint32_t *color = job->target.color + row, *depth = job->target.depth + row;
-            for (int x = 0; x < w; x++) {
-                color[x] = b->clear_rgba;
-                depth[x] = 0xFFFFFFu;       /* depth 1.0 in 24 bits */
-            }
-        }
-    }
     const ff_tile_list *list = &b->tiles[tile];
     for (uint32_t i = 0; i < list->count; i++)
         ff_raster_triangle(&b->tris[list->index[i]], &rect, ff_fragment_block, (void *)&job->target);
@@ -75,10 +79,11 @@ void ff_bins_flush(ff_context *ctx)
     ff_draws_flush(ctx);        /* draw calls still waiting come first */
     ff_bins *b = &ctx->bins;
     if (b->count == 0 && !b->clear_pending) return;
+    flush_job job = { ctx, { ctx->width, ctx->height, ctx->color, ctx->depth } };
+    if (b->clear_pending) ff_workers_run(ctx->workers, clear_band, &job, b->tiles_y);
     int used = 0;
     for (int i = 0; i < b->tiles_x * b->tiles_y; i++)
-        if (b->tiles[i].count || b->clear_pending) b->used[used++] = i;
-    flush_job job = { ctx, { ctx->width, ctx->height, ctx->color, ctx->depth } };
+        if (b->tiles[i].count) b->used[used++] = i;
     ff_workers_run(ctx->workers, raster_tile, &job, used);
     for (int i = 0; i < used; i++) b->tiles[b->used[i]].count = 0;
     b->count = 0;

@@ -118,7 +118,7 @@ void ff_clear(ff_context *ctx)
     const float *c = ctx->clear_color;
     const uint32_t rgba = ff_unorm8(c[0]) | ff_unorm8(c[1]) << 8 | ff_unorm8(c[2]) << 16 |
                           ff_unorm8(c[3]) << 24;
-    ff_bins_clear(ctx, rgba);   /* done tile by tile, on the threads, at the next flush */
+    ff_bins_clear(ctx, rgba);   /* done on the threads at the next flush */
 }
 
 /* ff_read_rgb converts bands of rows on the threads: the frame is large

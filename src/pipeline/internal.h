@@ -72,9 +72,8 @@ typedef struct ff_bins {
     int tiles_x, tiles_y;
     ff_tile_list *tiles;
     int *used;                  /* scratch: the tiles a flush works on */
-    /* A clear waits here too: each tile is cleared by the thread that draws
-    ** it, at the next flush, just before its triangles (and while it is in
-    ** that thread's cache); tiles with nothing to draw are cleared then too. */
+    /* A clear waits here too, and is done at the next flush, before the
+    ** triangles queued after it, in bands of rows on all threads. */
     int clear_pending;
     uint32_t clear_rgba;
 } ff_bins;

@@ -25,7 +25,7 @@ endif
 $(BUILD)/config.mk: scripts/deps.sh
 	@sh scripts/deps.sh $@
 
-.PHONY: all deps test check check-asan check-tsan check-valgrind fuzz fuzz-ci fuzz-deps conformance bench demo clean install help textures models golden
+.PHONY: all deps test check check-asan check-tsan check-valgrind check-vertex-cache fuzz fuzz-ci fuzz-deps conformance bench demo clean install help textures models golden
 
 all: $(BUILD)/generator $(BUILD)/render-frame models
 
@@ -147,6 +147,7 @@ test check: $(TEST_BIN) $(BUILD)/generator $(BUILD)/render-frame $(CONFORMANCE) 
 	sh tests/malformed.sh $(BUILD) || failed=$$((failed + 1)); \
 	echo "== golden frames"; \
 	sh tests/golden.sh $(BUILD) || failed=$$((failed + 1)); \
+	$(MAKE) -s check-vertex-cache || failed=$$((failed + 1)); \
 	echo "== $(CONFORMANCE) (against Mesa llvmpipe)"; \
 	ASAN_OPTIONS=detect_leaks=0 ./$(CONFORMANCE) --quiet --out $(BUILD)/conformance-out \
 	    --scenes tests/conformance_scenes.txt --peers $(FF_SHARED)/peers --search $(BUILD)/peers-assets/a/b \
@@ -160,6 +161,14 @@ check-asan:
 	$(MAKE) BUILD=$(BUILD)/asan SAN="-fsanitize=address,undefined,float-cast-overflow -fno-omit-frame-pointer -fno-sanitize-recover=all" CFLAGS="-O1 -g" test
 
 # Writes golden/*.png again from golden/golden.txt (after a deliberate change).
+# The golden frames again from a renderer whose vertex cache has 2 slots:
+# the rare path where vertices of one triangle share a slot is then taken
+# all the time, and must not change a byte.
+check-vertex-cache: models
+	$(MAKE) -s BUILD=$(BUILD)/cache2 CFLAGS="$(CFLAGS) -DFF_VERTEX_CACHE_SIZE=2" \
+	    $(BUILD)/cache2/render-frame $(BUILD)/cache2/imgcmp
+	sh tests/golden.sh $(BUILD)/cache2
+
 golden: $(BUILD)/render-frame $(BUILD)/imgcmp models
 	sh tests/golden.sh $(BUILD) --update
 

@@ -394,13 +394,18 @@ static void setup_and_emit(const ff_vertex_state *vs, const ff_clipvert *a, cons
 ** view and covers a pixel centre. On a finely tessellated model most
 ** triangles are one of those, and lighting is the vertex stage's dearest
 ** part. The colour is the same whenever it is computed. */
-#define VERTEX_CACHE_SIZE 256       /* a power of two; 31 KB on the stack */
+/* A power of two; 256 entries are 31 KB on the stack. make test also
+** builds the renderer with 2 (-DFF_VERTEX_CACHE_SIZE=2), where vertices of
+** one triangle keep meeting in a slot, and checks the golden frames again. */
+#ifndef FF_VERTEX_CACHE_SIZE
+#define FF_VERTEX_CACHE_SIZE 256
+#endif
+#define VERTEX_CACHE_SIZE FF_VERTEX_CACHE_SIZE
 
 typedef struct vertex_cache {
     uint32_t key[VERTEX_CACHE_SIZE][8];
     ff_clipvert out[VERTEX_CACHE_SIZE];
     ff_window_vertex win[VERTEX_CACHE_SIZE];    /* set if code is 0 (inside the view) */
-    size_t owner[VERTEX_CACHE_SIZE];            /* the vertex (index in the draw call) last given */
     unsigned char code[VERTEX_CACHE_SIZE];      /* ff_clip_outcode of out */
     unsigned char valid[VERTEX_CACHE_SIZE];     /* out->clip and code are set */
     unsigned char shaded[VERTEX_CACHE_SIZE];    /* so are out->color and out->tex */
@@ -411,79 +416,97 @@ typedef struct vertex_input {
     const float *pos, *nrm, *uv;
 } vertex_input;
 
-/* Vertex j's clip position (and, if the cache has them, colour and texture
-** coordinates: returns 1 then) into out, its outcode into code, its window
-** position into win if it is inside the view (code 0), the cache slot that
-** holds it into slot. */
-static int vertex_position_cached(vertex_cache *cache, const ff_vertex_state *vs,
-                                  const vertex_input *in, size_t j, ff_clipvert *out,
-                                  ff_window_vertex *win, unsigned *code, unsigned *slot)
+static inline uint32_t float_bits(float f)
+{
+    uint32_t u;
+    memcpy(&u, &f, sizeof u);
+    return u;
+}
+
+/* Makes the cache slot of vertex j hold its clip position, outcode and (if
+** inside the view) window position, computing them on a miss; returns the
+** slot. The results are used where they lie, not copied out: copies of
+** freshly written records cost store-forwarding stalls. */
+static unsigned vertex_position_cached(vertex_cache *cache, const ff_vertex_state *vs,
+                                       const vertex_input *in, size_t j)
 {
     const float *pos = in->pos + 3 * j;
-    uint32_t key[8] = { 0 };
-    memcpy(key, pos, 3 * sizeof *pos);
-    if (in->nrm) memcpy(key + 3, in->nrm + 3 * j, 3 * sizeof *pos);
-    if (in->uv) memcpy(key + 6, in->uv + 2 * j, 2 * sizeof *pos);
-    const uint32_t h = key[0] * 0x9E3779B1u ^ key[1] * 0x85EBCA77u ^ key[2] * 0xC2B2AE3Du ^
-                       key[3] * 0x27D4EB2Fu ^ key[4] ^ key[5] * 0x165667B1u ^ key[6] ^ key[7];
+    /* The key's eight words are kept in variables, not built in memory and
+    ** read back wider (another such stall). */
+    const float *nrm = in->nrm ? in->nrm + 3 * j : NULL, *uv = in->uv ? in->uv + 2 * j : NULL;
+    const uint32_t k0 = float_bits(pos[0]), k1 = float_bits(pos[1]), k2 = float_bits(pos[2]);
+    const uint32_t k3 = nrm ? float_bits(nrm[0]) : 0, k4 = nrm ? float_bits(nrm[1]) : 0;
+    const uint32_t k5 = nrm ? float_bits(nrm[2]) : 0;
+    const uint32_t k6 = uv ? float_bits(uv[0]) : 0, k7 = uv ? float_bits(uv[1]) : 0;
+    const uint32_t h = k0 * 0x9E3779B1u ^ k1 * 0x85EBCA77u ^ k2 * 0xC2B2AE3Du ^
+                       k3 * 0x27D4EB2Fu ^ k4 ^ k5 * 0x165667B1u ^ k6 ^ k7;
     const unsigned s = (h ^ h >> 15 ^ h >> 23) & (VERTEX_CACHE_SIZE - 1);
-    *slot = s;
-    cache->owner[s] = j;
-    if (cache->valid[s] && memcmp(cache->key[s], key, sizeof key) == 0) {
-        *out = cache->out[s];
-        *code = cache->code[s];
-        if (*code == 0) *win = cache->win[s];
-        return cache->shaded[s];
-    }
+    uint32_t *key = cache->key[s];
+    if (cache->valid[s] && ((key[0] ^ k0) | (key[1] ^ k1) | (key[2] ^ k2) | (key[3] ^ k3) |
+                            (key[4] ^ k4) | (key[5] ^ k5) | (key[6] ^ k6) | (key[7] ^ k7)) == 0)
+        return s;
+    key[0] = k0, key[1] = k1, key[2] = k2, key[3] = k3;
+    key[4] = k4, key[5] = k5, key[6] = k6, key[7] = k7;
+    ff_clipvert *out = &cache->out[s];
     ff_vertex_position(vs, pos, out->clip);
-    memcpy(cache->key[s], key, sizeof key);
-    cache->out[s] = *out;
-    *code = cache->code[s] = (unsigned char)ff_clip_outcode(out->clip);
-    if (*code == 0) {
-        ff_setup_vertex(&vs->raster, out, win);
-        cache->win[s] = *win;
-    }
+    cache->code[s] = (unsigned char)ff_clip_outcode(out->clip);
+    if (cache->code[s] == 0) ff_setup_vertex(&vs->raster, out, &cache->win[s]);
     cache->valid[s] = 1;
     cache->shaded[s] = 0;
-    return 0;
+    return s;
 }
 
-/* Adds colour and texture coordinates to vertex j's out, and to its cache
-** slot if the slot still holds it (another vertex of the same triangle may
-** have taken it since). */
-static void vertex_shade_cached(vertex_cache *cache, const ff_vertex_state *vs,
-                                const vertex_input *in, size_t j, unsigned slot, ff_clipvert *out)
-{
-    ff_vertex_shade(vs, in->pos + 3 * j, in->nrm ? in->nrm + 3 * j : NULL,
-                    in->uv ? in->uv + 2 * j : NULL, out);
-    if (cache->owner[slot] == j) {
-        cache->out[slot] = *out;
-        cache->shaded[slot] = 1;
-    }
-}
-
-/* Triangle t's three vertices as the cache has them. */
+/* Triangle t's three vertices: where their records are (in the cache, or
+** in `own` when two of them share a slot), and their outcodes. */
 typedef struct tri_vertices {
-    ff_clipvert cv[3];
-    ff_window_vertex win[3];    /* when the triangle is wholly inside */
+    ff_clipvert *cv[3];
+    const ff_window_vertex *win[3];     /* when the triangle is wholly inside */
     unsigned code[3], slot[3];
-    int shaded[3];
+    int cached[3];                      /* cv[k] is the cache's record */
+    ff_clipvert own[3];
+    ff_window_vertex own_win[3];
 } tri_vertices;
 
 static void positions3(vertex_cache *cache, const ff_vertex_state *vs, const vertex_input *in,
                        size_t t, tri_vertices *tv)
 {
-    for (int k = 0; k < 3; k++)
-        tv->shaded[k] = vertex_position_cached(cache, vs, in, 3 * t + (size_t)k, &tv->cv[k],
-                                               &tv->win[k], &tv->code[k], &tv->slot[k]);
+    for (int k = 0; k < 3; k++) {
+        const unsigned s = vertex_position_cached(cache, vs, in, 3 * t + (size_t)k);
+        tv->slot[k] = s;
+        tv->cv[k] = &cache->out[s];
+        tv->win[k] = &cache->win[s];
+        tv->code[k] = cache->code[s];
+        tv->cached[k] = 1;
+    }
+    /* A vertex whose slot a later one of this triangle took is made again
+    ** in the triangle's own storage (the same values: the stage is a pure
+    ** function of its inputs). Rare: two of three vertices in one slot. */
+    for (int k = 0; k < 2; k++)
+        if (tv->slot[k] == tv->slot[k + 1] || (k == 0 && tv->slot[0] == tv->slot[2])) {
+            const size_t j = 3 * t + (size_t)k;
+            ff_clipvert *v = &tv->own[k];
+            ff_vertex_position(vs, in->pos + 3 * j, v->clip);
+            tv->code[k] = ff_clip_outcode(v->clip);
+            if (tv->code[k] == 0) ff_setup_vertex(&vs->raster, v, &tv->own_win[k]);
+            tv->cv[k] = v;
+            tv->win[k] = &tv->own_win[k];
+            tv->cached[k] = 0;
+        }
 }
 
+/* Colour and texture coordinates for the three vertices, computed unless
+** the cache has them. */
 static void shade3(vertex_cache *cache, const ff_vertex_state *vs, const vertex_input *in,
                    size_t t, tri_vertices *tv)
 {
-    for (int k = 0; k < 3; k++)
-        if (!tv->shaded[k])
-            vertex_shade_cached(cache, vs, in, 3 * t + (size_t)k, tv->slot[k], &tv->cv[k]);
+    for (int k = 0; k < 3; k++) {
+        const unsigned s = tv->slot[k];
+        if (tv->cached[k] && cache->shaded[s]) continue;
+        const size_t j = 3 * t + (size_t)k;
+        ff_vertex_shade(vs, in->pos + 3 * j, in->nrm ? in->nrm + 3 * j : NULL,
+                        in->uv ? in->uv + 2 * j : NULL, tv->cv[k]);
+        if (tv->cached[k]) cache->shaded[s] = 1;
+    }
 }
 
 /* Triangles [first, last) of a draw call through the vertex stage, clipping
@@ -505,15 +528,15 @@ static void process_triangles(const ff_vertex_state *vs, size_t first, size_t la
             /* Wholly inside: set-up's first half decides before lighting. */
             ff_tri tri;
             ff_setup_geometry g;
-            if (!ff_setup_coverage(&vs->raster, &tv.win[0], &tv.win[1], &tv.win[2], &tri, &g))
+            if (!ff_setup_coverage(&vs->raster, tv.win[0], tv.win[1], tv.win[2], &tri, &g))
                 continue;
             shade3(&cache, vs, &in, t, &tv);
-            ff_setup_attributes(&g, &tv.cv[0], &tv.cv[1], &tv.cv[2], &tri);
+            ff_setup_attributes(&g, tv.cv[0], tv.cv[1], tv.cv[2], &tri);
             emit(sink, &tri);
             continue;
         }
         shade3(&cache, vs, &in, t, &tv);
-        const ff_clipvert *v[3] = { &tv.cv[0], &tv.cv[1], &tv.cv[2] };
+        const ff_clipvert *v[3] = { tv.cv[0], tv.cv[1], tv.cv[2] };
         ff_clipvert poly[FF_CLIP_MAX_VERTS];
         const int n = ff_clip_triangle_coded(v, code, poly);
         /* The clipped polygon as the fan (p[k-1], p[k], p[0]), Mesa's order with
@@ -725,7 +748,7 @@ void ff_draw_triangles(ff_context *ctx, size_t count, const float *pos, const fl
             tri_vertices tv;
             positions3(&cache, &vs, &in, t, &tv);
             shade3(&cache, &vs, &in, t, &tv);
-            const ff_clipvert *v[3] = { &tv.cv[0], &tv.cv[1], &tv.cv[2] };
+            const ff_clipvert *v[3] = { tv.cv[0], tv.cv[1], tv.cv[2] };
             draw_triangle_edges(ctx, v);
         }
         return;

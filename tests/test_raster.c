@@ -322,6 +322,54 @@ static void test_depth_ordering(void **state)
     ff_context_destroy(c);
 }
 
+/* A clear waits with the queued triangles (bin.c) and must keep its place
+** in the order of calls, on any number of threads and tiles. */
+static void test_clear_order(void **state)
+{
+    (void)state;
+    for (int threads = 1; threads <= 3; threads += 2) {
+        ff_context *c;
+        ff_error err;
+        enum { CW = 150, CH = 70 };         /* 3 x 2 tiles, the last ones partial */
+        assert_int_equal(ff_context_create(&c, CW, CH, &err), 0);
+        ff_set_threads(c, threads);
+        static uint8_t rgb[CW * CH * 3];
+        const float whole[] = { -1, -1, 0, 3, -1, 0, -1, 3, 0 };
+        /* Drawn, then cleared before anything is read: the clear wins. */
+        ff_color(c, 1, 0, 0, 1);
+        ff_draw_triangles(c, 3, whole, NULL, NULL);
+        ff_clear_color(c, 0, 0, 1, 1);
+        ff_clear(c);
+        ff_read_rgb(c, rgb);
+        for (int i = 0; i < CW * CH; i++) assert_int_equal(rgb[3 * i + 2], 255);
+        /* Two clears in a row: the second wins; a triangle after it shows. */
+        ff_clear_color(c, 1, 1, 1, 1);
+        ff_clear(c);
+        ff_clear_color(c, 0, 0, 0, 1);
+        ff_clear(c);
+        ff_color(c, 0, 1, 0, 1);
+        const float left[] = { -1, -1, 0, 0, -1, 0, -1, 1, 0 };
+        ff_draw_triangles(c, 3, left, NULL, NULL);
+        ff_read_rgb(c, rgb);
+        int green = 0, black = 0;
+        for (int i = 0; i < CW * CH; i++) {
+            if (rgb[3 * i] == 0 && rgb[3 * i + 1] == 255 && rgb[3 * i + 2] == 0) green++;
+            else if (rgb[3 * i] == 0 && rgb[3 * i + 1] == 0 && rgb[3 * i + 2] == 0) black++;
+        }
+        assert_int_equal(green + black, CW * CH);
+        assert_true(green > CW * CH / 5 && green < CW * CH / 3);     /* a quarter */
+        /* The depth buffer is cleared too: the same depth draws again. */
+        ff_enable(c, FF_DEPTH_TEST, 1);
+        ff_draw_triangles(c, 3, whole, NULL, NULL);
+        ff_clear(c);
+        ff_color(c, 1, 0, 0, 1);
+        ff_draw_triangles(c, 3, whole, NULL, NULL);
+        ff_read_rgb(c, rgb);
+        for (int i = 0; i < CW * CH; i++) assert_int_equal(rgb[3 * i], 255);
+        ff_context_destroy(c);
+    }
+}
+
 static void test_unorm8_rounding(void **state)
 {
     (void)state;
@@ -345,6 +393,7 @@ int main(void)
         cmocka_unit_test(test_degenerate_and_tiny),
         cmocka_unit_test(test_perspective_correct),
         cmocka_unit_test(test_depth_ordering),
+        cmocka_unit_test(test_clear_order),
         cmocka_unit_test(test_unorm8_rounding),
     };
     return cmocka_run_group_tests_name("raster", tests, setup, teardown);

@@ -581,7 +581,7 @@ static void draw_triangle_edges(const ff_context *ctx, const ff_clipvert *v[3])
 /* Work is cut into chunks of at most CHUNK triangles of one draw call; each
 ** chunk is set up into its own buffer, and the buffers are queued in chunk
 ** order, so the bins see exactly the order one thread would have given them. */
-enum { CHUNK = 1024, BATCH_TRIANGLES = 8192 };
+enum { CHUNK = 1024, BATCH_TRIANGLES = 16384 };
 
 typedef struct chunk {
     const ff_vertex_state *vs;
@@ -602,13 +602,33 @@ static void run_chunk(void *arg, int item)
     process_triangles(c->vs, c->first, c->last, c->pos, c->nrm, c->uv, &job->sinks[item]);
 }
 
-/* Runs chunks on the pool, a group at a time, and queues their triangles. */
+/* Runs chunks on the pool, a group at a time, and queues their triangles.
+** A group is as many chunks as hold about GROUP_TRIANGLES triangles (their
+** set-up records wait in the chunks' buffers, a few megabytes): few enough
+** to bound the memory, many enough that waking the threads (tens of
+** microseconds here) is paid rarely; many small draw calls come as many
+** small chunks. */
+enum { GROUP_TRIANGLES = 16384, GROUP_CHUNKS_MAX = 256 };
+
+static void free_sinks(ff_context *ctx)
+{
+    if (!ctx->sinks) return;
+    for (size_t i = 0; i < GROUP_CHUNKS_MAX; i++) free(ctx->sinks[i].tris);
+    free(ctx->sinks);
+    ctx->sinks = NULL;
+}
+
 static void run_chunks(ff_context *ctx, const chunk *chunks, size_t n)
 {
-    const size_t group = (size_t)ctx->threads * 4;
-    tri_sink *sinks = calloc(group, sizeof *sinks);
-    for (size_t c = 0; c < n; c += group) {
-        const size_t m = n - c < group ? n - c : group;
+    const size_t group = GROUP_CHUNKS_MAX;
+    /* The buffers are kept for the next group and draw call: allocating
+    ** and first touching them again each time cost page faults. */
+    if (!ctx->sinks) ctx->sinks = calloc(group, sizeof *ctx->sinks);
+    tri_sink *sinks = ctx->sinks;
+    for (size_t c = 0, m; c < n; c += m) {
+        size_t triangles = 0;
+        for (m = 0; c + m < n && m < group && triangles < GROUP_TRIANGLES; m++)
+            triangles += chunks[c + m].last - chunks[c + m].first;
         if (sinks) {
             chunk_job job = { chunks + c, sinks };
             ff_workers_run(ctx->workers, run_chunk, &job, (int)m);
@@ -625,9 +645,13 @@ static void run_chunks(ff_context *ctx, const chunk *chunks, size_t n)
             for (size_t k = 0; k < sinks[i].count; k++) ff_bins_add(ctx, &sinks[i].tris[k]);
         }
     }
+    /* But not without bound: a group holds about GROUP_TRIANGLES set-up
+    ** triangles; buffers grown far past that (chunks of different sizes
+    ** over time) are given back. */
+    size_t held = 0;
     if (sinks)
-        for (size_t i = 0; i < group; i++) free(sinks[i].tris);
-    free(sinks);
+        for (size_t i = 0; i < group; i++) held += sinks[i].cap;
+    if (held > 4 * GROUP_TRIANGLES) free_sinks(ctx);
 }
 
 /* Small draw calls wait here with everything they need (GL reads a draw
@@ -655,6 +679,7 @@ static void free_draws(pending_draw *d, size_t n)
 
 void ff_draws_free(ff_context *ctx)
 {
+    free_sinks(ctx);
     if (!ctx->batch) return;
     free_draws(ctx->batch->draws, ctx->batch->count);
     free(ctx->batch->draws);

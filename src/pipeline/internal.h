@@ -86,6 +86,7 @@ struct ff_context {
     int threads;
     struct ff_workers *workers; /* NULL with one thread */
     struct ff_draw_batch *batch;/* small draw calls waiting for their vertex stage */
+    struct tri_sink *sinks;     /* the chunks' set-up buffers, kept between groups */
     ff_bins bins;
     uint32_t *color;            /* RGBA8 (R in the low byte), rows top to bottom */
     uint32_t *depth;            /* 24-bit depth values, rows top to bottom */

@@ -660,29 +660,27 @@ static void run_chunks(ff_context *ctx, const chunk *chunks, size_t n)
 typedef struct pending_draw {
     ff_vertex_state vs;
     size_t triangles;
-    float *pos, *nrm, *uv;
+    size_t pos, nrm, uv;        /* offsets of the copies in the batch's arena; NONE: absent */
 } pending_draw;
+
+#define NONE ((size_t)-1)
 
 struct ff_draw_batch {
     pending_draw *draws;
     size_t count, cap, triangles;
+    /* The copied arrays, one after another in one buffer that is kept from
+    ** batch to batch (a malloc and a free per array cost more than the
+    ** copy). Offsets, not pointers: the buffer moves when it grows. */
+    float *arena;
+    size_t used, room;
 };
-
-static void free_draws(pending_draw *d, size_t n)
-{
-    for (size_t i = 0; i < n; i++) {
-        free(d[i].pos);
-        free(d[i].nrm);
-        free(d[i].uv);
-    }
-}
 
 void ff_draws_free(ff_context *ctx)
 {
     free_sinks(ctx);
     if (!ctx->batch) return;
-    free_draws(ctx->batch->draws, ctx->batch->count);
     free(ctx->batch->draws);
+    free(ctx->batch->arena);
     free(ctx->batch);
     ctx->batch = NULL;
 }
@@ -694,41 +692,55 @@ void ff_draws_flush(ff_context *ctx)
     /* Taken out of the context first: queuing may flush the bins, which
     ** comes back here and must find nothing waiting. */
     pending_draw *draws = b->draws;
-    const size_t count = b->count;
+    const size_t count = b->count, cap = b->cap, room = b->room;
+    float *arena = b->arena;
     b->draws = NULL;
-    b->count = b->cap = b->triangles = 0;
+    b->arena = NULL;
+    b->count = b->cap = b->triangles = b->used = b->room = 0;
     size_t n = 0;
     for (size_t i = 0; i < count; i++) n += (draws[i].triangles + CHUNK - 1) / CHUNK;
     chunk *chunks = malloc((n ? n : 1) * sizeof *chunks);
-    if (chunks) {
-        size_t k = 0;
-        for (size_t i = 0; i < count; i++)
-            for (size_t f = 0; f < draws[i].triangles; f += CHUNK)
-                chunks[k++] = (chunk){ &draws[i].vs, draws[i].pos, draws[i].nrm, draws[i].uv, f,
-                                       f + CHUNK < draws[i].triangles ? f + CHUNK : draws[i].triangles };
-        run_chunks(ctx, chunks, n);
-    } else {
-        for (size_t i = 0; i < count; i++) {
+    for (size_t i = 0, k = 0; i < count; i++) {
+        const pending_draw *d = &draws[i];
+        const float *pos = d->pos == NONE ? NULL : arena + d->pos;
+        const float *nrm = d->nrm == NONE ? NULL : arena + d->nrm;
+        const float *uv = d->uv == NONE ? NULL : arena + d->uv;
+        if (!chunks) {
             tri_sink direct = { ctx, NULL, 0, 0, 0 };
-            process_triangles(&draws[i].vs, 0, draws[i].triangles, draws[i].pos, draws[i].nrm,
-                              draws[i].uv, &direct);
+            process_triangles(&d->vs, 0, d->triangles, pos, nrm, uv, &direct);
+            continue;
         }
+        for (size_t f = 0; f < d->triangles; f += CHUNK)
+            chunks[k++] = (chunk){ &d->vs, pos, nrm, uv, f,
+                                   f + CHUNK < d->triangles ? f + CHUNK : d->triangles };
     }
+    if (chunks) run_chunks(ctx, chunks, n);
     free(chunks);
-    free_draws(draws, count);
-    free(draws);
+    /* The buffers go back to the batch for the next draw calls. */
+    b->draws = draws;
+    b->cap = cap;
+    b->arena = arena;
+    b->room = room;
 }
 
-static float *copy_floats(const float *src, size_t n, int *failed)
+/* Copies n floats to the arena; returns their offset, NONE for no array,
+** or -2 (as size_t) when memory runs out. */
+#define NO_MEMORY ((size_t)-2)
+
+static size_t arena_copy(struct ff_draw_batch *b, const float *src, size_t n)
 {
-    if (!src) return NULL;
-    float *dst = malloc(n * sizeof *dst);
-    if (!dst) {
-        *failed = 1;
-        return NULL;
+    if (!src) return NONE;
+    if (b->room - b->used < n) {
+        size_t room = b->room ? 2 * b->room : 65536;
+        while (room - b->used < n) room *= 2;
+        float *grown = realloc(b->arena, room * sizeof *grown);
+        if (!grown) return NO_MEMORY;
+        b->arena = grown;
+        b->room = room;
     }
-    memcpy(dst, src, n * sizeof *dst);
-    return dst;
+    memcpy(b->arena + b->used, src, n * sizeof *src);
+    b->used += n;
+    return b->used - n;
 }
 
 /* Adds a small draw call to the batch; returns -1 (nothing added) when
@@ -745,11 +757,11 @@ static int defer(ff_context *ctx, const ff_vertex_state *vs, size_t triangles, c
         b->draws = grown;
         b->cap = cap;
     }
-    int failed = 0;
-    pending_draw d = { *vs, triangles, copy_floats(pos, 9 * triangles, &failed),
-                       copy_floats(nrm, 9 * triangles, &failed), copy_floats(uv, 6 * triangles, &failed) };
-    if (failed) {
-        free_draws(&d, 1);
+    const size_t used = b->used;
+    pending_draw d = { *vs, triangles, arena_copy(b, pos, 9 * triangles),
+                       arena_copy(b, nrm, 9 * triangles), arena_copy(b, uv, 6 * triangles) };
+    if (d.pos == NO_MEMORY || d.nrm == NO_MEMORY || d.uv == NO_MEMORY) {
+        b->used = used;
         return -1;
     }
     b->draws[b->count++] = d;

@@ -299,16 +299,25 @@ int main(int argc, char **argv)
     if (!quick && !no_mesa) run_mesa(self, "softpipe", 1, only, runs > 2 ? 2 : runs, sp);
 
     /* The previous run, for comparison. */
+    /* Each workload's line of the previous run is kept whole, so that a run
+    ** of some workloads (--only) leaves the others' figures in the file. */
     double prev[N_WORKLOADS] = { 0 };
+    char prev_line[N_WORKLOADS][256] = { { 0 } };
     mkdir("build/bench-results", 0777);
-    char key[64];
-    double v;
     char last_path[64];
     snprintf(last_path, sizeof last_path, "build/bench-results/last-t%d.txt", threads);
     FILE *pf = fopen(last_path, "r");
-    while (pf && fscanf(pf, "%63s %lf%*[^\n]", key, &v) == 2)
+    char line[256];
+    while (pf && fgets(line, sizeof line, pf)) {
+        char key[64];
+        double v;
+        if (sscanf(line, "%63s %lf", key, &v) != 2) continue;
         for (int i = 0; i < N_WORKLOADS; i++)
-            if (!strcmp(key, workloads[i].name)) prev[i] = v;
+            if (!strcmp(key, workloads[i].name)) {
+                prev[i] = v;
+                snprintf(prev_line[i], sizeof prev_line[i], "%s", line);
+            }
+    }
     if (pf) fclose(pf);
 
     printf("threads: %d (ours and llvmpipe: LP_NUM_THREADS=%d); softpipe is single-threaded\n",
@@ -319,7 +328,10 @@ int main(int argc, char **argv)
     if (!out) fprintf(stderr, "bench: cannot write %s: this run is not kept\n", last_path);
     for (int i = 0; i < N_WORKLOADS; i++) {
         const workload *w = &workloads[i];
-        if (only && strcmp(only, w->name)) continue;
+        if (only && strcmp(only, w->name)) {
+            if (out && prev_line[i][0]) fputs(prev_line[i], out);
+            continue;
+        }
         const double tris = (double)triangles_of(w), pix = (double)w->width * w->height;
         char last[32] = "-";
         if (prev[i] > 0) snprintf(last, sizeof last, "%.1f", prev[i]);

@@ -96,9 +96,8 @@ static void test_chain_sizes(void **state)
 ** the level of detail is magnification. */
 static int sample(const ff_texture *t, float s)
 {
-    const float S[4] = { s, s, s, s }, T[4] = { 0.5f, 0.5f, 0.5f, 0.5f };
-    uint32_t out[4];
-    ff_texture_sample_quad(t, S, T, 0xF, out);
+    const v4f S = { s, s, s, s }, T = { 0.5f, 0.5f, 0.5f, 0.5f };
+    const v4u out = ff_texture_sample_quad(t, S, T, 0xF);
     return (int)(out[0] & 0xFF);     /* red */
 }
 
@@ -134,10 +133,10 @@ static void test_wrap_and_bilinear(void **state)
 static int sample_lod(const ff_texture *t, float ds_x, float dt_x, float ds_y, float dt_y)
 {
     const float s0 = 0.3f, t0 = 0.6f;
-    const float S[4] = { s0, s0 + ds_x, s0 + ds_y, s0 + ds_x + ds_y };
-    const float T[4] = { t0, t0 + dt_x, t0 + dt_y, t0 + dt_x + dt_y };
-    uint32_t out[4];
-    ff_texture_sample_quad(t, S, T, 0x1, out);
+    const v4f S = { s0, s0 + ds_x, s0 + ds_y, s0 + ds_x + ds_y };
+    const v4f T = { t0, t0 + dt_x, t0 + dt_y, t0 + dt_x + dt_y };
+    const v4u out = ff_texture_sample_quad(t, S, T, 0x1);
+    assert_int_equal(out[1] | out[2] | out[3], 0);      /* pixels not in the mask */
     return (int)(out[0] & 0xFF);     /* red */
 }
 

@@ -158,6 +158,11 @@ static void test_filter(void **state)
         if (got != want) fail_msg("bilinear %08x %08x %08x %08x w %u %u: %08x, want %08x",
                                   t[0], t[1], t[2], t[3], wu, wv, got, want);
         assert_int_equal(ff_lerp_rgba(t[0], t[1], wu), want_lerp);
+        /* Four at once: lane 0 is (t0, t1), the others permutations. */
+        const v4u a4 = { t[0], t[2], t[1], t[3] }, b4 = { t[1], t[3], t[0], t[2] };
+        const v4u l4 = ff_lerp_rgba4(a4, b4, wu);
+        assert_int_equal(l4[0], want_lerp);
+        for (int k = 0; k < 4; k++) assert_int_equal(l4[k], ff_lerp_rgba_portable(a4[k], b4[k], wu));
         assert_int_equal(ff_bilinear_portable(t[0], t[1], t[2], t[3], wu, wv), want);
     }
     const uint8_t bytes[4] = { 1, 2, 3, 4 };

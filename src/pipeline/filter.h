@@ -19,6 +19,7 @@
 #if defined(__SSE2__)
 #include <emmintrin.h>
 #endif
+#include "vec4.h"
 
 /* A texel as stored (bytes R, G, B, A) to its packed value, on any byte order. */
 static inline uint32_t ff_rgba_load(const uint8_t *t)
@@ -94,13 +95,34 @@ static inline uint32_t ff_lerp_rgba_sse2(uint32_t a, uint32_t b, unsigned w)
 }
 #endif
 
+/* ff_lerp_rgba on four packed texels at once (the blend between mipmap
+** levels of a quad's four pixels). */
+static inline v4u ff_lerp_rgba4_portable(v4u a, v4u b, unsigned w)
+{
+    const v4u r = { ff_lerp_rgba_portable(a[0], b[0], w), ff_lerp_rgba_portable(a[1], b[1], w),
+                    ff_lerp_rgba_portable(a[2], b[2], w), ff_lerp_rgba_portable(a[3], b[3], w) };
+    return r;
+}
+
+#if defined(__SSE2__)
+static inline v4u ff_lerp_rgba4_sse2(v4u a, v4u b, unsigned w)
+{
+    const __m128i zero = _mm_setzero_si128(), A = (__m128i)a, B = (__m128i)b;
+    const __m128i lo = ff_sse2_lerp(_mm_unpacklo_epi8(A, zero), _mm_unpacklo_epi8(B, zero), w);
+    const __m128i hi = ff_sse2_lerp(_mm_unpackhi_epi8(A, zero), _mm_unpackhi_epi8(B, zero), w);
+    return (v4u)_mm_packus_epi16(lo, hi);
+}
+#endif
+
 /* What the sampler uses. */
 #if defined(__SSE2__)
 #define ff_bilinear ff_bilinear_sse2
 #define ff_lerp_rgba ff_lerp_rgba_sse2
+#define ff_lerp_rgba4 ff_lerp_rgba4_sse2
 #else
 #define ff_bilinear ff_bilinear_portable
 #define ff_lerp_rgba ff_lerp_rgba_portable
+#define ff_lerp_rgba4 ff_lerp_rgba4_portable
 #endif
 
 #endif

@@ -82,11 +82,7 @@ static void shade(const ff_fragment_target *t, const ff_tri *tri, const quad_pla
         /* Texture coordinates at all four pixels: the level of detail needs them. */
         const v4f s = eval4(&qp->s, qx, qy) / q;
         const v4f tt = eval4(&qp->t, qx, qy) / q;
-        const float sa[4] = { s[0], s[1], s[2], s[3] }, ta[4] = { tt[0], tt[1], tt[2], tt[3] };
-        uint32_t texel[4];
-        ff_texture_sample_quad(tri->texture, sa, ta, mask, texel);
-        v4u texels;
-        memcpy(&texels, texel, sizeof texels);
+        const v4u texels = ff_texture_sample_quad(tri->texture, s, tt, mask);
         for (int ch = 0; ch < 4; ch++) {
             const v4f tex = __builtin_convertvector((v4i)((texels >> (8 * ch)) & 255u), v4f);
             /* GL_MODULATE (GL §3.8.13): C = Cf Ct with Ct = texel / 255;

@@ -20,6 +20,7 @@
 #include <stdint.h>
 #include "ff.h"
 #include "exactmath.h"
+#include "vec4.h"
 
 /* ---- state ------------------------------------------------------------- */
 
@@ -316,11 +317,11 @@ typedef struct ff_fragment_target {
 void ff_fragment_block(void *target, const ff_tri *tri, int bx, int by, uint64_t covered);
 
 /* Texture sampling for one 2x2 quad: s and t at the four pixel centres
-** (for the level of detail); out[k] is the RGBA8 result for pixel k, packed
-** as in the colour buffer (R in the low byte), for the pixels in mask, and 0
+** (lanes as in a quad: top-left, top-right, bottom-left, bottom-right; all
+** four are used for the level of detail); returns the RGBA8 result of each
+** pixel in mask, packed as in the colour buffer (R in the low byte), and 0
 ** for the others. */
-void ff_texture_sample_quad(const ff_texture *tex, const float s[4], const float t[4],
-                            unsigned mask, uint32_t out[4]);
+v4u ff_texture_sample_quad(const ff_texture *tex, v4f s, v4f t, unsigned mask);
 
 /* Builds level 0 (copied) and the mipmap chain. */
 int ff_texture_init(ff_texture *tex, int width, int height, const uint8_t *rgba,

@@ -107,9 +107,30 @@ static inline v4i fixed_coord4(v4f u)
     return v4_rint_to_int(v4_min(u * V4F(256.0f), V4F(1e9f))) - 128;
 }
 
-/* One level sampled at the covered pixels of a quad, packed RGBA8. */
-static void sample_level4(const ff_texture *tex, int level, int linear, v4f s, v4f t,
-                          unsigned mask, uint32_t out[4])
+/* The bilinear sample of one pixel, (i0, j0) the lower-left texel of its
+** footprint and (wu, wv) the weights. */
+/* (Inlined by force: as a call per pixel it cost more than it saves.) */
+__attribute__((always_inline))
+static inline uint32_t linear_lane(const ff_mip_level *l, ff_wrap ws, ff_wrap wt, int i0, int j0,
+                                   unsigned wu, unsigned wv)
+{
+    const int ia = wrap_index(i0, l->width, ws), ib = wrap_index(i0 + 1, l->width, ws);
+    const int ja = wrap_index(j0, l->height, wt), jb = wrap_index(j0 + 1, l->height, wt);
+    return ff_bilinear(ff_rgba_load(texel(l, ia, ja)), ff_rgba_load(texel(l, ib, ja)),
+                       ff_rgba_load(texel(l, ia, jb)), ff_rgba_load(texel(l, ib, jb)), wu, wv);
+}
+
+__attribute__((always_inline))
+static inline uint32_t nearest_lane(const ff_mip_level *l, ff_wrap ws, ff_wrap wt, int i, int j)
+{
+    return ff_rgba_load(texel(l, wrap_index(i, l->width, ws), wrap_index(j, l->height, wt)));
+}
+
+/* One level sampled at the covered pixels of a quad (0 for the others),
+** packed RGBA8. The four results are made in registers and returned in one:
+** built in memory a word at a time and read back as a vector, they would
+** stall the processor (store forwarding). */
+static v4u sample_level4(const ff_texture *tex, int level, int linear, v4f s, v4f t, unsigned mask)
 {
     const ff_mip_level *l = &tex->level[level];
     const ff_wrap ws = tex->wrap_s, wt = tex->wrap_t;
@@ -118,27 +139,23 @@ static void sample_level4(const ff_texture *tex, int level, int linear, v4f s, v
         /* GL §3.8.8: the texel containing (u, v). */
         const v4f fu = v4_min(v4_floor(u), V4F(1e9f)), fv = v4_min(v4_floor(v), V4F(1e9f));
         const v4i i = __builtin_convertvector(fu, v4i), j = __builtin_convertvector(fv, v4i);
-        for (int k = 0; k < 4; k++)
-            if (mask & (1u << k))
-                out[k] = ff_rgba_load(texel(l, wrap_index(i[k], l->width, ws),
-                                            wrap_index(j[k], l->height, wt)));
-        return;
+        const v4u r = { mask & 1 ? nearest_lane(l, ws, wt, i[0], j[0]) : 0,
+                        mask & 2 ? nearest_lane(l, ws, wt, i[1], j[1]) : 0,
+                        mask & 4 ? nearest_lane(l, ws, wt, i[2], j[2]) : 0,
+                        mask & 8 ? nearest_lane(l, ws, wt, i[3], j[3]) : 0 };
+        return r;
     }
     const v4i u8 = fixed_coord4(u), v8 = fixed_coord4(v);
     const v4i i0 = u8 >> 8, j0 = v8 >> 8;      /* arithmetic: floor for negatives */
-    const v4i wu = u8 & 255, wv = v8 & 255;
-    for (int k = 0; k < 4; k++) {
-        if (!(mask & (1u << k))) continue;
-        const int ia = wrap_index(i0[k], l->width, ws), ib = wrap_index(i0[k] + 1, l->width, ws);
-        const int ja = wrap_index(j0[k], l->height, wt), jb = wrap_index(j0[k] + 1, l->height, wt);
-        out[k] = ff_bilinear(ff_rgba_load(texel(l, ia, ja)), ff_rgba_load(texel(l, ib, ja)),
-                             ff_rgba_load(texel(l, ia, jb)), ff_rgba_load(texel(l, ib, jb)),
-                             (unsigned)wu[k], (unsigned)wv[k]);
-    }
+    const v4u wu = (v4u)(u8 & 255), wv = (v4u)(v8 & 255);
+    const v4u r = { mask & 1 ? linear_lane(l, ws, wt, i0[0], j0[0], wu[0], wv[0]) : 0,
+                    mask & 2 ? linear_lane(l, ws, wt, i0[1], j0[1], wu[1], wv[1]) : 0,
+                    mask & 4 ? linear_lane(l, ws, wt, i0[2], j0[2], wu[2], wv[2]) : 0,
+                    mask & 8 ? linear_lane(l, ws, wt, i0[3], j0[3], wu[3], wv[3]) : 0 };
+    return r;
 }
 
-void ff_texture_sample_quad(const ff_texture *tex, const float s[4], const float t[4],
-                            unsigned mask, uint32_t out[4])
+v4u ff_texture_sample_quad(const ff_texture *tex, v4f s, v4f t, unsigned mask)
 {
     const float w0 = (float)tex->level[0].width, h0 = (float)tex->level[0].height;
     /* Derivatives in image orientation: x = TR - TL, y = BL - TL. */
@@ -168,15 +185,9 @@ void ff_texture_sample_quad(const ff_texture *tex, const float s[4], const float
             }
         }
     }
-    const v4f s4 = { s[0], s[1], s[2], s[3] }, t4 = { t[0], t[1], t[2], t[3] };
-    uint32_t a[4] = { 0, 0, 0, 0 }, b[4];
-    sample_level4(tex, level_a, linear, s4, t4, mask, a);
-    if (level_b >= 0 && blend > 0) {
-        sample_level4(tex, level_b, linear, s4, t4, mask, b);
-        for (int k = 0; k < 4; k++)
-            if (mask & (1u << k)) a[k] = ff_lerp_rgba(a[k], b[k], (unsigned)blend);
-    }
-    memcpy(out, a, sizeof a);
+    const v4u a = sample_level4(tex, level_a, linear, s, t, mask);
+    if (level_b < 0 || blend == 0) return a;
+    return ff_lerp_rgba4(a, sample_level4(tex, level_b, linear, s, t, mask), (unsigned)blend);
 }
 
 int ff_texture_init(ff_texture *tex, int width, int height, const uint8_t *rgba,

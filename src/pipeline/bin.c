@@ -110,12 +110,18 @@ static int push_index(ff_tile_list *list, uint32_t index)
     return 0;
 }
 
-void ff_bins_add(ff_context *ctx, const ff_tri *tri)
+ff_tri *ff_bins_next(ff_context *ctx)
 {
     ff_bins *b = &ctx->bins;
     if (b->count == FF_BIN_CAPACITY) ff_bins_flush(ctx);
-    const uint32_t index = (uint32_t)b->count;
-    b->tris[b->count++] = *tri;
+    return &b->tris[b->count];
+}
+
+void ff_bins_queue(ff_context *ctx)
+{
+    ff_bins *b = &ctx->bins;
+    const uint32_t index = (uint32_t)b->count++;
+    const ff_tri *tri = &b->tris[index];
     const int tx0 = tri->x0 / FF_TILE, tx1 = (tri->x1 - 1) / FF_TILE;
     const int ty0 = tri->y0 / FF_TILE, ty1 = (tri->y1 - 1) / FF_TILE;
     for (int ty = ty0; ty <= ty1; ty++)
@@ -123,6 +129,7 @@ void ff_bins_add(ff_context *ctx, const ff_tri *tri)
             if (push_index(&b->tiles[ty * b->tiles_x + tx], index) != 0) {
                 /* Out of memory for an index: draw what waits, this one
                 ** included, now, in order; nothing is lost. */
+                const ff_tri copy = *tri;   /* its slot may be reused by the flush */
                 b->count--;
                 for (int y = ty0; y <= ty1; y++)
                     for (int x = tx0; x <= tx1; x++) {
@@ -132,7 +139,13 @@ void ff_bins_add(ff_context *ctx, const ff_tri *tri)
                 ff_bins_flush(ctx);
                 ff_fragment_target target = { ctx->width, ctx->height, ctx->color, ctx->depth };
                 ff_rect all = { 0, 0, ctx->width, ctx->height };
-                ff_raster_triangle(tri, &all, ff_fragment_block, &target);
+                ff_raster_triangle(&copy, &all, ff_fragment_block, &target);
                 return;
             }
+}
+
+void ff_bins_add(ff_context *ctx, const ff_tri *tri)
+{
+    *ff_bins_next(ctx) = *tri;
+    ff_bins_queue(ctx);
 }

@@ -353,30 +353,36 @@ typedef struct tri_sink {
     int failed;                 /* out of memory in a chunk buffer */
 } tri_sink;
 
-static void emit(tri_sink *sink, const ff_tri *tri)
+/* Where the next set-up triangle is written (NULL when memory runs out),
+** and then, if set-up drew it, queuing it. Written in place, not copied
+** (see ff_bins_next). */
+static ff_tri *sink_next(tri_sink *sink)
 {
-    if (sink->ctx) {
-        ff_bins_add(sink->ctx, tri);
-        return;
-    }
+    if (sink->ctx) return ff_bins_next(sink->ctx);
     if (sink->count == sink->cap) {
         const size_t cap = sink->cap ? 2 * sink->cap : 256;
         ff_tri *grown = realloc(sink->tris, cap * sizeof *grown);
         if (!grown) {
             sink->failed = 1;
-            return;
+            return NULL;
         }
         sink->tris = grown;
         sink->cap = cap;
     }
-    sink->tris[sink->count++] = *tri;
+    return &sink->tris[sink->count];
+}
+
+static void sink_queue(tri_sink *sink)
+{
+    if (sink->ctx) ff_bins_queue(sink->ctx);
+    else sink->count++;
 }
 
 static void setup_and_emit(const ff_vertex_state *vs, const ff_clipvert *a, const ff_clipvert *b,
                            const ff_clipvert *c, tri_sink *sink)
 {
-    ff_tri tri;
-    if (ff_setup_triangle(&vs->raster, a, b, c, &tri)) emit(sink, &tri);
+    ff_tri *tri = sink_next(sink);
+    if (tri && ff_setup_triangle(&vs->raster, a, b, c, tri)) sink_queue(sink);
 }
 
 /* A .3d model is a triangle soup: a vertex that six triangles of a grid
@@ -526,13 +532,13 @@ static void process_triangles(const ff_vertex_state *vs, size_t first, size_t la
         if ((outside_any & FF_CLIP_NAN) || (code[0] & code[1] & code[2])) continue;
         if (!outside_any) {
             /* Wholly inside: set-up's first half decides before lighting. */
-            ff_tri tri;
+            ff_tri *tri = sink_next(sink);
             ff_setup_geometry g;
-            if (!ff_setup_coverage(&vs->raster, tv.win[0], tv.win[1], tv.win[2], &tri, &g))
+            if (!tri || !ff_setup_coverage(&vs->raster, tv.win[0], tv.win[1], tv.win[2], tri, &g))
                 continue;
             shade3(&cache, vs, &in, t, &tv);
-            ff_setup_attributes(&g, tv.cv[0], tv.cv[1], tv.cv[2], &tri);
-            emit(sink, &tri);
+            ff_setup_attributes(&g, tv.cv[0], tv.cv[1], tv.cv[2], tri);
+            sink_queue(sink);
             continue;
         }
         shade3(&cache, vs, &in, t, &tv);

@@ -280,6 +280,12 @@ int ff_bins_init(ff_bins *b, int width, int height);
 void ff_bins_free(ff_bins *b);
 /* Queues a set-up triangle (flushing first when the queue is full). */
 void ff_bins_add(ff_context *ctx, const ff_tri *tri);
+/* The same in two steps, so that set-up can write the record in place: a
+** copy of a record just written costs store-forwarding stalls. The slot for
+** the next triangle (flushing first when the queue is full), then queuing
+** what was written there; a slot not queued is simply reused. */
+ff_tri *ff_bins_next(ff_context *ctx);
+void ff_bins_queue(ff_context *ctx);
 /* Rasterises everything queued (after the pending clear, if any), tiles on
 ** the context's threads. */
 void ff_bins_flush(ff_context *ctx);

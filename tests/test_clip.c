@@ -122,6 +122,46 @@ static void test_line_clip(void **state)
     assert_int_equal(ff_clip_line(&c, &d, out), 0);
 }
 
+/* ff_clip_outcode against the definition, plane by plane: bit p set iff
+** the distance to plane p (w - x, w + x, w - y, w + y, w + z, w - z) is not
+** >= 0, FF_CLIP_NAN if any distance is NaN. Boundaries, signed zeros,
+** infinities, NaN in each coordinate. */
+static unsigned outcode_reference(const float c[4])
+{
+    const float d[6] = { c[3] - c[0], c[3] + c[0], c[3] - c[1], c[3] + c[1],
+                         c[3] + c[2], c[3] - c[2] };
+    unsigned mask = 0;
+    for (int p = 0; p < 6; p++) {
+        if (isnan(d[p])) return FF_CLIP_NAN;
+        if (!(d[p] >= 0)) mask |= 1u << p;
+    }
+    return mask;
+}
+
+static void test_outcodes(void **state)
+{
+    (void)state;
+    static const float v[] = { 0.0f, -0.0f, 1.0f, -1.0f, 0.5f, -0.5f, 2.0f, -2.0f,
+                               1.00000012f, 0.99999994f, INFINITY, -INFINITY, NAN };
+    enum { N = sizeof v / sizeof v[0] };
+    int checked = 0, nan = 0, inside = 0;
+    for (int a = 0; a < N; a++)
+        for (int b = 0; b < N; b++)
+            for (int c = 0; c < N; c++)
+                for (int w = 0; w < N; w++) {
+                    const float clip[4] = { v[a], v[b], v[c], v[w] };
+                    const unsigned want = outcode_reference(clip), got = ff_clip_outcode(clip);
+                    if (got != want)
+                        fail_msg("outcode(%g %g %g %g) = %#x, want %#x", (double)clip[0],
+                                 (double)clip[1], (double)clip[2], (double)clip[3], got, want);
+                    checked++;
+                    nan += want == FF_CLIP_NAN;
+                    inside += want == 0;
+                }
+    assert_int_equal(checked, N * N * N * N);
+    assert_true(nan > 0 && inside > 0);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -130,6 +170,7 @@ int main(void)
         cmocka_unit_test(test_shared_edge_cut_identically),
         cmocka_unit_test(test_all_six_planes),
         cmocka_unit_test(test_line_clip),
+        cmocka_unit_test(test_outcodes),
     };
     return cmocka_run_group_tests_name("clip", tests, NULL, NULL);
 }

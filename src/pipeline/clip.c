@@ -50,16 +50,15 @@ static void crossing(const ff_clipvert *out_v, float dp_out, const ff_clipvert *
 
 unsigned ff_clip_outcode(const float c[4])
 {
-    /* The six distances of plane_dist, written out: this test runs for
-    ** every vertex, and almost every vertex is inside. */
-    const float dp[6] = { c[3] - c[0], c[3] + c[0], c[3] - c[1], c[3] + c[1],
-                          c[3] + c[2], c[3] - c[2] };
-    unsigned mask = 0;
-    for (int p = 0; p < 6; p++) {
-        if (dp[p] != dp[p]) return FF_CLIP_NAN;
-        if (!(dp[p] >= 0)) mask |= 1u << p;
-    }
-    return mask;
+    /* The six distances of plane_dist, four and two at once: this test runs
+    ** for every vertex, and almost every vertex is inside. (w - x is
+    ** w + (-x) in IEEE arithmetic, the same bits.) */
+    const v4f w = V4F(c[3]);
+    const v4f d0 = w + (v4f){ -c[0], c[0], -c[1], c[1] };     /* planes 0-3 */
+    const v4f d1 = w + (v4f){ c[2], -c[2], 0.0f, 0.0f };      /* planes 4, 5 */
+    if ((v4_movemask(d0 != d0) | (v4_movemask(d1 != d1) & 3u)) != 0) return FF_CLIP_NAN;
+    const v4f zero = V4F(0.0f);
+    return (v4_movemask(~(d0 >= zero)) | (v4_movemask(~(d1 >= zero)) & 3u) << 4);
 }
 
 int ff_clip_triangle(const ff_clipvert *in[3], ff_clipvert out[FF_CLIP_MAX_VERTS])

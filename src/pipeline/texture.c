@@ -108,8 +108,8 @@ static inline v4i fixed_coord4(v4f u)
 }
 
 /* The bilinear sample of one pixel, (i0, j0) the lower-left texel of its
-** footprint and (wu, wv) the weights. */
-/* (Inlined by force: as a call per pixel it cost more than it saves.) */
+** footprint and (wu, wv) the weights. (Inlined by force: as a call per
+** pixel it cost more than it saves.) */
 __attribute__((always_inline))
 static inline uint32_t linear_lane(const ff_mip_level *l, ff_wrap ws, ff_wrap wt, int i0, int j0,
                                    unsigned wu, unsigned wv)

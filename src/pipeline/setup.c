@@ -50,7 +50,7 @@ void ff_framebuffer_position(int width, int height, const ff_clipvert *v, float 
 **   a0 = a_v0 - (dadx x0c + dady y0c),
 ** where (x0c, y0c) is vertex 0 minus the pixel-centre offset, so that the
 ** plane is evaluated at integer pixel coordinates. */
-static void make_plane(const float a[3], const float geo[7], ff_plane *p)
+static inline void make_plane(const float a[3], const float geo[7], ff_plane *p)
 {
     const float dx01 = geo[0], dy01 = geo[1], dx20 = geo[2], dy20 = geo[3];
     const float x0c = geo[4], y0c = geo[5], inv_area = geo[6];

@@ -33,7 +33,7 @@ int ff_bins_init(ff_bins *b, int width, int height)
 void ff_bins_free(ff_bins *b)
 {
     if (b->tiles)
-        for (int i = 0; i < b->tiles_x * b->tiles_y; i++) free(b->tiles[i].index);
+        for (int i = 0; i < b->tiles_x * b->tiles_y; i++) free(b->tiles[i].tri);
     free(b->tiles);
     free(b->used);
     free(b->tris);
@@ -71,7 +71,7 @@ static void raster_tile(void *arg, int item)
     if (rect.y1 > job->ctx->height) rect.y1 = job->ctx->height;
     const ff_tile_list *list = &b->tiles[tile];
     for (uint32_t i = 0; i < list->count; i++)
-        ff_raster_triangle(&b->tris[list->index[i]], &rect, ff_fragment_block, (void *)&job->target);
+        ff_raster_triangle(list->tri[i], &rect, ff_fragment_block, (void *)&job->target);
 }
 
 void ff_bins_flush(ff_context *ctx)
@@ -86,7 +86,7 @@ void ff_bins_flush(ff_context *ctx)
         if (b->tiles[i].count) b->used[used++] = i;
     ff_workers_run(ctx->workers, raster_tile, &job, used);
     for (int i = 0; i < used; i++) b->tiles[b->used[i]].count = 0;
-    b->count = 0;
+    b->count = b->own = 0;
     b->clear_pending = 0;
 }
 
@@ -97,16 +97,16 @@ void ff_bins_clear(ff_context *ctx, uint32_t rgba)
     ctx->bins.clear_rgba = rgba;
 }
 
-static int push_index(ff_tile_list *list, uint32_t index)
+static int push_tri(ff_tile_list *list, const ff_tri *tri)
 {
     if (list->count == list->cap) {
         const uint32_t cap = list->cap ? 2 * list->cap : 64;
-        uint32_t *grown = realloc(list->index, cap * sizeof *grown);
+        const ff_tri **grown = realloc(list->tri, cap * sizeof *grown);
         if (!grown) return -1;
-        list->index = grown;
+        list->tri = grown;
         list->cap = cap;
     }
-    list->index[list->count++] = index;
+    list->tri[list->count++] = tri;
     return 0;
 }
 
@@ -114,27 +114,27 @@ ff_tri *ff_bins_next(ff_context *ctx)
 {
     ff_bins *b = &ctx->bins;
     if (b->count == FF_BIN_CAPACITY) ff_bins_flush(ctx);
-    return &b->tris[b->count];
+    return &b->tris[b->own];
 }
 
-void ff_bins_queue(ff_context *ctx)
+/* Adds tri to the lists of the tiles it touches. */
+static void queue(ff_context *ctx, const ff_tri *tri)
 {
     ff_bins *b = &ctx->bins;
-    const uint32_t index = (uint32_t)b->count++;
-    const ff_tri *tri = &b->tris[index];
+    b->count++;
     const int tx0 = tri->x0 / FF_TILE, tx1 = (tri->x1 - 1) / FF_TILE;
     const int ty0 = tri->y0 / FF_TILE, ty1 = (tri->y1 - 1) / FF_TILE;
     for (int ty = ty0; ty <= ty1; ty++)
         for (int tx = tx0; tx <= tx1; tx++)
-            if (push_index(&b->tiles[ty * b->tiles_x + tx], index) != 0) {
-                /* Out of memory for an index: draw what waits, this one
+            if (push_tri(&b->tiles[ty * b->tiles_x + tx], tri) != 0) {
+                /* Out of memory for a list: draw what waits, this one
                 ** included, now, in order; nothing is lost. */
                 const ff_tri copy = *tri;   /* its slot may be reused by the flush */
                 b->count--;
                 for (int y = ty0; y <= ty1; y++)
                     for (int x = tx0; x <= tx1; x++) {
                         ff_tile_list *l = &b->tiles[y * b->tiles_x + x];
-                        if (l->count && l->index[l->count - 1] == index) l->count--;
+                        if (l->count && l->tri[l->count - 1] == tri) l->count--;
                     }
                 ff_bins_flush(ctx);
                 ff_fragment_target target = { ctx->width, ctx->height, ctx->color, ctx->depth };
@@ -142,6 +142,18 @@ void ff_bins_queue(ff_context *ctx)
                 ff_raster_triangle(&copy, &all, ff_fragment_block, &target);
                 return;
             }
+}
+
+void ff_bins_queue(ff_context *ctx)
+{
+    ff_bins *b = &ctx->bins;
+    queue(ctx, &b->tris[b->own++]);
+}
+
+void ff_bins_queue_ref(ff_context *ctx, const ff_tri *tri)
+{
+    if (ctx->bins.count == FF_BIN_CAPACITY) ff_bins_flush(ctx);
+    queue(ctx, tri);
 }
 
 void ff_bins_add(ff_context *ctx, const ff_tri *tri)

@@ -648,8 +648,11 @@ static void run_chunks(ff_context *ctx, const chunk *chunks, size_t n)
                 if (sinks) sinks[i].failed = 0;
                 continue;
             }
-            for (size_t k = 0; k < sinks[i].count; k++) ff_bins_add(ctx, &sinks[i].tris[k]);
+            for (size_t k = 0; k < sinks[i].count; k++) ff_bins_queue_ref(ctx, &sinks[i].tris[k]);
         }
+        /* The bins hold the group's triangles by reference: drawn before
+        ** the buffers are used again. */
+        ff_bins_flush(ctx);
     }
     /* But not without bound: a group holds about GROUP_TRIANGLES set-up
     ** triangles; buffers grown far past that (chunks of different sizes

@@ -62,14 +62,15 @@ typedef struct ff_matrix_stack {
 #define FF_BIN_CAPACITY 16384
 
 typedef struct ff_tile_list {
-    uint32_t *index;            /* into ff_bins.tris, in submission order */
+    const struct ff_tri **tri;  /* in submission order */
     uint32_t count, cap;
 } ff_tile_list;
 
 struct ff_tri;
 typedef struct ff_bins {
-    struct ff_tri *tris;
-    size_t count;
+    struct ff_tri *tris;        /* the queue's own records (ff_bins_next) */
+    size_t own;                 /* of them in use */
+    size_t count;               /* triangles queued, own and referenced */
     int tiles_x, tiles_y;
     ff_tile_list *tiles;
     int *used;                  /* scratch: the tiles a flush works on */
@@ -286,6 +287,10 @@ void ff_bins_add(ff_context *ctx, const ff_tri *tri);
 ** what was written there; a slot not queued is simply reused. */
 ff_tri *ff_bins_next(ff_context *ctx);
 void ff_bins_queue(ff_context *ctx);
+/* Queues a triangle by reference, not copied: the caller keeps it
+** unchanged until the next ff_bins_flush (the vertex stage's chunk buffers,
+** which it flushes before reusing them). */
+void ff_bins_queue_ref(ff_context *ctx, const ff_tri *tri);
 /* Rasterises everything queued (after the pending clear, if any), tiles on
 ** the context's threads. */
 void ff_bins_flush(ff_context *ctx);

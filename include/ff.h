@@ -13,15 +13,17 @@
 **   clip.c     homogeneous clipping against the six view-volume planes
 **   setup.c    divide, viewport, 1/256-pixel snapping, edge functions, planes
 **   bin.c      set-up triangles sorted into 64x64 tiles, in submission order
-**   raster.c   2x2 pixel quads covered by a set-up triangle, in a rectangle
-**   fragment.c interpolation, texturing (texture.c), depth test, 8-bit colour
+**   raster.c   the pixels a set-up triangle covers in a rectangle, as 8x8
+**              blocks of 2x2 quads
+**   fragment.c depth test, interpolation, texturing (texture.c), 8-bit colour
 **   line.c     line segments (axes, wireframe)
 **
 ** There is no global state: everything lives in the context, and two
 ** contexts never share anything. Drawing is deferred: triangles wait in
 ** tiles until ff_read_rgb, ff_clear or a line needs the pixels, and are then
-** rasterised on the context's threads (ff_set_threads), with the same bytes
-** for any thread count. Calls that can fail return -1 and fill an
+** rasterised on the context's threads (ff_set_threads); a clear waits too
+** and is done on the threads before what follows it. The same bytes come
+** out for any thread count. Calls that can fail return -1 and fill an
 ** ff_error; the others cannot fail (bad enum values are ignored, as GL
 ** ignores a call that raises GL_INVALID_ENUM).
 */

@@ -213,7 +213,7 @@ FUZZ_LIB_OBJ := $(LIB_SRC:%.c=$(FUZZ_DIR)/obj/%.o)
 
 $(FUZZ_DIR)/obj/%.o: %.c | $(BUILD)/config.mk
 	@mkdir -p $(dir $@)
-	$(FUZZ_CC) $(FUZZ_FLAGS) -fsanitize=fuzzer-no-link -c $< -o $@
+	$(FUZZ_CC) $(FUZZ_FLAGS) -MMD -MP -fsanitize=fuzzer-no-link -c $< -o $@
 
 # stb_image itself, instrumented (tests/fuzz/stb_image_impl.c), ahead of libstb.
 # Without UBSan's pointer-overflow and nonnull-attribute checks: stb_image
@@ -304,4 +304,5 @@ help:
 	@echo "make install PREFIX=/usr/local"
 	@echo "make clean"
 
--include $(LIB_OBJ:.o=.d) $(TEST_BIN:=.d) $(CONF_OBJ:.o=.d)
+-include $(LIB_OBJ:.o=.d) $(TEST_BIN:=.d) $(CONF_OBJ:.o=.d) $(FUZZ_LIB_OBJ:.o=.d) \
+         $(BENCH_OBJ:.o=.d) $(wildcard $(BUILD)/tests/tools/*.d $(BUILD)/src/cli/*.d $(BUILD)/tests/*.d)

@@ -23,6 +23,7 @@
 #include "ff_mesh.h"
 #include "ff_patch.h"
 #include "ff_scene.h"
+#include "fuzz/scene_harness.h"
 
 typedef void (*feed_fn)(const char *data, size_t size);
 
@@ -40,61 +41,22 @@ static void feed_patch(const char *data, size_t size)
     if (ff_patch_read_buffer(&ps, data, size, "r.patch", &err) == 0) ff_patch_free(&ps);
 }
 
-/* Loads as the fuzz target does (models and textures from a folder of
-** stand-ins) and draws what loaded at three times, with axes and wireframe. */
-static char assets[64];
+/* Loads as the fuzz target does (fuzz/scene_harness.h: models and textures
+** from a folder of stand-ins, what loads drawn at three times with axes and
+** wireframe), without and with --lenient. */
+static char assets[64], scene_path[128];
 
 static void feed_scene(const char *data, size_t size)
 {
-    char path[128];
-    snprintf(path, sizeof path, "%s/s.xml", assets);
-    for (int lenient = 0; lenient < 2; lenient++) {
-        ff_load_options lo = { lenient, NULL };
-        ff_scene s;
-        ff_error err;
-        if (ff_scene_load_buffer(&s, data, size, path, &lo, &err) != 0) continue;
-        ff_context *ctx;
-        assert_int_equal(ff_context_create(&ctx, 24, 16, &err), 0);
-        ff_gl gl;
-        ff_gl_ours(&gl, ctx);
-        ff_scene_textures tex;
-        if (ff_scene_upload(&s, &gl, &tex, &err) == 0) {
-            static const double times[3] = { 0, 1.7, 1234.5 };
-            for (int i = 0; i < 3; i++) {
-                ff_frame f;
-                memset(&f, 0, sizeof f);
-                f.time = times[i];
-                f.width = 24;
-                f.height = 16;
-                f.axes = i == 1;
-                f.wireframe = i == 2;
-                ff_scene_default_camera(&s, f.time, 1.5, &f.camera);
-                ff_scene_draw(&s, &gl, &tex, &f);
-            }
-            ff_scene_textures_free(&tex);
-        }
-        ff_context_destroy(ctx);
-        ff_scene_free(&s);
-    }
+    for (int lenient = 0; lenient < 2; lenient++)
+        assert_true(harness_scene(data, size, scene_path, lenient) >= 0);
 }
 
 static int setup(void **state)
 {
     (void)state;
     snprintf(assets, sizeof assets, "/tmp/ff-regress-XXXXXX");
-    if (!mkdtemp(assets)) return -1;
-    char path[128];
-    ff_mesh m;
-    ff_error err;
-    ff_mesh_init(&m, 1);
-    ff_shape_sphere(&m, 1, 6, 4, &err);
-    snprintf(path, sizeof path, "%s/m.3d", assets);
-    if (ff_mesh_write_file(&m, path, &err) != 0) return -1;
-    ff_mesh_free(&m);
-    uint8_t rgb[4 * 4 * 3];
-    for (int i = 0; i < 48; i++) rgb[i] = (uint8_t)(i * 5);
-    snprintf(path, sizeof path, "%s/t.png", assets);
-    return ff_image_write(path, rgb, 4, 4, &err);
+    return harness_make_assets(assets, scene_path, sizeof scene_path);
 }
 
 static int teardown(void **state)

@@ -1,0 +1,87 @@
+/*
+** scene_harness.h: what the scene fuzz target does with an input, shared
+** with test_fuzz_regressions, so that a pinned input is replayed exactly as
+** it was found. A folder of stand-in assets (m.3d, a small sphere; t.png, a
+** 4x4 texture; any other name is a missing file), and one input loaded from
+** a buffer and, if it loads, drawn at three times (axes at the second,
+** wireframe at the third) on a 24x16 framebuffer, then read back.
+*/
+#ifndef FF_SCENE_HARNESS_H
+#define FF_SCENE_HARNESS_H
+
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "ff.h"
+#include "ff_gl.h"
+#include "ff_image.h"
+#include "ff_scene.h"
+#include "ff_shapes.h"
+
+/* Makes the folder from the mkdtemp template dir (changed in place) and
+** writes the scene's own path in it to scene_path. Returns 0, or -1. */
+static int harness_make_assets(char *dir, char *scene_path, size_t n)
+{
+    if (!mkdtemp(dir)) return -1;
+    char path[512];
+    ff_mesh m;
+    ff_error err;
+    ff_mesh_init(&m, 1);
+    ff_shape_sphere(&m, 1, 6, 4, &err);
+    snprintf(path, sizeof path, "%s/m.3d", dir);
+    const int mesh_ok = ff_mesh_write_file(&m, path, &err) == 0;
+    ff_mesh_free(&m);
+    if (!mesh_ok) return -1;
+    uint8_t rgb[4 * 4 * 3];
+    for (int i = 0; i < 48; i++) rgb[i] = (uint8_t)(i * 5);
+    snprintf(path, sizeof path, "%s/t.png", dir);
+    if (ff_image_write(path, rgb, 4, 4, &err) != 0) return -1;
+    snprintf(scene_path, n, "%s/s.xml", dir);
+    return 0;
+}
+
+/* Returns 1 if the input loaded (and was drawn), 0 if it was refused with
+** a message, -1 if it was refused without one (a bug) or no context could
+** be made. */
+static int harness_scene(const char *data, size_t size, const char *scene_path, int lenient)
+{
+    ff_load_options opt = { lenient, NULL };
+    ff_scene s;
+    ff_error err;
+    err.msg[0] = '\0';
+    if (ff_scene_load_buffer(&s, data, size, scene_path, &opt, &err) != 0)
+        return err.msg[0] ? 0 : -1;
+    ff_context *ctx;
+    if (ff_context_create(&ctx, 24, 16, &err) != 0) {
+        ff_scene_free(&s);
+        return -1;
+    }
+    ff_gl gl;
+    ff_gl_ours(&gl, ctx);
+    ff_scene_textures tex;
+    if (ff_scene_upload(&s, &gl, &tex, &err) == 0) {
+        static const double times[3] = { 0, 1.7, 1234.5 };
+        for (int i = 0; i < 3; i++) {
+            ff_frame f;
+            memset(&f, 0, sizeof f);
+            f.time = times[i];
+            f.width = 24;
+            f.height = 16;
+            f.axes = i == 1;
+            f.wireframe = i == 2;
+            ff_scene_default_camera(&s, f.time, 1.5, &f.camera);
+            ff_scene_draw(&s, &gl, &tex, &f);
+        }
+        ff_scene_textures_free(&tex);
+    }
+    uint8_t rgb[24 * 16 * 3];
+    ff_read_rgb(ctx, rgb);
+    ff_context_destroy(ctx);
+    ff_scene_free(&s);
+    return 1;
+}
+
+#endif

@@ -124,14 +124,7 @@ static int read_light(loader *ld, const xmlNode *node, ff_light_desc *l)
     }
     if (l->kind != FF_LIGHT_POINT && !l->direction[0] && !l->direction[1] && !l->direction[2])
         return ld_fail(ld, node, "the light's direction is zero (dirX, dirY, dirZ)");
-    if (l->kind == FF_LIGHT_SPOT) {
-        if (ld_number1(ld, node, "cutoff", 1, 0, &v)) return -1;
-        if (!(v >= 0 && v <= 90))
-            return ld_fail(ld, node, "cutoff must be from 0 to 90 degrees, got %g", v);
-        l->cutoff = (float)v;
-        if (ld_number1(ld, node, "exponent", 0, 0, &v)) return -1;
-        l->exponent = (float)v;
-    }
+    if (l->kind == FF_LIGHT_SPOT && ld_spot(ld, node, l)) return -1;
     static const char *diff[] = { "diff", NULL }, *amb[] = { "amb", NULL }, *spec[] = { "spec", NULL };
     int given;
     if (rgb_attrs(ld, node, diff, l->diffuse, &given) || rgb_attrs(ld, node, amb, l->ambient, &given) ||

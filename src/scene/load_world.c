@@ -237,16 +237,7 @@ static int read_light(loader *ld, const xmlNode *node, ff_light_desc *l)
     }
     if (dir && !l->direction[0] && !l->direction[1] && !l->direction[2])
         return ld_fail(ld, node, "the light's direction is zero");
-    if (l->kind == FF_LIGHT_SPOT) {
-        if (ld_number1(ld, node, "cutoff", 1, 0, &v)) return -1;
-        if (!(v >= 0 && v <= 90))
-            return ld_fail(ld, node, "cutoff must be from 0 to 90 degrees, got %g", v);
-        l->cutoff = (float)v;
-        if (ld_number1(ld, node, "exponent", 0, 0, &v)) return -1;
-        if (!(v >= 0 && v <= 128))
-            return ld_fail(ld, node, "exponent must be from 0 to 128, got %g", v);
-        l->exponent = (float)v;
-    }
+    if (l->kind == FF_LIGHT_SPOT && ld_spot(ld, node, l)) return -1;
     if (ld_number1(ld, node, "intensity", 0, 1, &v)) return -1;
     if (v < 0) return ld_fail(ld, node, "intensity must not be negative, got %g", v);
     for (int k = 0; k < 3; k++) l->diffuse[k] = l->specular[k] = (float)v;

@@ -208,6 +208,22 @@ int ld_light_type(loader *ld, const xmlNode *node, ff_light_desc *l, const char 
     return rc;
 }
 
+int ld_spot(loader *ld, const xmlNode *node, ff_light_desc *l)
+{
+    double v;
+    /* GL_SPOT_CUTOFF is 0..90 or 180 (no spot), GL_SPOT_EXPONENT 0..128
+    ** (GL §2.14.1, GL_INVALID_VALUE outside); a spot light needs a cutoff. */
+    if (ld_number1(ld, node, "cutoff", 1, 0, &v)) return -1;
+    if (!(v >= 0 && v <= 90))
+        return ld_fail(ld, node, "cutoff must be from 0 to 90 degrees, got %g", v);
+    l->cutoff = (float)v;
+    if (ld_number1(ld, node, "exponent", 0, 0, &v)) return -1;
+    if (!(v >= 0 && v <= 128))
+        return ld_fail(ld, node, "exponent must be from 0 to 128, got %g", v);
+    l->exponent = (float)v;
+    return 0;
+}
+
 void ld_light_defaults(ff_light_desc *l)
 {
     memset(l, 0, sizeof *l);

@@ -65,6 +65,10 @@ void ld_known_attrs(loader *ld, const xmlNode *node, const char *const *known);
 int ld_mesh(loader *ld, const xmlNode *node, const char *file, size_t *index);
 int ld_texture(loader *ld, const xmlNode *node, const char *file, long *index);
 
+/* A spot light's cutoff (required, 0 to 90) and exponent (default 0, 0 to
+** 128), the same in both dialects. */
+int ld_spot(loader *ld, const xmlNode *node, ff_light_desc *l);
+
 /* Adds a light, counting against FF_MAX_LIGHTS. */
 int ld_light_slot(loader *ld, const xmlNode *node);
 

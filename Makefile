@@ -299,6 +299,7 @@ help:
 	@echo "make check-asan the test suite under ASan and UBSan"
 	@echo "make check-tsan rendering on 3 threads under ThreadSanitizer"
 	@echo "make check-valgrind  unit tests and render-frame under valgrind memcheck"
+	@echo "make check-vertex-cache  golden frames from a build with a 2-slot vertex cache (in test)"
 	@echo "make fuzz       build the libFuzzer targets (clang); fuzz-ci: replay and 60 s each"
 	@echo "make deps       check (and as root install) the Debian packages needed"
 	@echo "make install PREFIX=/usr/local"

@@ -3,15 +3,17 @@
 ** are rasterised (at the latest before a clear, a read-back or a line).
 ** A clear waits with them and is done at the next flush, on all threads.
 **
-** Every tile keeps the indices of the triangles that touch it, in the order
-** they were drawn. A flush hands each non-empty tile to one thread, which
+** Every tile keeps pointers to the triangles that touch it, in the order
+** they were drawn: to the queue's own records, or (ff_bins_queue_ref) to
+** records the threaded vertex stage keeps in its chunk buffers until the
+** next flush. A flush hands each non-empty tile to one thread, which
 ** rasterises its triangles in that order within the tile's rectangle: as
 ** tiles are disjoint and each is drawn in submission order, the pixels are
 ** the same whatever the number of threads (fixed-function.md section 8).
 ** A tile's colour and depth (64 x 64 x 8 bytes) stay in cache meanwhile.
 **
 ** The waiting triangles are bounded (FF_BIN_CAPACITY, a few megabytes): a
-** full buffer is flushed, so memory does not grow with the scene.
+** full queue is flushed, so memory does not grow with the scene.
 */
 #include "internal.h"
 #include "workers.h"

@@ -34,10 +34,21 @@ static float normalize3(const float v[3], float out[3])
 }
 
 /* x^y for the spot and specular exponents, with 0^0 = 1. Computed in double
-** and rounded once, so that it does not depend on a libm's powf. */
+** and rounded once, so that it does not depend on a libm's powf. A whole
+** exponent (the usual case; GL allows 0 to 128) is done by repeated
+** squaring, which is exact to within a few units in the last place of a
+** double, far below a float's, and uses no libm at all. */
 static float power(float x, float y)
 {
     if (y == 0.0f) return 1.0f;
+    if (y >= 1.0f && y <= 128.0f && y == (float)(int)y) {
+        double base = x, result = 1.0;
+        for (unsigned n = (unsigned)y; n; n >>= 1) {
+            if (n & 1u) result *= base;
+            base *= base;
+        }
+        return (float)result;
+    }
     return (float)pow((double)x, (double)y);
 }
 

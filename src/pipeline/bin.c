@@ -157,9 +157,3 @@ void ff_bins_queue_ref(ff_context *ctx, const ff_tri *tri)
     if (ctx->bins.count == FF_BIN_CAPACITY) ff_bins_flush(ctx);
     queue(ctx, tri);
 }
-
-void ff_bins_add(ff_context *ctx, const ff_tri *tri)
-{
-    *ff_bins_next(ctx) = *tri;
-    ff_bins_queue(ctx);
-}

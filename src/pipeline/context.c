@@ -149,7 +149,8 @@ void ff_read_rgb(ff_context *ctx, uint8_t *rgb)
 {
     ff_bins_flush(ctx);
     read_job job = { ctx, rgb };
-    ff_workers_run(ctx->workers, read_band, &job, (ctx->height + READ_BAND_ROWS - 1) / READ_BAND_ROWS);
+    const int bands = (ctx->height + READ_BAND_ROWS - 1) / READ_BAND_ROWS;
+    ff_workers_run(ctx->workers, read_band, &job, bands);
 }
 
 /* ---- matrices -------------------------------------------------------------- */
@@ -429,6 +430,18 @@ static inline uint32_t float_bits(float f)
     return u;
 }
 
+/* The position half of the vertex stage for the vertex at pos: its clip
+** position into out, its window position into win if it is inside the view;
+** returns its outcode. */
+static unsigned vertex_position(const ff_vertex_state *vs, const float *pos, ff_clipvert *out,
+                                ff_window_vertex *win)
+{
+    ff_vertex_position(vs, pos, out->clip);
+    const unsigned code = ff_clip_outcode(out->clip);
+    if (code == 0) ff_setup_vertex(&vs->raster, out, win);
+    return code;
+}
+
 /* Makes the cache slot of vertex j hold its clip position, outcode and (if
 ** inside the view) window position, computing them on a miss; returns the
 ** slot. The results are used where they lie, not copied out: copies of
@@ -453,10 +466,7 @@ static unsigned vertex_position_cached(vertex_cache *cache, const ff_vertex_stat
         return s;
     key[0] = k0, key[1] = k1, key[2] = k2, key[3] = k3;
     key[4] = k4, key[5] = k5, key[6] = k6, key[7] = k7;
-    ff_clipvert *out = &cache->out[s];
-    ff_vertex_position(vs, pos, out->clip);
-    cache->code[s] = (unsigned char)ff_clip_outcode(out->clip);
-    if (cache->code[s] == 0) ff_setup_vertex(&vs->raster, out, &cache->win[s]);
+    cache->code[s] = (unsigned char)vertex_position(vs, pos, &cache->out[s], &cache->win[s]);
     cache->valid[s] = 1;
     cache->shaded[s] = 0;
     return s;
@@ -468,7 +478,6 @@ typedef struct tri_vertices {
     ff_clipvert *cv[3];
     const ff_window_vertex *win[3];     /* when the triangle is wholly inside */
     unsigned code[3], slot[3];
-    int cached[3];                      /* cv[k] is the cache's record */
     ff_clipvert own[3];
     ff_window_vertex own_win[3];
 } tri_vertices;
@@ -482,21 +491,16 @@ static void positions3(vertex_cache *cache, const ff_vertex_state *vs, const ver
         tv->cv[k] = &cache->out[s];
         tv->win[k] = &cache->win[s];
         tv->code[k] = cache->code[s];
-        tv->cached[k] = 1;
     }
     /* A vertex whose slot a later one of this triangle took is made again
     ** in the triangle's own storage (the same values: the stage is a pure
     ** function of its inputs). Rare: two of three vertices in one slot. */
     for (int k = 0; k < 2; k++)
         if (tv->slot[k] == tv->slot[k + 1] || (k == 0 && tv->slot[0] == tv->slot[2])) {
-            const size_t j = 3 * t + (size_t)k;
-            ff_clipvert *v = &tv->own[k];
-            ff_vertex_position(vs, in->pos + 3 * j, v->clip);
-            tv->code[k] = ff_clip_outcode(v->clip);
-            if (tv->code[k] == 0) ff_setup_vertex(&vs->raster, v, &tv->own_win[k]);
-            tv->cv[k] = v;
+            tv->code[k] = vertex_position(vs, in->pos + 3 * (3 * t + (size_t)k), &tv->own[k],
+                                          &tv->own_win[k]);
+            tv->cv[k] = &tv->own[k];
             tv->win[k] = &tv->own_win[k];
-            tv->cached[k] = 0;
         }
 }
 
@@ -507,11 +511,12 @@ static void shade3(vertex_cache *cache, const ff_vertex_state *vs, const vertex_
 {
     for (int k = 0; k < 3; k++) {
         const unsigned s = tv->slot[k];
-        if (tv->cached[k] && cache->shaded[s]) continue;
+        const int cached = tv->cv[k] == &cache->out[s];     /* not the triangle's own copy */
+        if (cached && cache->shaded[s]) continue;
         const size_t j = 3 * t + (size_t)k;
         ff_vertex_shade(vs, in->pos + 3 * j, in->nrm ? in->nrm + 3 * j : NULL,
                         in->uv ? in->uv + 2 * j : NULL, tv->cv[k]);
-        if (tv->cached[k]) cache->shaded[s] = 1;
+        if (cached) cache->shaded[s] = 1;
     }
 }
 

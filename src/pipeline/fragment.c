@@ -45,15 +45,20 @@ typedef struct quad_planes {
     quad_plane z, q, color[4], s, t;
 } quad_planes;
 
-/* Depth test of the covered pixels of the quad at (fx, fy) whose top-left
-** pixel is buffer element row0; returns the pixels that pass, their new
-** depth already stored. */
-static inline unsigned depth_test(const ff_fragment_target *t, const quad_planes *qp,
-                                  float qx, float qy, size_t row0, unsigned mask)
+/* Window depth to the 24-bit stored value: clamped to [0,1], scaled and
+** rounded to nearest even (FF §5). */
+static inline v4i depth24(v4f z)
 {
-    /* Clamped to [0,1], scaled to 24 bits and rounded to nearest even
-    ** (FF §5); GL_LESS against the stored values. */
-    const v4i z = v4_rint_to_int(v4_clamp(eval4(&qp->z, qx, qy), 1.0f) * V4F(16777215.0f));
+    return v4_rint_to_int(v4_clamp(z, 1.0f) * V4F(16777215.0f));
+}
+
+/* Depth test (GL_LESS) of the covered pixels of the quad at (qx, qy) whose
+** top-left pixel is buffer element row0; returns the pixels that pass,
+** their new depth already stored. */
+static inline unsigned depth_test(const ff_fragment_target *t, const quad_plane *zp, float qx,
+                                  float qy, size_t row0, unsigned mask)
+{
+    const v4i z = depth24(eval4(zp, qx, qy));
     uint32_t *d0 = t->depth + row0, *d1 = d0 + t->width;
     v4i stored;
     if (mask == 0xF) {
@@ -107,7 +112,7 @@ static void shade(const ff_fragment_target *t, const ff_tri *tri, const quad_pla
 ** as bits, leftmost pixel in bit 0. */
 static inline unsigned depth_test_row4(v4f z, uint32_t *d)
 {
-    const v4i zi = v4_rint_to_int(v4_clamp(z, 1.0f) * V4F(16777215.0f));
+    const v4i zi = depth24(z);
     v4i stored;
     memcpy(&stored, d, sizeof stored);
     const v4i pass = zi < stored;
@@ -142,17 +147,7 @@ static uint64_t depth_test_block(const ff_fragment_target *t, const quad_plane *
                                depth_test_row4(right + top_offset, top + 4) << 4;
         const unsigned lower = depth_test_row4(left + bottom_offset, bottom) |
                                depth_test_row4(right + bottom_offset, bottom + 4) << 4;
-        /* Quad c of the row: pixels 2c, 2c + 1 of the upper row are its
-        ** top-left and top-right, of the lower row its bottom pair. */
-        if ((upper | lower) == 0) continue;
-        if ((upper & lower) == 0xFFu) {
-            passed |= (uint64_t)0xFFFFu << (16 * row);
-            continue;
-        }
-        for (int c = 0; c < 4; c++) {
-            const unsigned quad = (upper >> (2 * c) & 3u) | (lower >> (2 * c) & 3u) << 2;
-            passed |= (uint64_t)quad << (4 * (4 * row + c));
-        }
+        passed |= (uint64_t)ff_quad_row(upper, lower) << (16 * row);
     }
     return passed;
 }
@@ -165,12 +160,8 @@ void ff_fragment_block(void *target, const ff_tri *tri, int bx, int by, uint64_t
     /* Depth first: it needs no division, and it decides which pixels need
     ** colour and texels at all. A whole covered block is tested at once;
     ** otherwise quad by quad, below. */
-    int tested = 0;
-    if (tri->depth_test && covered == ~(uint64_t)0) {
-        covered = depth_test_block(t, &qp.z, bx, by);
-        if (!covered) return;
-        tested = 1;
-    }
+    const int block_tested = tri->depth_test && covered == ~(uint64_t)0;
+    if (block_tested && !(covered = depth_test_block(t, &qp.z, bx, by))) return;
     qp.q = quad_plane_of(&tri->attr[FF_ATTR_Q]);
     for (int ch = 0; ch < 4; ch++) qp.color[ch] = quad_plane_of(&tri->attr[FF_ATTR_R + ch]);
     qp.s = quad_plane_of(&tri->attr[FF_ATTR_S]);
@@ -184,8 +175,10 @@ void ff_fragment_block(void *target, const ff_tri *tri, int bx, int by, uint64_t
             const int fx = bx + 2 * col;
             const float qx = (float)fx, qy = (float)fy;
             const size_t row0 = (size_t)fy * (size_t)t->width + (size_t)fx;
-            if (tri->depth_test && !tested && !(mask = depth_test(t, &qp, qx, qy, row0, mask)))
-                continue;
+            if (tri->depth_test && !block_tested) {
+                mask = depth_test(t, &qp.z, qx, qy, row0, mask);
+                if (!mask) continue;
+            }
             shade(t, tri, &qp, qx, qy, row0, mask);
         }
     }

@@ -6,7 +6,7 @@
 **     -> vertex.c:   ff_vertex_run      object space -> ff_clipvert
 **     -> clip.c:     ff_clip_triangle   ff_clipvert[3] -> polygon of <= 9
 **     -> setup.c:    ff_setup_triangle  window space -> ff_tri (self-contained)
-**     -> bin.c:      ff_bins_add        ff_tri -> the 64x64 tiles it touches
+**     -> bin.c:      ff_bins_queue      ff_tri -> the 64x64 tiles it touches
 **   at a flush (ff_bins_flush), each tile on one thread (workers.c):
 **     -> raster.c:   ff_raster_triangle ff_tri x tile rectangle -> 8x8 blocks of 2x2 quads
 **     -> fragment.c: ff_fragment_block  quads -> depth test, texels, pixels
@@ -279,12 +279,10 @@ void ff_draws_free(ff_context *ctx);
 
 int ff_bins_init(ff_bins *b, int width, int height);
 void ff_bins_free(ff_bins *b);
-/* Queues a set-up triangle (flushing first when the queue is full). */
-void ff_bins_add(ff_context *ctx, const ff_tri *tri);
-/* The same in two steps, so that set-up can write the record in place: a
-** copy of a record just written costs store-forwarding stalls. The slot for
-** the next triangle (flushing first when the queue is full), then queuing
-** what was written there; a slot not queued is simply reused. */
+/* Queues a set-up triangle in two steps, so that set-up writes the record
+** in place (a copy of a record just written costs store-forwarding stalls):
+** the slot for the next triangle (flushing first when the queue is full),
+** then queuing what was written there; a slot not queued is simply reused. */
 ff_tri *ff_bins_next(ff_context *ctx);
 void ff_bins_queue(ff_context *ctx);
 /* Queues a triangle by reference, not copied: the caller keeps it
@@ -314,6 +312,19 @@ typedef struct ff_rect {
 typedef void (*ff_block_fn)(void *user, const ff_tri *tri, int bx, int by, uint64_t covered);
 
 #define FF_QUAD_MASK(covered, q) ((unsigned)((covered) >> (4 * (q))) & 0xFu)
+
+/* One row of four quads in that layout (16 bits) from its two rows of eight
+** pixels, upper and lower (bit i: column i): pixels 2c and 2c + 1 of the
+** upper row are quad c's top-left and top-right, of the lower its bottom. */
+static inline unsigned ff_quad_row(unsigned upper, unsigned lower)
+{
+    if (((upper | lower) & 0xFFu) == 0) return 0;              /* the usual cases first */
+    if ((upper & lower & 0xFFu) == 0xFFu) return 0xFFFFu;
+    unsigned row = 0;
+    for (int c = 0; c < 4; c++)
+        row |= ((upper >> (2 * c) & 3u) | (lower >> (2 * c) & 3u) << 2) << (4 * c);
+    return row;
+}
 
 void ff_raster_triangle(const ff_tri *tri, const ff_rect *rect, ff_block_fn fn, void *user);
 

@@ -65,9 +65,9 @@ static uint64_t block_bounds(int bx, int by, const ff_rect *r)
     if (c0 >= c1 || r0 >= r1) return 0;
     const unsigned cols = ((1u << c1) - 1) & ~((1u << c0) - 1);
     const unsigned rows = ((1u << r1) - 1) & ~((1u << r0) - 1);
-    /* The upper pixels of the four quads of a row: columns 2c, 2c + 1 to bits 4c, 4c + 1. */
-    uint64_t upper = 0;
-    for (int c = 0; c < 4; c++) upper |= (uint64_t)(cols >> (2 * c) & 3u) << (4 * c);
+    /* The columns as the upper pixels of a row of quads; a lower pixel row
+    ** is the same pattern two bits up. */
+    const uint64_t upper = ff_quad_row(cols, 0);
     uint64_t inside = 0;
     for (int q = 0; q < 4; q++) {
         if (rows >> (2 * q) & 1u) inside |= upper << (16 * q);

@@ -36,13 +36,18 @@ void ff_window_position(int width, int height, const ff_clipvert *v, float out[3
 /* The same, with y in framebuffer rows (down from the top): Mesa draws into
 ** a window buffer through a viewport whose y scale is negative, so llvmpipe
 ** snaps and interpolates in this orientation. */
-void ff_framebuffer_position(int width, int height, const ff_clipvert *v, float out[3])
+static inline void framebuffer_position(int width, int height, const ff_clipvert *v, float inv_w,
+                                        float out[3])
 {
-    const float inv_w = 1.0f / v->clip[3];
     const float hw = (float)width * 0.5f, hh = (float)height * 0.5f;
     out[0] = hw * (v->clip[0] * inv_w) + hw;
     out[1] = -hh * (v->clip[1] * inv_w) + hh;
     out[2] = 0.5f * (v->clip[2] * inv_w) + 0.5f;
+}
+
+void ff_framebuffer_position(int width, int height, const ff_clipvert *v, float out[3])
+{
+    framebuffer_position(width, height, v, 1.0f / v->clip[3], out);
 }
 
 /* llvmpipe's plane (lp_state_setup.c): with d01 = v0 - v1 and d20 = v2 - v0,
@@ -66,8 +71,8 @@ static int64_t floor_div256(int64_t x) { return x >> 8; }
 
 void ff_setup_vertex(const ff_raster_state *rs, const ff_clipvert *v, ff_window_vertex *out)
 {
-    ff_framebuffer_position(rs->width, rs->height, v, out->win);
-    out->q = 1.0f / v->clip[3];
+    out->q = 1.0f / v->clip[3];     /* also the divisor of the position: one division */
+    framebuffer_position(rs->width, rs->height, v, out->q, out->win);
     const float sx = (out->win[0] - 0.5f) * 256.0f, sy = (out->win[1] - 0.5f) * 256.0f;
     /* Clipping keeps positions within the window; anything else (NaN
     ** from a degenerate w) is dropped. */

@@ -8,8 +8,9 @@
 ** each linear step rounds as lerp(a, b, w) = a + ((b - a) w + 128) >> 8 (half
 ** up), first along s, then along t, then between mipmap levels with an 8-bit
 ** weight (filter.h, all four channels at once). The mipmap chain is made, as
-** Mesa's glGenerateMipmap makes it, by a bilinear clamp-to-edge blit of each level into the next through that same
-** filter: an exact 2x2 average for even sizes, not for odd ones.
+** Mesa's glGenerateMipmap makes it, by a bilinear clamp-to-edge blit of
+** each level into the next through that same filter: an exact 2x2 average
+** for even sizes, not for odd ones.
 **
 ** Level of detail, once per 2x2 quad, as llvmpipe computes it: derivatives in
 ** texel units from the quad's top-left pixel to its right and lower
@@ -58,19 +59,6 @@ static inline int fixed_coord(float u)
     const float f = u * 256.0f;
     if (f < 4194304.0f) return (int)ff_rint_small(f) - 128;
     return (int)rintf(f < 1e9f ? f : 1e9f) - 128;
-}
-
-/* The bilinear sample of one level at (s, t): the 2x2 texels around it. */
-static uint32_t sample_linear(const ff_mip_level *l, ff_wrap ws, ff_wrap wt, float s, float t)
-{
-    const int u8 = fixed_coord(texel_coord(s, l->width, ws));
-    const int v8 = fixed_coord(texel_coord(t, l->height, wt));
-    const int i0 = u8 >> 8, j0 = v8 >> 8;      /* arithmetic: floor for negatives */
-    const unsigned wu = (unsigned)u8 & 255, wv = (unsigned)v8 & 255;
-    const int ia = wrap_index(i0, l->width, ws), ib = wrap_index(i0 + 1, l->width, ws);
-    const int ja = wrap_index(j0, l->height, wt), jb = wrap_index(j0 + 1, l->height, wt);
-    return ff_bilinear(ff_rgba_load(texel(l, ia, ja)), ff_rgba_load(texel(l, ib, ja)),
-                       ff_rgba_load(texel(l, ia, jb)), ff_rgba_load(texel(l, ib, jb)), wu, wv);
 }
 
 /* fastlog2(x) = e + m - 1 for x = m 2^e, 1 <= m < 2 (llvmpipe's lp_build_fast_log2). */
@@ -124,6 +112,15 @@ __attribute__((always_inline))
 static inline uint32_t nearest_lane(const ff_mip_level *l, ff_wrap ws, ff_wrap wt, int i, int j)
 {
     return ff_rgba_load(texel(l, wrap_index(i, l->width, ws), wrap_index(j, l->height, wt)));
+}
+
+/* The bilinear sample of one level at (s, t): the 2x2 texels around it
+** (for the mipmap chain; quads go through sample_level4). */
+static uint32_t sample_linear(const ff_mip_level *l, ff_wrap ws, ff_wrap wt, float s, float t)
+{
+    const int u8 = fixed_coord(texel_coord(s, l->width, ws));
+    const int v8 = fixed_coord(texel_coord(t, l->height, wt));
+    return linear_lane(l, ws, wt, u8 >> 8, v8 >> 8, (unsigned)u8 & 255, (unsigned)v8 & 255);
 }
 
 /* One level sampled at the covered pixels of a quad (0 for the others),
@@ -221,7 +218,8 @@ int ff_texture_init(ff_texture *tex, int width, int height, const uint8_t *rgba,
             for (int j = 0; j < h; j++)
                 for (int i = 0; i < w; i++) {
                     const float s = ((float)i + 0.5f) / (float)w, t = ((float)j + 0.5f) / (float)h;
-                    const uint32_t c = sample_linear(prev, FF_CLAMP_TO_EDGE, FF_CLAMP_TO_EDGE, s, t);
+                    const uint32_t c =
+                        sample_linear(prev, FF_CLAMP_TO_EDGE, FF_CLAMP_TO_EDGE, s, t);
                     uint8_t *out = l->texels + 4 * ((size_t)j * (size_t)w + (size_t)i);
                     for (int ch = 0; ch < 4; ch++) out[ch] = (uint8_t)(c >> (8 * ch));
                 }

@@ -401,12 +401,9 @@ static void setup_and_emit(const ff_vertex_state *vs, const ff_clipvert *a, cons
 ** view and covers a pixel centre. On a finely tessellated model most
 ** triangles are one of those, and lighting is the vertex stage's dearest
 ** part. The colour is the same whenever it is computed. */
-/* A power of two; 256 entries are 31 KB on the stack. make test also
-** builds the renderer with 2 (-DFF_VERTEX_CACHE_SIZE=2), where vertices of
-** one triangle keep meeting in a slot, and checks the golden frames again. */
-#ifndef FF_VERTEX_CACHE_SIZE
-#define FF_VERTEX_CACHE_SIZE 256
-#endif
+/* Its size, FF_VERTEX_CACHE_SIZE, is in internal.h. A small draw call
+** already reduced to distinct vertices (draw_index.c) needs no hashing: its
+** index gives each vertex's slot. */
 #define VERTEX_CACHE_SIZE FF_VERTEX_CACHE_SIZE
 
 typedef struct vertex_cache {
@@ -418,10 +415,23 @@ typedef struct vertex_cache {
     unsigned char shaded[VERTEX_CACHE_SIZE];    /* so are out->color and out->tex */
 } vertex_cache;
 
-/* The inputs of one draw call. */
+/* The inputs of one draw call: vertex j is element j of the arrays, or,
+** for an indexed draw call, element index[j] of its distinct vertices. */
 typedef struct vertex_input {
     const float *pos, *nrm, *uv;
+    const uint8_t *index;
 } vertex_input;
+
+/* An indexed draw call's inputs: its distinct vertices. */
+static vertex_input indexed_input(const ff_indexed_draw *d)
+{
+    return (vertex_input){ d->pos, d->has_nrm ? d->nrm : NULL, d->has_uv ? d->uv : NULL, d->index };
+}
+
+static inline size_t input_element(const vertex_input *in, size_t j)
+{
+    return in->index ? in->index[j] : j;
+}
 
 static inline uint32_t float_bits(float f)
 {
@@ -485,6 +495,24 @@ typedef struct tri_vertices {
 static void positions3(vertex_cache *cache, const ff_vertex_state *vs, const vertex_input *in,
                        size_t t, tri_vertices *tv)
 {
+    if (in->index) {
+        /* Indexed: each distinct vertex has its own slot, so vertices that
+        ** share one are equal, and nothing needs making again. */
+        for (int k = 0; k < 3; k++) {
+            const unsigned s = in->index[3 * t + (size_t)k];
+            if (!cache->valid[s]) {
+                cache->code[s] = (unsigned char)vertex_position(vs, in->pos + 3 * (size_t)s,
+                                                                &cache->out[s], &cache->win[s]);
+                cache->valid[s] = 1;
+                cache->shaded[s] = 0;
+            }
+            tv->slot[k] = s;
+            tv->cv[k] = &cache->out[s];
+            tv->win[k] = &cache->win[s];
+            tv->code[k] = cache->code[s];
+        }
+        return;
+    }
     for (int k = 0; k < 3; k++) {
         const unsigned s = vertex_position_cached(cache, vs, in, 3 * t + (size_t)k);
         tv->slot[k] = s;
@@ -513,7 +541,7 @@ static void shade3(vertex_cache *cache, const ff_vertex_state *vs, const vertex_
         const unsigned s = tv->slot[k];
         const int cached = tv->cv[k] == &cache->out[s];     /* not the triangle's own copy */
         if (cached && cache->shaded[s]) continue;
-        const size_t j = 3 * t + (size_t)k;
+        const size_t j = input_element(in, 3 * t + (size_t)k);
         ff_vertex_shade(vs, in->pos + 3 * j, in->nrm ? in->nrm + 3 * j : NULL,
                         in->uv ? in->uv + 2 * j : NULL, tv->cv[k]);
         if (cached) cache->shaded[s] = 1;
@@ -523,9 +551,8 @@ static void shade3(vertex_cache *cache, const ff_vertex_state *vs, const vertex_
 /* Triangles [first, last) of a draw call through the vertex stage, clipping
 ** and set-up (polygons filled). */
 static void process_triangles(const ff_vertex_state *vs, size_t first, size_t last,
-                              const float *pos, const float *nrm, const float *uv, tri_sink *sink)
+                              const vertex_input in, tri_sink *sink)
 {
-    const vertex_input in = { pos, nrm, uv };
     vertex_cache cache;
     memset(cache.valid, 0, sizeof cache.valid);
     for (size_t t = first; t < last; t++) {
@@ -596,7 +623,7 @@ enum { CHUNK = 1024, BATCH_TRIANGLES = 16384 };
 
 typedef struct chunk {
     const ff_vertex_state *vs;
-    const float *pos, *nrm, *uv;
+    vertex_input in;
     size_t first, last;
 } chunk;
 
@@ -610,7 +637,7 @@ static void run_chunk(void *arg, int item)
     const chunk_job *job = arg;
     const chunk *c = &job->chunks[item];
     job->sinks[item].count = 0;
-    process_triangles(c->vs, c->first, c->last, c->pos, c->nrm, c->uv, &job->sinks[item]);
+    process_triangles(c->vs, c->first, c->last, c->in, &job->sinks[item]);
 }
 
 /* Runs chunks on the pool, a group at a time, and queues their triangles.
@@ -649,7 +676,7 @@ static void run_chunks(ff_context *ctx, const chunk *chunks, size_t n)
                 /* Out of memory for a chunk's buffer: do it here, directly. */
                 const chunk *k = &chunks[c + i];
                 tri_sink direct = { ctx, NULL, 0, 0, 0 };
-                process_triangles(k->vs, k->first, k->last, k->pos, k->nrm, k->uv, &direct);
+                process_triangles(k->vs, k->first, k->last, k->in, &direct);
                 if (sinks) sinks[i].failed = 0;
                 continue;
             }
@@ -674,6 +701,9 @@ static void run_chunks(ff_context *ctx, const chunk *chunks, size_t n)
 typedef struct pending_draw {
     ff_vertex_state vs;
     size_t triangles;
+    /* An indexed draw call refers to its entry in ctx->draw_index, held
+    ** until the batch is run; any other's arrays are copied. */
+    const ff_indexed_draw *indexed;
     size_t pos, nrm, uv;        /* offsets of the copies in the batch's arena; NONE: absent */
 } pending_draw;
 
@@ -692,6 +722,7 @@ struct ff_draw_batch {
 void ff_draws_free(ff_context *ctx)
 {
     free_sinks(ctx);
+    ff_draw_index_free(&ctx->draw_index);
     if (!ctx->batch) return;
     free(ctx->batch->draws);
     free(ctx->batch->arena);
@@ -716,20 +747,23 @@ void ff_draws_flush(ff_context *ctx)
     chunk *chunks = malloc((n ? n : 1) * sizeof *chunks);
     for (size_t i = 0, k = 0; i < count; i++) {
         const pending_draw *d = &draws[i];
-        const float *pos = d->pos == NONE ? NULL : arena + d->pos;
-        const float *nrm = d->nrm == NONE ? NULL : arena + d->nrm;
-        const float *uv = d->uv == NONE ? NULL : arena + d->uv;
+        const vertex_input in =
+            d->indexed ? indexed_input(d->indexed)
+                       : (vertex_input){ d->pos == NONE ? NULL : arena + d->pos,
+                                         d->nrm == NONE ? NULL : arena + d->nrm,
+                                         d->uv == NONE ? NULL : arena + d->uv, NULL };
         if (!chunks) {
             tri_sink direct = { ctx, NULL, 0, 0, 0 };
-            process_triangles(&d->vs, 0, d->triangles, pos, nrm, uv, &direct);
+            process_triangles(&d->vs, 0, d->triangles, in, &direct);
             continue;
         }
         for (size_t f = 0; f < d->triangles; f += CHUNK)
-            chunks[k++] = (chunk){ &d->vs, pos, nrm, uv, f,
+            chunks[k++] = (chunk){ &d->vs, in, f,
                                    f + CHUNK < d->triangles ? f + CHUNK : d->triangles };
     }
     if (chunks) run_chunks(ctx, chunks, n);
     free(chunks);
+    ff_draw_index_release(&ctx->draw_index);
     /* The buffers go back to the batch for the next draw calls. */
     b->draws = draws;
     b->cap = cap;
@@ -759,8 +793,9 @@ static size_t arena_copy(struct ff_draw_batch *b, const float *src, size_t n)
 
 /* Adds a small draw call to the batch; returns -1 (nothing added) when
 ** memory runs out, and the caller draws it directly. */
-static int defer(ff_context *ctx, const ff_vertex_state *vs, size_t triangles, const float *pos,
-                 const float *nrm, const float *uv)
+static int defer(ff_context *ctx, const ff_vertex_state *vs, size_t triangles,
+                 const ff_indexed_draw *indexed, const float *pos, const float *nrm,
+                 const float *uv)
 {
     if (!ctx->batch && !(ctx->batch = calloc(1, sizeof *ctx->batch))) return -1;
     struct ff_draw_batch *b = ctx->batch;
@@ -772,8 +807,12 @@ static int defer(ff_context *ctx, const ff_vertex_state *vs, size_t triangles, c
         b->cap = cap;
     }
     const size_t used = b->used;
-    pending_draw d = { *vs, triangles, arena_copy(b, pos, 9 * triangles),
-                       arena_copy(b, nrm, 9 * triangles), arena_copy(b, uv, 6 * triangles) };
+    pending_draw d = { *vs, triangles, indexed, NONE, NONE, NONE };
+    if (!indexed) {
+        d.pos = arena_copy(b, pos, 9 * triangles);
+        d.nrm = arena_copy(b, nrm, 9 * triangles);
+        d.uv = arena_copy(b, uv, 6 * triangles);
+    }
     if (d.pos == NO_MEMORY || d.nrm == NO_MEMORY || d.uv == NO_MEMORY) {
         b->used = used;
         return -1;
@@ -794,7 +833,7 @@ void ff_draw_triangles(ff_context *ctx, size_t count, const float *pos, const fl
         ff_bins_flush(ctx);         /* lines are drawn at once: keep the order */
         vertex_cache cache;
         memset(cache.valid, 0, sizeof cache.valid);
-        const vertex_input in = { pos, nrm, uv };
+        const vertex_input in = { pos, nrm, uv, NULL };
         for (size_t t = 0; t < triangles; t++) {
             tri_vertices tv;
             positions3(&cache, &vs, &in, t, &tv);
@@ -804,23 +843,30 @@ void ff_draw_triangles(ff_context *ctx, size_t count, const float *pos, const fl
         }
         return;
     }
+    /* A small draw call is drawn from its distinct vertices when it has few
+    ** (draw_index.c); with threads, the entry is held until the batch is run. */
+    const int small = triangles < 2 * CHUNK;
+    const ff_indexed_draw *indexed =
+        small ? ff_draw_index_find(&ctx->draw_index, 3 * triangles, pos, nrm, uv, ctx->threads > 1)
+              : NULL;
+    const vertex_input in = indexed ? indexed_input(indexed) : (vertex_input){ pos, nrm, uv, NULL };
     if (ctx->threads == 1) {
         tri_sink direct = { ctx, NULL, 0, 0, 0 };
-        process_triangles(&vs, 0, triangles, pos, nrm, uv, &direct);
+        process_triangles(&vs, 0, triangles, in, &direct);
         return;
     }
-    if (triangles < 2 * CHUNK && defer(ctx, &vs, triangles, pos, nrm, uv) == 0) return;
+    if (small && defer(ctx, &vs, triangles, indexed, pos, nrm, uv) == 0) return;
     /* A large draw call: what waits first, then this one in chunks. */
     ff_draws_flush(ctx);
     const size_t n = (triangles + CHUNK - 1) / CHUNK;
     chunk *chunks = malloc((n ? n : 1) * sizeof *chunks);
     if (!chunks) {
         tri_sink direct = { ctx, NULL, 0, 0, 0 };
-        process_triangles(&vs, 0, triangles, pos, nrm, uv, &direct);
+        process_triangles(&vs, 0, triangles, in, &direct);
         return;
     }
     for (size_t i = 0; i < n; i++)
-        chunks[i] = (chunk){ &vs, pos, nrm, uv, i * CHUNK,
+        chunks[i] = (chunk){ &vs, in, i * CHUNK,
                              (i + 1) * CHUNK < triangles ? (i + 1) * CHUNK : triangles };
     run_chunks(ctx, chunks, n);
     free(chunks);

@@ -80,6 +80,48 @@ typedef struct ff_bins {
     uint32_t clear_rgba;
 } ff_bins;
 
+/* The vertex cache's slots (context.c): a power of two; 256 entries are
+** 31 KB on the stack. make test also builds the renderer with 2
+** (-DFF_VERTEX_CACHE_SIZE=2), where vertices of one triangle keep meeting in
+** a slot and no draw call is indexed, and checks the golden frames again. */
+#ifndef FF_VERTEX_CACHE_SIZE
+#define FF_VERTEX_CACHE_SIZE 256
+#endif
+
+/* A small draw call reduced to its distinct vertices and an index
+** (draw_index.c). Made once per content and kept for the next draw calls
+** with the same content. */
+#define FF_DRAW_INDEX_MAX_VERTICES 6144
+#define FF_DRAW_INDEX_ENTRIES 8
+
+typedef struct ff_indexed_draw {
+    /* What it was made from, compared in full on every use. */
+    size_t count;                       /* vertices */
+    int has_nrm, has_uv;
+    float *content;                     /* positions, then normals, then texture coordinates */
+    size_t content_cap;
+    /* What it was made into: distinct = 0 when there are too many. */
+    unsigned distinct;
+    float pos[3 * FF_VERTEX_CACHE_SIZE], nrm[3 * FF_VERTEX_CACHE_SIZE], uv[2 * FF_VERTEX_CACHE_SIZE];
+    uint8_t *index;                     /* each vertex's distinct one */
+    int held;                           /* a waiting draw call refers to it */
+    uint64_t used;                      /* when last found, for replacing the oldest */
+} ff_indexed_draw;
+
+typedef struct ff_draw_index {
+    ff_indexed_draw entry[FF_DRAW_INDEX_ENTRIES];
+    uint64_t clock;
+} ff_draw_index;
+
+/* The indexed form of the draw call (count vertices; nrm and uv may be NULL),
+** made now if its content has not been seen lately; NULL when it is not
+** indexed (too many vertices or distinct ones, out of memory, or every entry
+** held). With hold, the entry is kept unchanged until ff_draw_index_release. */
+const ff_indexed_draw *ff_draw_index_find(ff_draw_index *di, size_t count, const float *pos,
+                                          const float *nrm, const float *uv, int hold);
+void ff_draw_index_release(ff_draw_index *di);
+void ff_draw_index_free(ff_draw_index *di);
+
 struct ff_workers;
 struct ff_draw_batch;
 
@@ -89,6 +131,7 @@ struct ff_context {
     struct ff_workers *workers; /* NULL with one thread */
     struct ff_draw_batch *batch;/* small draw calls waiting for their vertex stage */
     struct tri_sink *sinks;     /* the chunks' set-up buffers, kept between groups */
+    ff_draw_index draw_index;   /* small draw calls seen lately, as distinct vertices */
     ff_bins bins;
     uint32_t *color;            /* RGBA8 (R in the low byte), rows top to bottom */
     uint32_t *depth;            /* 24-bit depth values, rows top to bottom */

@@ -1,0 +1,279 @@
+/*
+** test_draw_index.c: small draw calls reduced to distinct vertices and
+** remembered between draw calls (src/pipeline/draw_index.c).
+**
+** The index must describe the arrays exactly, be found again only for the
+** same content (an array changed in place is a new one), and an entry a
+** waiting draw call refers to must never be replaced; rendering checks the
+** last two through the public interface at 1 and 3 threads.
+*/
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <stdlib.h>
+#include <string.h>
+#include <cmocka.h>
+
+#include "ff.h"
+#include "ff_mesh.h"
+#include "ff_shapes.h"
+#include "pipeline/internal.h"
+
+static ff_mesh sphere;          /* 12 x 8: 168 triangles */
+
+static int setup(void **state)
+{
+    (void)state;
+    ff_mesh_init(&sphere, 1);
+    return ff_shape_sphere(&sphere, 1, 12, 8, NULL);
+}
+
+static int teardown(void **state)
+{
+    (void)state;
+    ff_mesh_free(&sphere);
+    return 0;
+}
+
+static int same_vertex(const float *pa, const float *na, const float *ua, const float *pb,
+                       const float *nb, const float *ub)
+{
+    return !memcmp(pa, pb, 3 * sizeof *pa) && !memcmp(na, nb, 3 * sizeof *na) &&
+           !memcmp(ua, ub, 2 * sizeof *ua);
+}
+
+/* The number of distinct vertices, counted the slow way. */
+static unsigned count_distinct(const float *pos, const float *nrm, const float *uv, size_t count)
+{
+    unsigned n = 0;
+    for (size_t j = 0; j < count; j++) {
+        size_t i = 0;
+        while (i < j && !same_vertex(pos + 3 * i, nrm + 3 * i, uv + 2 * i, pos + 3 * j, nrm + 3 * j,
+                                     uv + 2 * j))
+            i++;
+        n += i == j;
+    }
+    return n;
+}
+
+/* Every vertex is its distinct vertex, bit for bit, and no two distinct
+** vertices are equal. */
+static void test_index_describes_arrays(void **state)
+{
+    (void)state;
+    ff_draw_index *di = calloc(1, sizeof *di);
+    assert_non_null(di);
+    const ff_indexed_draw *d =
+        ff_draw_index_find(di, sphere.count, sphere.pos, sphere.nrm, sphere.uv, 0);
+    assert_non_null(d);
+    assert_int_equal(d->count, sphere.count);
+    const unsigned distinct = count_distinct(sphere.pos, sphere.nrm, sphere.uv, sphere.count);
+    assert_int_equal(d->distinct, distinct);
+    assert_true(distinct > 100 && distinct <= 13 * 9);
+    for (size_t j = 0; j < sphere.count; j++) {
+        const unsigned s = d->index[j];
+        assert_true(s < d->distinct);
+        assert_true(same_vertex(sphere.pos + 3 * j, sphere.nrm + 3 * j, sphere.uv + 2 * j,
+                                d->pos + 3 * s, d->nrm + 3 * s, d->uv + 2 * s));
+    }
+    for (unsigned a = 0; a < d->distinct; a++)
+        for (unsigned b = a + 1; b < d->distinct; b++)
+            assert_false(same_vertex(d->pos + 3 * a, d->nrm + 3 * a, d->uv + 2 * a,
+                                     d->pos + 3 * b, d->nrm + 3 * b, d->uv + 2 * b));
+    /* The same content at another address is the same entry. */
+    float *copy[3] = { malloc(sphere.count * 12), malloc(sphere.count * 12), malloc(sphere.count * 8) };
+    memcpy(copy[0], sphere.pos, sphere.count * 12);
+    memcpy(copy[1], sphere.nrm, sphere.count * 12);
+    memcpy(copy[2], sphere.uv, sphere.count * 8);
+    assert_ptr_equal(ff_draw_index_find(di, sphere.count, copy[0], copy[1], copy[2], 0), d);
+    /* One bit of one texture coordinate changed: another entry (with one
+    ** more distinct vertex if that vertex had equals). */
+    uint32_t bits;
+    memcpy(&bits, &copy[2][7], sizeof bits);
+    bits ^= 1;
+    memcpy(&copy[2][7], &bits, sizeof bits);
+    const ff_indexed_draw *e = ff_draw_index_find(di, sphere.count, copy[0], copy[1], copy[2], 0);
+    assert_non_null(e);
+    assert_ptr_not_equal(e, d);
+    assert_int_equal(e->distinct, count_distinct(copy[0], copy[1], copy[2], sphere.count));
+    assert_true(e->distinct == distinct || e->distinct == distinct + 1);
+    /* Without normals and texture coordinates the positions alone decide. */
+    const ff_indexed_draw *p = ff_draw_index_find(di, sphere.count, sphere.pos, NULL, NULL, 0);
+    assert_non_null(p);
+    assert_ptr_not_equal(p, d);
+    assert_true(p->distinct < distinct);     /* the seam's copies merge */
+    for (int k = 0; k < 3; k++) free(copy[k]);
+    ff_draw_index_free(di);
+    free(di);
+}
+
+/* Too many distinct vertices or too many vertices: not indexed. */
+static void test_not_indexed(void **state)
+{
+    (void)state;
+    ff_draw_index *di = calloc(1, sizeof *di);
+    assert_non_null(di);
+    enum { N = 3 * 100 };           /* 300 distinct vertices */
+    float pos[3 * N];
+    for (int i = 0; i < 3 * N; i++) pos[i] = (float)i;
+    assert_null(ff_draw_index_find(di, N, pos, NULL, NULL, 0));
+    assert_null(ff_draw_index_find(di, N, pos, NULL, NULL, 0));    /* known now, still not */
+    const size_t big = FF_DRAW_INDEX_MAX_VERTICES + 3;
+    float *many = calloc(3 * big, sizeof *many);                   /* all one vertex */
+    assert_non_null(many);
+    assert_null(ff_draw_index_find(di, big, many, NULL, NULL, 0));
+    assert_non_null(ff_draw_index_find(di, big - 6, many, NULL, NULL, 0));
+    free(many);
+    ff_draw_index_free(di);
+    free(di);
+}
+
+/* Held entries are never replaced: with all of them held, a new content is
+** not indexed; released, it is, in the oldest entry. */
+static void test_held_entries_kept(void **state)
+{
+    (void)state;
+    ff_draw_index *di = calloc(1, sizeof *di);
+    assert_non_null(di);
+    float tri[FF_DRAW_INDEX_ENTRIES + 1][9];
+    const ff_indexed_draw *held[FF_DRAW_INDEX_ENTRIES];
+    for (int i = 0; i <= FF_DRAW_INDEX_ENTRIES; i++)
+        for (int k = 0; k < 9; k++) tri[i][k] = (float)(i * 10 + k);
+    for (int i = 0; i < FF_DRAW_INDEX_ENTRIES; i++) {
+        held[i] = ff_draw_index_find(di, 3, tri[i], NULL, NULL, 1);
+        assert_non_null(held[i]);
+    }
+    assert_null(ff_draw_index_find(di, 3, tri[FF_DRAW_INDEX_ENTRIES], NULL, NULL, 1));
+    for (int i = 0; i < FF_DRAW_INDEX_ENTRIES; i++) {
+        assert_ptr_equal(ff_draw_index_find(di, 3, tri[i], NULL, NULL, 1), held[i]);
+        assert_memory_equal(held[i]->pos, tri[i], sizeof tri[i]);
+    }
+    ff_draw_index_release(di);
+    /* held[0] was found least lately: it is the one replaced. */
+    assert_ptr_equal(ff_draw_index_find(di, 3, tri[FF_DRAW_INDEX_ENTRIES], NULL, NULL, 0), held[0]);
+    assert_memory_equal(held[0]->pos, tri[FF_DRAW_INDEX_ENTRIES], sizeof tri[0]);
+    ff_draw_index_free(di);
+    free(di);
+}
+
+enum { W = 192, H = 128 };
+
+/* The lit sphere drawn from `pos` at each of `n` places in one frame. */
+static void render(int threads, int n, float *const pos[], uint8_t *rgb)
+{
+    ff_context *c;
+    ff_error err;
+    assert_int_equal(ff_context_create(&c, W, H, &err), 0);
+    ff_set_threads(c, threads);
+    ff_enable(c, FF_DEPTH_TEST, 1);
+    ff_enable(c, FF_CULL_FACE, 1);
+    ff_enable(c, FF_LIGHTING, 1);
+    ff_enable(c, FF_LIGHT0, 1);
+    ff_matrix_mode_set(c, FF_PROJECTION);
+    ff_perspective(c, 60, (double)W / H, 1, 100);
+    ff_matrix_mode_set(c, FF_MODELVIEW);
+    ff_look_at(c, 0, 0, 12, 0, 0, 0, 0, 1, 0);
+    for (int i = 0; i < n; i++) {
+        assert_int_equal(ff_push_matrix(c, NULL), 0);
+        ff_translate(c, (float)(i % 5) * 2.5f - 5, (float)(i / 5) * 2.5f - 2.5f, 0);
+        ff_draw_triangles(c, sphere.count, pos[i], sphere.nrm, sphere.uv);
+        assert_int_equal(ff_pop_matrix(c, NULL), 0);
+    }
+    ff_read_rgb(c, rgb);
+    ff_context_destroy(c);
+}
+
+/* A caller's array changed in place between two draw calls is drawn as it
+** now is, whether the first draw call has run yet or not. */
+static void test_array_changed_in_place(void **state)
+{
+    (void)state;
+    static uint8_t changed[W * H * 3], expected[W * H * 3];
+    float *pos = malloc(sphere.count * 12), *flat = malloc(sphere.count * 12);
+    memcpy(pos, sphere.pos, sphere.count * 12);
+    memcpy(flat, sphere.pos, sphere.count * 12);
+    for (size_t j = 0; j < sphere.count; j++) flat[3 * j + 1] *= 0.25f;     /* squashed */
+    for (int threads = 1; threads <= 3; threads += 2) {
+        ff_context *c;
+        ff_error err;
+        assert_int_equal(ff_context_create(&c, W, H, &err), 0);
+        ff_set_threads(c, threads);
+        ff_matrix_mode_set(c, FF_PROJECTION);
+        ff_perspective(c, 60, (double)W / H, 1, 100);
+        ff_matrix_mode_set(c, FF_MODELVIEW);
+        ff_look_at(c, 0, 0, 12, 0, 0, 0, 0, 1, 0);
+        ff_translate(c, -3, 0, 0);
+        ff_draw_triangles(c, sphere.count, pos, sphere.nrm, sphere.uv);
+        memcpy(pos, flat, sphere.count * 12);                   /* no flush between */
+        ff_translate(c, 6, 0, 0);
+        ff_draw_triangles(c, sphere.count, pos, sphere.nrm, sphere.uv);
+        ff_read_rgb(c, changed);
+        ff_context_destroy(c);
+        memcpy(pos, sphere.pos, sphere.count * 12);
+        /* The same two from distinct arrays in a fresh context. */
+        float *const two[2] = { sphere.pos, flat };
+        assert_int_equal(ff_context_create(&c, W, H, &err), 0);
+        ff_matrix_mode_set(c, FF_PROJECTION);
+        ff_perspective(c, 60, (double)W / H, 1, 100);
+        ff_matrix_mode_set(c, FF_MODELVIEW);
+        ff_look_at(c, 0, 0, 12, 0, 0, 0, 0, 1, 0);
+        ff_translate(c, -3, 0, 0);
+        ff_draw_triangles(c, sphere.count, two[0], sphere.nrm, sphere.uv);
+        ff_translate(c, 6, 0, 0);
+        ff_draw_triangles(c, sphere.count, two[1], sphere.nrm, sphere.uv);
+        ff_read_rgb(c, expected);
+        ff_context_destroy(c);
+        assert_memory_equal(changed, expected, sizeof expected);
+        /* And the two shapes differ on screen, so the test can fail. */
+        int white_left = 0, white_right = 0;
+        for (int y = 0; y < H; y++)
+            for (int x = 0; x < W; x++)
+                if (expected[3 * (y * W + x)]) {
+                    if (x < W / 2) white_left++;
+                    else white_right++;
+                }
+        assert_true(white_left > white_right + 50);
+    }
+    free(pos);
+    free(flat);
+}
+
+/* More different contents waiting at once than there are entries: those
+** past the entries are drawn unindexed, and the picture is the same at 1
+** and 3 threads (an entry replaced while a draw call waits for it would
+** put another sphere's vertices in its place). */
+static void test_more_contents_than_entries(void **state)
+{
+    (void)state;
+    enum { N = 2 * FF_DRAW_INDEX_ENTRIES };
+    float *pos[N];
+    for (int i = 0; i < N; i++) {
+        pos[i] = malloc(sphere.count * 12);
+        for (size_t k = 0; k < 3 * sphere.count; k++)
+            pos[i][k] = sphere.pos[k] * (0.5f + 0.03f * (float)i);     /* N sizes */
+    }
+    static uint8_t one[W * H * 3], three[W * H * 3];
+    render(1, N, pos, one);
+    render(3, N, pos, three);
+    assert_memory_equal(one, three, sizeof one);
+    /* Drawn twice in a row with the same arrays (now all known): the same. */
+    float *again[N];
+    for (int i = 0; i < N; i++) again[i] = pos[i / 2 * 2];
+    render(3, N, again, three);
+    render(1, N, again, one);
+    assert_memory_equal(one, three, sizeof one);
+    for (int i = 0; i < N; i++) free(pos[i]);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_index_describes_arrays),
+        cmocka_unit_test(test_not_indexed),
+        cmocka_unit_test(test_held_entries_kept),
+        cmocka_unit_test(test_array_changed_in_place),
+        cmocka_unit_test(test_more_contents_than_entries),
+    };
+    return cmocka_run_group_tests_name("draw_index", tests, setup, teardown);
+}

@@ -42,6 +42,12 @@ void ff_bins_free(ff_bins *b)
     memset(b, 0, sizeof *b);
 }
 
+static int compare_u64(const void *a, const void *b)
+{
+    const uint64_t x = *(const uint64_t *)a, y = *(const uint64_t *)b;
+    return x < y ? -1 : x > y;
+}
+
 typedef struct flush_job {
     const ff_context *ctx;
     ff_fragment_target target;
@@ -66,7 +72,7 @@ static void raster_tile(void *arg, int item)
 {
     const flush_job *job = arg;
     const ff_bins *b = &job->ctx->bins;
-    const int tile = b->used[item];
+    const int tile = (int)(b->used[item] & 0xFFFFFFFFu);
     const int tx = tile % b->tiles_x, ty = tile / b->tiles_x;
     ff_rect rect = { tx * FF_TILE, ty * FF_TILE, (tx + 1) * FF_TILE, (ty + 1) * FF_TILE };
     if (rect.x1 > job->ctx->width) rect.x1 = job->ctx->width;
@@ -85,9 +91,13 @@ void ff_bins_flush(ff_context *ctx)
     if (b->clear_pending) ff_workers_run(ctx->workers, clear_band, &job, b->tiles_y);
     int used = 0;
     for (int i = 0; i < b->tiles_x * b->tiles_y; i++)
-        if (b->tiles[i].count) b->used[used++] = i;
+        if (b->tiles[i].count) b->used[used++] = (uint64_t)~b->tiles[i].count << 32 | (uint32_t)i;
+    /* The busiest tiles first: a thread that finishes early takes the next
+    ** one, so the big ones must not come last (a few tiles often hold most of
+    ** the work). The order of tiles never changes a pixel. */
+    if (ctx->workers) qsort(b->used, (size_t)used, sizeof *b->used, compare_u64);
     ff_workers_run(ctx->workers, raster_tile, &job, used);
-    for (int i = 0; i < used; i++) b->tiles[b->used[i]].count = 0;
+    for (int i = 0; i < used; i++) b->tiles[b->used[i] & 0xFFFFFFFFu].count = 0;
     b->count = b->own = 0;
     b->clear_pending = 0;
 }

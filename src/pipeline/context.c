@@ -348,7 +348,10 @@ void ff_tex_env_mode(ff_context *ctx, ff_tex_env mode) { ctx->tex_env = mode; }
 /* Where set-up triangles go: straight into the bins, or into a chunk's own
 ** buffer when the vertex stage runs on several threads. */
 typedef struct tri_sink {
-    ff_context *ctx;            /* non-NULL: queue into ctx's bins */
+    /* Each chunk's sink is written by the thread doing the chunk, for every
+    ** triangle: on a cache line of its own, or the threads would keep
+    ** taking the line from each other (false sharing). */
+    _Alignas(64) ff_context *ctx;            /* non-NULL: queue into ctx's bins */
     ff_tri *tris;               /* else: append here */
     size_t count, cap;
     int failed;                 /* out of memory in a chunk buffer */
@@ -661,7 +664,8 @@ static void run_chunks(ff_context *ctx, const chunk *chunks, size_t n)
     const size_t group = GROUP_CHUNKS_MAX;
     /* The buffers are kept for the next group and draw call: allocating
     ** and first touching them again each time cost page faults. */
-    if (!ctx->sinks) ctx->sinks = calloc(group, sizeof *ctx->sinks);
+    if (!ctx->sinks && (ctx->sinks = aligned_alloc(64, group * sizeof *ctx->sinks)))
+        memset(ctx->sinks, 0, group * sizeof *ctx->sinks);
     tri_sink *sinks = ctx->sinks;
     for (size_t c = 0, m; c < n; c += m) {
         size_t triangles = 0;

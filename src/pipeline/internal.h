@@ -73,7 +73,7 @@ typedef struct ff_bins {
     size_t count;               /* triangles queued, own and referenced */
     int tiles_x, tiles_y;
     ff_tile_list *tiles;
-    int *used;                  /* scratch: the tiles a flush works on */
+    uint64_t *used;             /* scratch: the tiles a flush works on, (~count << 32) | tile */
     /* A clear waits here too, and is done at the next flush, before the
     ** triangles queued after it, in bands of rows on all threads. */
     int clear_pending;

@@ -174,6 +174,54 @@ static void test_level_of_detail(void **state)
     ff_texture_release(&t);
 }
 
+/* A whole quad on a power-of-two texture with GL_REPEAT goes through the
+** four-pixel filter (texture.c, linear4_repeat_pow2); a quad with one
+** pixel covered through the one-pixel one. They must agree on every pixel,
+** for random texels, coordinates (negative, beyond 1, huge) and
+** footprints from magnified to the last level, on square and oblong
+** levels; and with CLAMP_TO_EDGE, which takes the one-pixel path always. */
+static void test_quad_filter_matches_pixel_filter(void **state)
+{
+    (void)state;
+    static const int sizes[][2] = { { 16, 16 }, { 64, 8 }, { 4, 32 }, { 1, 8 }, { 256, 1 } };
+    uint32_t seed = 12345;
+    for (size_t k = 0; k < sizeof sizes / sizeof sizes[0]; k++) {
+        const int w = sizes[k][0], h = sizes[k][1];
+        uint8_t *px = malloc((size_t)w * (size_t)h * 4);
+        for (int i = 0; i < 4 * w * h; i++) {
+            seed = seed * 1664525u + 1013904223u;
+            px[i] = (uint8_t)(seed >> 24);
+        }
+        ff_texture t;
+        ff_error err;
+        assert_int_equal(ff_texture_init(&t, w, h, px, &err), 0);
+        free(px);
+        for (int wrap = 0; wrap < 2; wrap++) {
+            t.wrap_s = t.wrap_t = wrap ? FF_CLAMP_TO_EDGE : FF_REPEAT;
+            for (int n = 0; n < 20000; n++) {
+                float r[6];
+                for (int i = 0; i < 6; i++) {
+                    seed = seed * 1664525u + 1013904223u;
+                    r[i] = (float)(seed >> 8) / 16777216.0f;
+                }
+                const float scale = n % 100 == 0 ? 1e6f : 8.0f;
+                const float s0 = (r[0] - 0.5f) * scale, t0 = (r[1] - 0.5f) * scale;
+                /* Footprints from 1/64 texel to 64 texels a pixel. */
+                const float ds = ldexpf(r[2] - 0.5f, (int)(r[4] * 13) - 12);
+                const float dt = ldexpf(r[3] - 0.5f, (int)(r[5] * 13) - 12);
+                const v4f S = { s0, s0 + ds, s0 + dt, s0 + ds + dt };
+                const v4f T = { t0, t0 - dt, t0 + ds, t0 + ds - dt };
+                const v4u quad = ff_texture_sample_quad(&t, S, T, 0xF);
+                for (int lane = 0; lane < 4; lane++) {
+                    const v4u one = ff_texture_sample_quad(&t, S, T, 1u << lane);
+                    assert_int_equal(quad[lane], one[lane]);
+                }
+            }
+        }
+        ff_texture_release(&t);
+    }
+}
+
 static void test_limits(void **state)
 {
     (void)state;
@@ -194,6 +242,7 @@ int main(void)
         cmocka_unit_test(test_chain_sizes),
         cmocka_unit_test(test_wrap_and_bilinear),
         cmocka_unit_test(test_level_of_detail),
+        cmocka_unit_test(test_quad_filter_matches_pixel_filter),
         cmocka_unit_test(test_limits),
     };
     return cmocka_run_group_tests_name("texture", tests, NULL, NULL);

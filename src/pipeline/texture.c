@@ -123,8 +123,72 @@ static uint32_t sample_linear(const ff_mip_level *l, ff_wrap ws, ff_wrap wt, flo
     return linear_lane(l, ws, wt, u8 >> 8, v8 >> 8, (unsigned)u8 & 255, (unsigned)v8 & 255);
 }
 
-/* One level sampled at the covered pixels of a quad (0 for the others),
-** packed RGBA8. The four results are made in registers and returned in one:
+#if defined(__SSE2__)
+/* 16-bit lanes: (a (256 - w) + b w + 128) >> 8, each lane its own weight
+** (filter.h's lerp; a lane never exceeds 255 * 256 + 128). */
+static inline __m128i lerp_lanes(__m128i a, __m128i b, __m128i w)
+{
+    const __m128i wa = _mm_sub_epi16(_mm_set1_epi16(256), w);
+    const __m128i sum = _mm_add_epi16(_mm_add_epi16(_mm_mullo_epi16(a, wa), _mm_mullo_epi16(b, w)),
+                                      _mm_set1_epi16(128));
+    return _mm_srli_epi16(sum, 8);
+}
+
+/* A weight per pixel (32-bit lanes, 0 to 255) as the 16-bit lanes of two
+** registers, each pixel's weight once per channel: pixels 0 and 1 in lo,
+** 2 and 3 in hi. */
+static inline void spread_weights(v4u w, __m128i *lo, __m128i *hi)
+{
+    __m128i w16 = _mm_packs_epi32((__m128i)w, (__m128i)w);  /* w0 w1 w2 w3 w0 w1 w2 w3 */
+    w16 = _mm_unpacklo_epi16(w16, w16);                     /* w0 w0 w1 w1 w2 w2 w3 w3 */
+    *lo = _mm_unpacklo_epi32(w16, w16);
+    *hi = _mm_unpackhi_epi32(w16, w16);
+}
+
+/* linear_lane for all four pixels at once, on a level whose sides are
+** powers of two with GL_REPEAT both ways, the usual case: wrapping is a
+** mask (i mod 2^k, negatives included, as wrap_index gives), a texel's
+** offset a shift and an add, and the filter works on two pixels per
+** register. The same texels and the same lerps as linear_lane, so the same
+** result; every pixel is sampled, covered or not (the indices are always
+** inside the level). */
+static v4u linear4_repeat_pow2(const ff_mip_level *l, v4i i0, v4i j0, v4u wu, v4u wv)
+{
+    const __m128i one = _mm_set1_epi32(1);
+    const __m128i wmask = _mm_set1_epi32(l->width - 1), hmask = _mm_set1_epi32(l->height - 1);
+    const __m128i ia = _mm_and_si128((__m128i)i0, wmask);
+    const __m128i ib = _mm_and_si128(_mm_add_epi32((__m128i)i0, one), wmask);
+    const __m128i row_shift = _mm_cvtsi32_si128(__builtin_ctz((unsigned)l->width));
+    const __m128i ra = _mm_sll_epi32(_mm_and_si128((__m128i)j0, hmask), row_shift);
+    const __m128i rb = _mm_sll_epi32(_mm_and_si128(_mm_add_epi32((__m128i)j0, one), hmask), row_shift);
+    /* Texel numbers of the four corners (lower row a, upper row b). */
+    const v4i aa = (v4i)_mm_add_epi32(ra, ia), ab = (v4i)_mm_add_epi32(ra, ib);
+    const v4i ba = (v4i)_mm_add_epi32(rb, ia), bb = (v4i)_mm_add_epi32(rb, ib);
+    const uint8_t *t = l->texels;
+#define TEXEL(n) ((int)ff_rgba_load(t + 4 * (size_t)(n)))
+    const __m128i a0 = _mm_setr_epi32(TEXEL(aa[0]), TEXEL(aa[1]), TEXEL(aa[2]), TEXEL(aa[3]));
+    const __m128i b0 = _mm_setr_epi32(TEXEL(ab[0]), TEXEL(ab[1]), TEXEL(ab[2]), TEXEL(ab[3]));
+    const __m128i a1 = _mm_setr_epi32(TEXEL(ba[0]), TEXEL(ba[1]), TEXEL(ba[2]), TEXEL(ba[3]));
+    const __m128i b1 = _mm_setr_epi32(TEXEL(bb[0]), TEXEL(bb[1]), TEXEL(bb[2]), TEXEL(bb[3]));
+#undef TEXEL
+    __m128i wu_lo, wu_hi, wv_lo, wv_hi;
+    spread_weights(wu, &wu_lo, &wu_hi);
+    spread_weights(wv, &wv_lo, &wv_hi);
+    const __m128i z = _mm_setzero_si128();
+    /* Along s on each row, then along t, as ff_bilinear. */
+    const __m128i lo = lerp_lanes(lerp_lanes(_mm_unpacklo_epi8(a0, z), _mm_unpacklo_epi8(b0, z), wu_lo),
+                                  lerp_lanes(_mm_unpacklo_epi8(a1, z), _mm_unpacklo_epi8(b1, z), wu_lo),
+                                  wv_lo);
+    const __m128i hi = lerp_lanes(lerp_lanes(_mm_unpackhi_epi8(a0, z), _mm_unpackhi_epi8(b0, z), wu_hi),
+                                  lerp_lanes(_mm_unpackhi_epi8(a1, z), _mm_unpackhi_epi8(b1, z), wu_hi),
+                                  wv_hi);
+    return (v4u)_mm_packus_epi16(lo, hi);
+}
+#endif
+
+/* One level sampled at the covered pixels of a quad, packed RGBA8; the
+** others' lanes hold 0 or a sample of their own, never used. The four
+** results are made in registers and returned in one:
 ** built in memory a word at a time and read back as a vector, they would
 ** stall the processor (store forwarding). */
 static v4u sample_level4(const ff_texture *tex, int level, int linear, v4f s, v4f t, unsigned mask)
@@ -145,6 +209,11 @@ static v4u sample_level4(const ff_texture *tex, int level, int linear, v4f s, v4
     const v4i u8 = fixed_coord4(u), v8 = fixed_coord4(v);
     const v4i i0 = u8 >> 8, j0 = v8 >> 8;      /* arithmetic: floor for negatives */
     const v4u wu = (v4u)(u8 & 255), wv = (v4u)(v8 & 255);
+#if defined(__SSE2__)
+    if (ws == FF_REPEAT && wt == FF_REPEAT && !(l->width & (l->width - 1)) &&
+        !(l->height & (l->height - 1)) && (mask & (mask - 1)))
+        return linear4_repeat_pow2(l, i0, j0, wu, wv);
+#endif
     const v4u r = { mask & 1 ? linear_lane(l, ws, wt, i0[0], j0[0], wu[0], wv[0]) : 0,
                     mask & 2 ? linear_lane(l, ws, wt, i0[1], j0[1], wu[1], wv[1]) : 0,
                     mask & 4 ? linear_lane(l, ws, wt, i0[2], j0[2], wu[2], wv[2]) : 0,

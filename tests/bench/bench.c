@@ -23,6 +23,9 @@
 #include <time.h>
 #include <unistd.h>
 
+#ifndef FILL_LAYERS
+#define FILL_LAYERS 8
+#endif
 #include "ff.h"
 #include "ff_gl.h"
 #include "ff_mesh.h"
@@ -155,7 +158,7 @@ static void draw(const workload *w, const ff_gl *gl, const prepared *p)
         /* Quads facing the eye, covering the view; drawn so that half of
         ** them land behind ones already drawn. */
         static const float depth[8] = { -0.2f, -1.0f, -0.4f, -1.2f, -0.6f, -1.4f, -0.8f, -1.6f };
-        for (int i = 0; i < 8; i++) {
+        for (int i = 0; i < FILL_LAYERS; i++) {
             const float z = depth[i], e = 2.2f * (1.2f - z);
             const float pos[18] = { -e, -e, z, e, -e, z, e, e, z, -e, -e, z, e, e, z, -e, e, z };
             const float nrm[18] = { 0, 0, 1, 0, 0, 1, 0, 0, 1, 0, 0, 1, 0, 0, 1, 0, 0, 1 };

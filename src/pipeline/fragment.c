@@ -76,31 +76,51 @@ static inline unsigned depth_test(const ff_fragment_target *t, const quad_plane 
     return mask;
 }
 
-/* Colour (and texture) of the pixels in mask, written to the buffer. */
+/* Channel `ch` of four packed texels as floats in [0,1] (GL §3.8.13:
+** Ct = texel / 255). */
+static inline v4f texel_channel(v4u texels, int ch)
+{
+    return __builtin_convertvector((v4i)((texels >> (8 * ch)) & 255u), v4f) / 255.0f;
+}
+
+/* Four colours' channel c to 8 bits, as ff_unorm8 makes it, shifted to
+** its byte. */
+static inline v4u unorm8_channel(v4f c, int ch)
+{
+    return (v4u)v4_rint_to_int(v4_clamp(c, 1.0f) * V4F(255.0f)) << (8 * ch);
+}
+
+/* Colour (and texture) of the pixels in mask, written to the buffer. The
+** four channels are written out one by one, not looped over: so they stay
+** in registers. */
 static void shade(const ff_fragment_target *t, const ff_tri *tri, const quad_planes *qp,
                   float qx, float qy, size_t row0, unsigned mask)
 {
     const v4f q = eval4(&qp->q, qx, qy);
-    v4f c[4];
-    for (int ch = 0; ch < 4; ch++) c[ch] = eval4(&qp->color[ch], qx, qy) / q;
+    v4f r = eval4(&qp->color[0], qx, qy) / q, g = eval4(&qp->color[1], qx, qy) / q;
+    v4f b = eval4(&qp->color[2], qx, qy) / q, a = eval4(&qp->color[3], qx, qy) / q;
     if (tri->texture) {
         /* Texture coordinates at all four pixels: the level of detail needs them. */
         const v4f s = eval4(&qp->s, qx, qy) / q;
         const v4f tt = eval4(&qp->t, qx, qy) / q;
         const v4u texels = ff_texture_sample_quad(tri->texture, s, tt, mask);
-        for (int ch = 0; ch < 4; ch++) {
-            const v4f tex = __builtin_convertvector((v4i)((texels >> (8 * ch)) & 255u), v4f);
-            /* GL_MODULATE (GL §3.8.13): C = Cf Ct with Ct = texel / 255;
-            ** GL_REPLACE: C = Ct. */
-            if (tri->tex_env == FF_REPLACE) c[ch] = tex / 255.0f;
-            else c[ch] *= tex / 255.0f;
+        const v4f tr = texel_channel(texels, 0), tg = texel_channel(texels, 1);
+        const v4f tb = texel_channel(texels, 2), ta = texel_channel(texels, 3);
+        if (tri->tex_env == FF_REPLACE) {       /* GL_REPLACE: C = Ct */
+            r = tr, g = tg, b = tb, a = ta;
+        } else {                                /* GL_MODULATE: C = Cf Ct */
+            r *= tr, g *= tg, b *= tb, a *= ta;
         }
     }
-    /* 8-bit colour as ff_unorm8 makes it, four pixels at once. */
-    v4u packed = { 0, 0, 0, 0 };
-    for (int ch = 0; ch < 4; ch++)
-        packed |= (v4u)v4_rint_to_int(v4_clamp(c[ch], 1.0f) * V4F(255.0f)) << (8 * ch);
+    const v4u packed = unorm8_channel(r, 0) | unorm8_channel(g, 1) | unorm8_channel(b, 2) |
+                       unorm8_channel(a, 3);
     uint32_t *p0 = t->color + row0, *p1 = p0 + t->width;
+    if (mask == 0xF) {
+        const uint32_t top[2] = { packed[0], packed[1] }, bottom[2] = { packed[2], packed[3] };
+        memcpy(p0, top, sizeof top);
+        memcpy(p1, bottom, sizeof bottom);
+        return;
+    }
     if (mask & 1) p0[0] = packed[0];
     if (mask & 2) p0[1] = packed[1];
     if (mask & 4) p1[0] = packed[2];

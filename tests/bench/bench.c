@@ -6,11 +6,14 @@
 **   --quick: no softpipe; --no-mesa: ours only (for profiling).
 **
 ** Every workload issues the same ff_gl calls to each renderer. Mesa runs in
-** child processes of this program (`bench --worker DRIVER THREADS`), since
-** Mesa reads GALLIUM_DRIVER and LP_NUM_THREADS once, when it starts; llvmpipe
-** gets the same thread count as we do. A frame is timed from the first call
-** to the pixels read back (glFinish for Mesa); the median of R runs after one
-** warm-up frame is reported. Results are kept in build/bench-results/last-tN.txt (N
+** child processes of this program (`bench --serve`, one for llvmpipe and one
+** for softpipe), since Mesa reads GALLIUM_DRIVER and LP_NUM_THREADS once,
+** when it starts; llvmpipe gets the same thread count as we do. A frame is
+** timed from the first call to the pixels read back (glFinish for Mesa). The
+** renderers take turns frame by frame, the order swapped every round, so a
+** neighbour that loads the machine for a while slows them alike. A turn is
+** two frames, the second one timed; the median of R turns is reported
+** (softpipe: 2 turns of one frame). Results are kept in build/bench-results/last-tN.txt (N
 ** threads) and the previous run's figures for ours are shown beside the new.
 */
 #define _POSIX_C_SOURCE 200809L
@@ -18,6 +21,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <fcntl.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <time.h>
@@ -197,83 +201,169 @@ static int cmp_double(const void *a, const void *b)
     return x < y ? -1 : x > y;
 }
 
-/* Median ms per frame of one workload on one renderer. */
-static double time_workload(const workload *w, const ff_gl *gl, const prepared *p, int runs,
-                            uint8_t *rgb)
+/* One frame: drawn and read back; returns its milliseconds. */
+static double time_frame(const workload *w, const ff_gl *gl, const prepared *p, uint8_t *rgb)
 {
-    draw(w, gl, p);                                 /* warm-up */
+    const double t0 = now();
+    draw(w, gl, p);
     gl->read_rgb(gl->self, rgb);
-    double t[64];
-    if (runs > 64) runs = 64;
-    for (int r = 0; r < runs; r++) {
-        const double t0 = now();
-        draw(w, gl, p);
-        gl->read_rgb(gl->self, rgb);
-        t[r] = 1000 * (now() - t0);
-    }
-    qsort(t, (size_t)runs, sizeof t[0], cmp_double);
-    return t[runs / 2];
+    return 1000 * (now() - t0);
+}
+
+static double median(double *t, int n)
+{
+    qsort(t, (size_t)n, sizeof t[0], cmp_double);
+    return t[n / 2];
 }
 
 /* ---- the Mesa side, in a child process --------------------------------------- */
 
-static int worker(const char *only, int runs)
+/* `bench --serve`: reads requests "NAME FRAMES" from stdin, one a line, and
+** answers each with the milliseconds of the last of FRAMES frames of the
+** workload. A workload's context is made (with a warm-up frame, not timed)
+** when its name first comes, and kept until another name comes. */
+static int serve(void)
 {
     prepare();
-    for (int i = 0; i < N_WORKLOADS; i++) {
-        const workload *w = &workloads[i];
-        if (only && strcmp(only, w->name)) continue;
-        ff_gl gl;
-        osmesa_backend *b = osmesa_backend_create(w->width, w->height, &gl);
-        if (!b) return 1;
-        prepared p;
-        upload(&gl, &p);
-        uint8_t *rgb = malloc((size_t)w->width * (size_t)w->height * 3);
-        printf("%s %.3f\n", w->name, time_workload(w, &gl, &p, runs, rgb));
+    char name[64];
+    int frames;
+    const workload *current = NULL;
+    osmesa_backend *b = NULL;
+    ff_gl gl;
+    prepared p;
+    uint8_t *rgb = NULL;
+    while (scanf("%63s %d", name, &frames) == 2) {
+        const workload *w = NULL;
+        for (int i = 0; i < N_WORKLOADS; i++)
+            if (!strcmp(name, workloads[i].name)) w = &workloads[i];
+        if (!w) return 1;
+        if (w != current) {
+            if (b) {
+                ff_scene_textures_free(&p.solar_tex);
+                osmesa_backend_destroy(b);
+                free(rgb);
+            }
+            if (!(b = osmesa_backend_create(w->width, w->height, &gl))) return 1;
+            upload(&gl, &p);
+            rgb = malloc((size_t)w->width * (size_t)w->height * 3);
+            if (!rgb) return 1;
+            current = w;
+            time_frame(w, &gl, &p, rgb);            /* warm-up */
+        }
+        double ms = 0;
+        for (int f = 0; f < frames; f++) ms = time_frame(w, &gl, &p, rgb);
+        printf("%.3f\n", ms);
         fflush(stdout);
-        free(rgb);
-        ff_scene_textures_free(&p.solar_tex);
-        osmesa_backend_destroy(b);
     }
     return 0;
 }
 
-/* Runs `bench --worker` under a driver and thread count; fills ms[]. */
-static int run_mesa(const char *self, const char *driver, int threads, const char *only, int runs,
-                    double ms[N_WORKLOADS])
+/* A Mesa renderer in a child process (`bench --serve` under GALLIUM_DRIVER
+** and LP_NUM_THREADS), asked for one frame at a time. */
+typedef struct mesa_child {
+    const char *driver;
+    pid_t pid;
+    FILE *to, *from;
+} mesa_child;
+
+static int mesa_start(mesa_child *c, const char *self, const char *driver, int threads)
 {
-    char cmd[4096];
-    snprintf(cmd, sizeof cmd, "GALLIUM_DRIVER=%s LP_NUM_THREADS=%d %s --worker --runs %d%s%s",
-             driver, threads, self, runs, only ? " --only " : "", only ? only : "");
-    FILE *fp = popen(cmd, "r");
-    if (!fp) return -1;
-    char name[64];
-    double v;
-    while (fscanf(fp, "%63s %lf", name, &v) == 2)
-        for (int i = 0; i < N_WORKLOADS; i++)
-            if (!strcmp(name, workloads[i].name)) ms[i] = v;
-    return pclose(fp) == 0 ? 0 : -1;
+    int down[2], up[2];
+    c->driver = driver;
+    c->pid = -1;
+    if (pipe(down) != 0) return -1;
+    if (pipe(up) != 0) {
+        close(down[0]);
+        close(down[1]);
+        return -1;
+    }
+    /* The parent's ends are closed in every child (the other renderer's
+    ** too), or a child would never see the end of its input. */
+    fcntl(down[1], F_SETFD, FD_CLOEXEC);
+    fcntl(up[0], F_SETFD, FD_CLOEXEC);
+    const pid_t pid = fork();
+    if (pid == 0) {
+        char n[16];
+        snprintf(n, sizeof n, "%d", threads);
+        setenv("GALLIUM_DRIVER", driver, 1);
+        setenv("LP_NUM_THREADS", n, 1);
+        dup2(down[0], 0);
+        dup2(up[1], 1);
+        close(down[0]), close(down[1]), close(up[0]), close(up[1]);
+        execl(self, self, "--serve", (char *)NULL);
+        _exit(127);
+    }
+    close(down[0]);
+    close(up[1]);
+    if (pid < 0) {
+        close(down[1]);
+        close(up[0]);
+        return -1;
+    }
+    c->pid = pid;
+    c->to = fdopen(down[1], "w");
+    c->from = fdopen(up[0], "r");
+    return c->to && c->from ? 0 : -1;
+}
+
+/* The last of `frames` frames of w on the child; -1 when it cannot answer
+** (and then never again). */
+static double mesa_frames(mesa_child *c, const workload *w, int frames)
+{
+    double ms;
+    if (c->pid < 0) return -1;
+    if (fprintf(c->to, "%s %d\n", w->name, frames) < 0 || fflush(c->to) != 0 || fscanf(c->from, "%lf", &ms) != 1) {
+        fprintf(stderr, "bench: %s gave no answer; its figures are left out\n", c->driver);
+        c->pid = -1;
+        return -1;
+    }
+    return ms;
+}
+
+static void mesa_stop(mesa_child *c)
+{
+    if (c->to) fclose(c->to);
+    if (c->from) fclose(c->from);
+    if (c->pid > 0) waitpid(c->pid, NULL, 0);
 }
 
 int main(int argc, char **argv)
 {
-    int threads = (int)sysconf(_SC_NPROCESSORS_ONLN), runs = 5, is_worker = 0, quick = 0, no_mesa = 0;
+    int threads = (int)sysconf(_SC_NPROCESSORS_ONLN), runs = 5, quick = 0, no_mesa = 0;
     const char *only = NULL;
     for (int i = 1; i < argc; i++) {
         if (!strcmp(argv[i], "--threads") && i + 1 < argc) threads = atoi(argv[++i]);
         else if (!strcmp(argv[i], "--runs") && i + 1 < argc) runs = atoi(argv[++i]);
         else if (!strcmp(argv[i], "--only") && i + 1 < argc) only = argv[++i];
-        else if (!strcmp(argv[i], "--worker")) is_worker = 1;
+        else if (!strcmp(argv[i], "--serve")) return serve();
         else if (!strcmp(argv[i], "--quick")) quick = 1;
         else if (!strcmp(argv[i], "--no-mesa")) no_mesa = 1;
         else {
-            fprintf(stderr, "usage: bench [--threads N] [--runs R] [--only NAME] [--quick] [--no-mesa]\n");
-            return 2;
+            const int help = !strcmp(argv[i], "--help");
+            fprintf(help ? stdout : stderr,
+                    "usage: bench [--threads N] [--runs R] [--only NAME] [--quick] [--no-mesa]\n"
+                    "  frames of fixed workloads, ours and Mesa's taken in turn; medians in ms\n"
+                    "  --threads N  ours and llvmpipe (LP_NUM_THREADS); default: the cores\n"
+                    "  --runs R     frames per renderer and workload (default 5; softpipe 2)\n"
+                    "  --only NAME  one workload: solar_t0 solar_t12 solar_t31 dense fill many\n"
+                    "  --quick      no softpipe; --no-mesa: ours only (for profiling)\n");
+            return help ? 0 : 2;
         }
     }
     if (runs < 1) runs = 1;
-    if (is_worker) return worker(only, runs);
+    if (runs > 64) runs = 64;
     if (threads < 1) threads = 1;
+
+    char self[4096];
+    const ssize_t n = readlink("/proc/self/exe", self, sizeof self - 1);
+    if (n <= 0) return 1;
+    self[n] = '\0';
+    mesa_child lp_child = { "llvmpipe", -1, NULL, NULL }, sp_child = { "softpipe", -1, NULL, NULL };
+    if (!no_mesa && mesa_start(&lp_child, self, "llvmpipe", threads) != 0)
+        fprintf(stderr, "bench: cannot start llvmpipe\n");
+    if (!quick && !no_mesa && mesa_start(&sp_child, self, "softpipe", 1) != 0)
+        fprintf(stderr, "bench: cannot start softpipe\n");
+    const int sp_runs = runs > 2 ? 2 : runs;    /* softpipe takes seconds a frame */
 
     prepare();
     double ours[N_WORKLOADS] = { 0 }, lp[N_WORKLOADS] = { 0 }, sp[N_WORKLOADS] = { 0 };
@@ -289,17 +379,31 @@ int main(int argc, char **argv)
         prepared p;
         upload(&gl, &p);
         uint8_t *rgb = malloc((size_t)w->width * (size_t)w->height * 3);
-        ours[i] = time_workload(w, &gl, &p, runs, rgb);
+        if (!rgb) return 1;
+        time_frame(w, &gl, &p, rgb);                /* warm-up */
+        /* The renderers take turns, the order swapped every round, so that
+        ** a machine busier for a while slows them alike. A turn is two
+        ** frames, the second timed: a frame sequence's frames find the
+        ** buffers in the caches, which the other renderer's turn has
+        ** taken. (softpipe: one frame a turn; it takes seconds.) */
+        double t_ours[64], t_lp[64], t_sp[64];
+        int n_lp = 0, n_sp = 0;
+        for (int r = 0; r < runs; r++) {
+            double ms;
+            if (r & 1) time_frame(w, &gl, &p, rgb), t_ours[r] = time_frame(w, &gl, &p, rgb);
+            if ((ms = mesa_frames(&lp_child, w, 2)) >= 0) t_lp[n_lp++] = ms;
+            if (!(r & 1)) time_frame(w, &gl, &p, rgb), t_ours[r] = time_frame(w, &gl, &p, rgb);
+            if (r < sp_runs && (ms = mesa_frames(&sp_child, w, 1)) >= 0) t_sp[n_sp++] = ms;
+        }
+        ours[i] = median(t_ours, runs);
+        if (n_lp) lp[i] = median(t_lp, n_lp);
+        if (n_sp) sp[i] = median(t_sp, n_sp);
         free(rgb);
         ff_scene_textures_free(&p.solar_tex);
         ff_context_destroy(ctx);
     }
-    char self[4096];
-    const ssize_t n = readlink("/proc/self/exe", self, sizeof self - 1);
-    if (n <= 0) return 1;
-    self[n] = '\0';
-    if (!no_mesa) run_mesa(self, "llvmpipe", threads, only, runs, lp);
-    if (!quick && !no_mesa) run_mesa(self, "softpipe", 1, only, runs > 2 ? 2 : runs, sp);
+    mesa_stop(&lp_child);
+    mesa_stop(&sp_child);
 
     /* The previous run, for comparison. */
     /* Each workload's line of the previous run is kept whole, so that a run
@@ -338,7 +442,7 @@ int main(int argc, char **argv)
         const double tris = (double)triangles_of(w), pix = (double)w->width * w->height;
         char last[32] = "-";
         if (prev[i] > 0) snprintf(last, sizeof last, "%.1f", prev[i]);
-        printf("%-10s %10.1f %10.1f %10.1f %9.3f %9.4f %9.2f %9.1f %11s\n", w->name, ours[i], lp[i], sp[i],
+        printf("%-10s %10.1f %10.1f %10.1f %9.3f %9.4f %9.3g %9.1f %11s\n", w->name, ours[i], lp[i], sp[i],
                lp[i] > 0 ? ours[i] / lp[i] : 0, sp[i] > 0 ? ours[i] / sp[i] : 0,
                tris / ours[i] / 1000, pix / ours[i] / 1000, last);
         if (out) fprintf(out, "%s %.3f llvmpipe %.3f softpipe %.3f threads %d\n", w->name, ours[i], lp[i], sp[i], threads);

@@ -201,12 +201,22 @@ static int cmp_double(const void *a, const void *b)
     return x < y ? -1 : x > y;
 }
 
-/* One frame: drawn and read back; returns its milliseconds. */
-static double time_frame(const workload *w, const ff_gl *gl, const prepared *p, uint8_t *rgb)
+static double cpu_now(void)
 {
-    const double t0 = now();
+    struct timespec ts;
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+/* One frame, drawn and read back: its milliseconds, and the processor time
+** the process spent on it, all threads together, in *cpu_ms. */
+static double time_frame(const workload *w, const ff_gl *gl, const prepared *p, uint8_t *rgb,
+                         double *cpu_ms)
+{
+    const double t0 = now(), c0 = cpu_now();
     draw(w, gl, p);
     gl->read_rgb(gl->self, rgb);
+    *cpu_ms = 1000 * (cpu_now() - c0);
     return 1000 * (now() - t0);
 }
 
@@ -219,14 +229,15 @@ static double median(double *t, int n)
 /* ---- the Mesa side, in a child process --------------------------------------- */
 
 /* `bench --serve`: reads requests "NAME FRAMES" from stdin, one a line, and
-** answers each with the milliseconds of the last of FRAMES frames of the
-** workload. A workload's context is made (with a warm-up frame, not timed)
+** answers each with the milliseconds and processor milliseconds of the
+** last of FRAMES frames of the workload. A workload's context is made (with a warm-up frame, not timed)
 ** when its name first comes, and kept until another name comes. */
 static int serve(void)
 {
     prepare();
     char name[64];
     int frames;
+    double cpu = 0;
     const workload *current = NULL;
     osmesa_backend *b = NULL;
     ff_gl gl;
@@ -248,11 +259,11 @@ static int serve(void)
             rgb = malloc((size_t)w->width * (size_t)w->height * 3);
             if (!rgb) return 1;
             current = w;
-            time_frame(w, &gl, &p, rgb);            /* warm-up */
+            time_frame(w, &gl, &p, rgb, &cpu);      /* warm-up */
         }
         double ms = 0;
-        for (int f = 0; f < frames; f++) ms = time_frame(w, &gl, &p, rgb);
-        printf("%.3f\n", ms);
+        for (int f = 0; f < frames; f++) ms = time_frame(w, &gl, &p, rgb, &cpu);
+        printf("%.3f %.3f\n", ms, cpu);
         fflush(stdout);
     }
     return 0;
@@ -306,13 +317,14 @@ static int mesa_start(mesa_child *c, const char *self, const char *driver, int t
     return c->to && c->from ? 0 : -1;
 }
 
-/* The last of `frames` frames of w on the child; -1 when it cannot answer
-** (and then never again). */
-static double mesa_frames(mesa_child *c, const workload *w, int frames)
+/* The last of `frames` frames of w on the child (its processor time in
+** *cpu_ms); -1 when it cannot answer (and then never again). */
+static double mesa_frames(mesa_child *c, const workload *w, int frames, double *cpu_ms)
 {
     double ms;
     if (c->pid < 0) return -1;
-    if (fprintf(c->to, "%s %d\n", w->name, frames) < 0 || fflush(c->to) != 0 || fscanf(c->from, "%lf", &ms) != 1) {
+    if (fprintf(c->to, "%s %d\n", w->name, frames) < 0 || fflush(c->to) != 0 ||
+        fscanf(c->from, "%lf %lf", &ms, cpu_ms) != 2) {
         fprintf(stderr, "bench: %s gave no answer; its figures are left out\n", c->driver);
         c->pid = -1;
         return -1;
@@ -367,6 +379,7 @@ int main(int argc, char **argv)
 
     prepare();
     double ours[N_WORKLOADS] = { 0 }, lp[N_WORKLOADS] = { 0 }, sp[N_WORKLOADS] = { 0 };
+    double ours_cpu[N_WORKLOADS] = { 0 }, lp_cpu[N_WORKLOADS] = { 0 };
     for (int i = 0; i < N_WORKLOADS; i++) {
         const workload *w = &workloads[i];
         if (only && strcmp(only, w->name)) continue;
@@ -380,23 +393,31 @@ int main(int argc, char **argv)
         upload(&gl, &p);
         uint8_t *rgb = malloc((size_t)w->width * (size_t)w->height * 3);
         if (!rgb) return 1;
-        time_frame(w, &gl, &p, rgb);                /* warm-up */
+        double cpu;
+        time_frame(w, &gl, &p, rgb, &cpu);          /* warm-up */
         /* The renderers take turns, the order swapped every round, so that
         ** a machine busier for a while slows them alike. A turn is two
         ** frames, the second timed: a frame sequence's frames find the
         ** buffers in the caches, which the other renderer's turn has
         ** taken. (softpipe: one frame a turn; it takes seconds.) */
-        double t_ours[64], t_lp[64], t_sp[64];
+        double t_ours[64], c_ours[64], t_lp[64], c_lp[64], t_sp[64];
         int n_lp = 0, n_sp = 0;
         for (int r = 0; r < runs; r++) {
             double ms;
-            if (r & 1) time_frame(w, &gl, &p, rgb), t_ours[r] = time_frame(w, &gl, &p, rgb);
-            if ((ms = mesa_frames(&lp_child, w, 2)) >= 0) t_lp[n_lp++] = ms;
-            if (!(r & 1)) time_frame(w, &gl, &p, rgb), t_ours[r] = time_frame(w, &gl, &p, rgb);
-            if (r < sp_runs && (ms = mesa_frames(&sp_child, w, 1)) >= 0) t_sp[n_sp++] = ms;
+            if (r & 1) {
+                time_frame(w, &gl, &p, rgb, &cpu);
+                t_ours[r] = time_frame(w, &gl, &p, rgb, &c_ours[r]);
+            }
+            if ((ms = mesa_frames(&lp_child, w, 2, &c_lp[n_lp])) >= 0) t_lp[n_lp++] = ms;
+            if (!(r & 1)) {
+                time_frame(w, &gl, &p, rgb, &cpu);
+                t_ours[r] = time_frame(w, &gl, &p, rgb, &c_ours[r]);
+            }
+            if (r < sp_runs && (ms = mesa_frames(&sp_child, w, 1, &cpu)) >= 0) t_sp[n_sp++] = ms;
         }
         ours[i] = median(t_ours, runs);
-        if (n_lp) lp[i] = median(t_lp, n_lp);
+        ours_cpu[i] = median(c_ours, runs);
+        if (n_lp) lp[i] = median(t_lp, n_lp), lp_cpu[i] = median(c_lp, n_lp);
         if (n_sp) sp[i] = median(t_sp, n_sp);
         free(rgb);
         ff_scene_textures_free(&p.solar_tex);
@@ -427,10 +448,12 @@ int main(int argc, char **argv)
     }
     if (pf) fclose(pf);
 
-    printf("threads: %d (ours and llvmpipe: LP_NUM_THREADS=%d); softpipe is single-threaded\n",
+    printf("threads: %d (ours and llvmpipe: LP_NUM_THREADS=%d); softpipe is single-threaded\n"
+           "(cpu: processor ms per frame, all the process's threads; llvmpipe draws on\n"
+           " LP_NUM_THREADS threads of its own besides the one that makes the calls)\n",
            threads, threads);
-    printf("%-10s %10s %10s %10s %9s %9s %9s %9s %11s\n", "workload", "ours ms", "llvmpipe", "softpipe",
-           "/llvmpipe", "/softpipe", "Mtri/s", "Mpix/s", "last ours");
+    printf("%-10s %8s %7s %9s %7s %9s %9s %9s %9s %8s %10s\n", "workload", "ours ms", "cpu",
+           "llvmpipe", "cpu", "softpipe", "/llvmpipe", "/softpipe", "Mtri/s", "Mpix/s", "last ours");
     FILE *out = fopen(last_path, "w");
     if (!out) fprintf(stderr, "bench: cannot write %s: this run is not kept\n", last_path);
     for (int i = 0; i < N_WORKLOADS; i++) {
@@ -442,10 +465,12 @@ int main(int argc, char **argv)
         const double tris = (double)triangles_of(w), pix = (double)w->width * w->height;
         char last[32] = "-";
         if (prev[i] > 0) snprintf(last, sizeof last, "%.1f", prev[i]);
-        printf("%-10s %10.1f %10.1f %10.1f %9.3f %9.4f %9.3g %9.1f %11s\n", w->name, ours[i], lp[i], sp[i],
-               lp[i] > 0 ? ours[i] / lp[i] : 0, sp[i] > 0 ? ours[i] / sp[i] : 0,
-               tris / ours[i] / 1000, pix / ours[i] / 1000, last);
-        if (out) fprintf(out, "%s %.3f llvmpipe %.3f softpipe %.3f threads %d\n", w->name, ours[i], lp[i], sp[i], threads);
+        printf("%-10s %8.1f %7.1f %9.1f %7.1f %9.1f %9.3f %9.4f %9.3g %8.1f %10s\n", w->name,
+               ours[i], ours_cpu[i], lp[i], lp_cpu[i], sp[i], lp[i] > 0 ? ours[i] / lp[i] : 0,
+               sp[i] > 0 ? ours[i] / sp[i] : 0, tris / ours[i] / 1000, pix / ours[i] / 1000, last);
+        if (out)
+            fprintf(out, "%s %.3f cpu %.3f llvmpipe %.3f cpu %.3f softpipe %.3f threads %d\n", w->name,
+                    ours[i], ours_cpu[i], lp[i], lp_cpu[i], sp[i], threads);
     }
     if (out) fclose(out);
     return 0;

@@ -3,6 +3,7 @@
 ** pipeline's stages (not a public header).
 **
 **   ff_draw_triangles (context.c; small draw calls batched, see ff_draws_flush)
+**     (draw_index.c: a small draw call as distinct vertices and an index)
 **     -> vertex.c:   ff_vertex_run      object space -> ff_clipvert
 **     -> clip.c:     ff_clip_triangle   ff_clipvert[3] -> polygon of <= 9
 **     -> setup.c:    ff_setup_triangle  window space -> ff_tri (self-contained)

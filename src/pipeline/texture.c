@@ -81,12 +81,12 @@ static float fast_log2(float x)
     return (float)(biased - 127) + (m - 1.0f);
 }
 
-/* texel_coord and fixed_coord for the four pixels of a quad at once. */
-static inline v4f texel_coord4(v4f s, int size, ff_wrap mode)
+/* texel_coord for the four pixels of a quad at once, in two steps: the
+** wrap, which is the same on every level (done once for both levels of a
+** trilinear sample), then the scale to a level's size. */
+static inline v4f wrap4(v4f s, ff_wrap mode)
 {
-    if (mode == FF_REPEAT) s -= v4_floor(s);
-    else s = v4_clamp(s, 1.0f);
-    return s * V4F((float)size);
+    return mode == FF_REPEAT ? s - v4_floor(s) : v4_clamp(s, 1.0f);
 }
 
 static inline v4i fixed_coord4(v4f u)
@@ -186,7 +186,8 @@ static v4u linear4_repeat_pow2(const ff_mip_level *l, v4i i0, v4i j0, v4u wu, v4
 }
 #endif
 
-/* One level sampled at the covered pixels of a quad, packed RGBA8; the
+/* One level sampled at the covered pixels of a quad, at coordinates s and t
+** already wrapped (wrap4), packed RGBA8; the
 ** others' lanes hold 0 or a sample of their own, never used. The four
 ** results are made in registers and returned in one:
 ** built in memory a word at a time and read back as a vector, they would
@@ -195,7 +196,7 @@ static v4u sample_level4(const ff_texture *tex, int level, int linear, v4f s, v4
 {
     const ff_mip_level *l = &tex->level[level];
     const ff_wrap ws = tex->wrap_s, wt = tex->wrap_t;
-    const v4f u = texel_coord4(s, l->width, ws), v = texel_coord4(t, l->height, wt);
+    const v4f u = s * V4F((float)l->width), v = t * V4F((float)l->height);
     if (!linear) {
         /* GL §3.8.8: the texel containing (u, v). */
         const v4f fu = v4_min(v4_floor(u), V4F(1e9f)), fv = v4_min(v4_floor(v), V4F(1e9f));
@@ -251,9 +252,10 @@ v4u ff_texture_sample_quad(const ff_texture *tex, v4f s, v4f t, unsigned mask)
             }
         }
     }
-    const v4u a = sample_level4(tex, level_a, linear, s, t, mask);
+    const v4f ws = wrap4(s, tex->wrap_s), wt = wrap4(t, tex->wrap_t);
+    const v4u a = sample_level4(tex, level_a, linear, ws, wt, mask);
     if (level_b < 0 || blend == 0) return a;
-    return ff_lerp_rgba4(a, sample_level4(tex, level_b, linear, s, t, mask), (unsigned)blend);
+    return ff_lerp_rgba4(a, sample_level4(tex, level_b, linear, ws, wt, mask), (unsigned)blend);
 }
 
 int ff_texture_init(ff_texture *tex, int width, int height, const uint8_t *rgba,

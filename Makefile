@@ -25,7 +25,7 @@ endif
 $(BUILD)/config.mk: scripts/deps.sh
 	@sh scripts/deps.sh $@
 
-.PHONY: all deps test check check-asan check-tsan check-valgrind check-vertex-cache fuzz fuzz-ci fuzz-deps conformance bench demo clean install help textures models golden
+.PHONY: all deps test check check-asan check-tsan check-valgrind check-vertex-cache check-portable fuzz fuzz-ci fuzz-deps conformance bench demo clean install help textures models golden
 
 all: $(BUILD)/generator $(BUILD)/render-frame models
 
@@ -148,6 +148,7 @@ test check: $(TEST_BIN) $(BUILD)/generator $(BUILD)/render-frame $(CONFORMANCE) 
 	echo "== golden frames"; \
 	sh tests/golden.sh $(BUILD) || failed=$$((failed + 1)); \
 	$(MAKE) -s check-vertex-cache || failed=$$((failed + 1)); \
+	$(MAKE) -s check-portable || failed=$$((failed + 1)); \
 	echo "== $(CONFORMANCE) (against Mesa llvmpipe)"; \
 	ASAN_OPTIONS=detect_leaks=0 ./$(CONFORMANCE) --quiet --out $(BUILD)/conformance-out \
 	    --scenes tests/conformance_scenes.txt --peers $(FF_SHARED)/peers --search $(BUILD)/peers-assets/a/b \
@@ -160,15 +161,25 @@ test check: $(TEST_BIN) $(BUILD)/generator $(BUILD)/render-frame $(CONFORMANCE) 
 check-asan:
 	$(MAKE) BUILD=$(BUILD)/asan SAN="-fsanitize=address,undefined,float-cast-overflow -fno-omit-frame-pointer -fno-sanitize-recover=all" CFLAGS="-O1 -g" test
 
-# Writes golden/*.png again from golden/golden.txt (after a deliberate change).
 # The golden frames again from a renderer whose vertex cache has 2 slots:
 # the rare path where vertices of one triangle share a slot is then taken
-# all the time, and must not change a byte.
+# all the time, and no draw call is indexed (draw_index.c); neither must
+# change a byte.
 check-vertex-cache: models
 	$(MAKE) -s BUILD=$(BUILD)/cache2 CFLAGS="$(CFLAGS) -DFF_VERTEX_CACHE_SIZE=2" \
 	    $(BUILD)/cache2/render-frame $(BUILD)/cache2/imgcmp
 	sh tests/golden.sh $(BUILD)/cache2
 
+# The golden frames again from a renderer built with __SSE2__ undefined:
+# every SSE2 path (vec4.h, filter.h, the four-pixel filter, the coverage
+# test) gives way to the portable code beside it, which other machines run,
+# and must give the same bytes.
+check-portable: models
+	$(MAKE) -s BUILD=$(BUILD)/portable CFLAGS="$(CFLAGS) -U__SSE2__" \
+	    $(BUILD)/portable/render-frame $(BUILD)/portable/imgcmp
+	sh tests/golden.sh $(BUILD)/portable
+
+# Writes golden/*.png again from golden/golden.txt (after a deliberate change).
 golden: $(BUILD)/render-frame $(BUILD)/imgcmp models
 	sh tests/golden.sh $(BUILD) --update
 
@@ -300,6 +311,7 @@ help:
 	@echo "make check-tsan rendering on 3 threads under ThreadSanitizer"
 	@echo "make check-valgrind  unit tests and render-frame under valgrind memcheck"
 	@echo "make check-vertex-cache  golden frames from a build with a 2-slot vertex cache (in test)"
+	@echo "make check-portable      golden frames from a build with __SSE2__ undefined (in test)"
 	@echo "make fuzz       build the libFuzzer targets (clang); fuzz-ci: replay and 60 s each"
 	@echo "make deps       check (and as root install) the Debian packages needed"
 	@echo "make install PREFIX=/usr/local"

@@ -12,6 +12,9 @@
 ** and so whatever the tiling or thread count (FF §8).
 */
 #include "internal.h"
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 /* Blocks of BLOCK x BLOCK pixels (4 x 4 quads) are decided first: since an
 ** edge function is linear, its extremes over a block are at the block's
@@ -28,18 +31,46 @@ static inline int64_t edge_at(const ff_tri *t, int k, int fx, int fy)
 
 /* The pixels of the block at (bx, by) inside all three edges, quads up to
 ** column ex1 and row ey1 (exclusive). The edge values are stepped from the
-** block's corner, exactly (int64), so they are the values edge_at gives. */
+** block's corner, exactly (int64), so they are the values edge_at gives. A
+** pixel is covered iff no edge value is negative: the sign bit of their OR.
+** With SSE2, two pixels of a quad share a register (64-bit lanes; the sign
+** bits come out with movmskpd); the same integers either way. */
 static uint64_t block_coverage(const ff_tri *t, int bx, int by, int ex1, int ey1)
 {
     const int64_t ax = t->ex[0], bx_ = t->ex[1], cx = t->ex[2];
     const int64_t ay = t->ey[0], by_ = t->ey[1], cy = t->ey[2];
     int64_t ra = edge_at(t, 0, bx, by), rb = edge_at(t, 1, bx, by), rc = edge_at(t, 2, bx, by);
     uint64_t covered = 0;
+#if defined(__SSE2__)
+    /* Lanes: a quad's upper pixels (x, x + 1) and its lower ones. */
+    const __m128i step_a = _mm_set1_epi64x(2 * ax), step_b = _mm_set1_epi64x(2 * bx_);
+    const __m128i step_c = _mm_set1_epi64x(2 * cx);
+    const __m128i off_a = _mm_set_epi64x(ax, 0), off_b = _mm_set_epi64x(bx_, 0);
+    const __m128i off_c = _mm_set_epi64x(cx, 0);
+    const __m128i down_a = _mm_set1_epi64x(ay), down_b = _mm_set1_epi64x(by_), down_c = _mm_set1_epi64x(cy);
+    for (int fy = by, q = 0; fy < ey1; fy += 2, q += 4) {
+        __m128i a = _mm_add_epi64(_mm_set1_epi64x(ra), off_a);
+        __m128i b = _mm_add_epi64(_mm_set1_epi64x(rb), off_b);
+        __m128i c = _mm_add_epi64(_mm_set1_epi64x(rc), off_c);
+        for (int fx = bx, qc = q; fx < ex1; fx += 2, qc++) {
+            const __m128i upper = _mm_or_si128(_mm_or_si128(a, b), c);
+            const __m128i lower = _mm_or_si128(_mm_or_si128(_mm_add_epi64(a, down_a), _mm_add_epi64(b, down_b)),
+                                               _mm_add_epi64(c, down_c));
+            const unsigned negative = (unsigned)_mm_movemask_pd(_mm_castsi128_pd(upper)) |
+                                      (unsigned)_mm_movemask_pd(_mm_castsi128_pd(lower)) << 2;
+            covered |= (uint64_t)(~negative & 0xFu) << (4 * qc);
+            a = _mm_add_epi64(a, step_a);
+            b = _mm_add_epi64(b, step_b);
+            c = _mm_add_epi64(c, step_c);
+        }
+        ra += 2 * ay;
+        rb += 2 * by_;
+        rc += 2 * cy;
+    }
+#else
     for (int fy = by, q = 0; fy < ey1; fy += 2, q += 4) {
         int64_t a = ra, b = rb, c = rc;
         for (int fx = bx, qc = q; fx < ex1; fx += 2, qc++) {
-            /* A pixel is covered iff no edge value is negative: the sign
-            ** bit of their OR. */
             unsigned m = (a | b | c) >= 0;
             m |= (unsigned)(((a + ax) | (b + bx_) | (c + cx)) >= 0) << 1;
             m |= (unsigned)(((a + ay) | (b + by_) | (c + cy)) >= 0) << 2;
@@ -53,6 +84,7 @@ static uint64_t block_coverage(const ff_tri *t, int bx, int by, int ex1, int ey1
         rb += 2 * by_;
         rc += 2 * cy;
     }
+#endif
     return covered;
 }
 

@@ -106,22 +106,8 @@ int ff_setup_coverage(const ff_raster_state *rs, const ff_window_vertex *w0,
         order[2] = 1;
     }
 
-    /* Edges, in GL pixel coordinates (i, j), then turned into framebuffer
-    ** rows fy = H - 1 - j. */
-    for (int k = 0; k < 3; k++) {
-        const int a = order[k], b = order[(k + 1) % 3];
-        const int64_t dX = X[b] - X[a], dY = Y[b] - Y[a];
-        /* E(i, j) = dX (256 j - Y_a) - dY (256 i - X_a) = A i + B j + C */
-        const int64_t A = -256 * dY, B = 256 * dX;
-        int64_t C = dY * X[a] - dX * Y[a];
-        const int inclusive = dY < 0 || (dY == 0 && dX > 0);   /* left or bottom */
-        if (!inclusive) C -= 1;
-        tri->ex[k] = A;
-        tri->ey[k] = -B;
-        tri->e0[k] = C + B * (H - 1);
-    }
-
-    /* Bounding box of the sample points inside the snapped triangle. */
+    /* Bounding box of the sample points inside the snapped triangle; first,
+    ** since many small triangles hold no pixel centre at all. */
     int64_t minX = X[0], maxX = X[0], minY = Y[0], maxY = Y[0];
     for (int k = 1; k < 3; k++) {
         if (X[k] < minX) minX = X[k];
@@ -140,6 +126,21 @@ int ff_setup_coverage(const ff_raster_state *rs, const ff_window_vertex *w0,
     tri->x1 = (int)i1;
     tri->y0 = H - (int)j1;          /* GL rows [j0, j1) are framebuffer rows (H-j1, H-j0] */
     tri->y1 = H - (int)j0;
+
+    /* Edges, in GL pixel coordinates (i, j), then turned into framebuffer
+    ** rows fy = H - 1 - j. */
+    for (int k = 0; k < 3; k++) {
+        const int a = order[k], b = order[(k + 1) % 3];
+        const int64_t dX = X[b] - X[a], dY = Y[b] - Y[a];
+        /* E(i, j) = dX (256 j - Y_a) - dY (256 i - X_a) = A i + B j + C */
+        const int64_t A = -256 * dY, B = 256 * dX;
+        int64_t C = dY * X[a] - dX * Y[a];
+        const int inclusive = dY < 0 || (dY == 0 && dX > 0);   /* left or bottom */
+        if (!inclusive) C -= 1;
+        tri->ex[k] = A;
+        tri->ey[k] = -B;
+        tri->e0[k] = C + B * (H - 1);
+    }
 
     /* Attribute planes over the float positions (framebuffer orientation),
     ** in the possibly reordered winding. */

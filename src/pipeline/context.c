@@ -470,8 +470,10 @@ static unsigned vertex_position_cached(vertex_cache *cache, const ff_vertex_stat
     const uint32_t k3 = nrm ? float_bits(nrm[0]) : 0, k4 = nrm ? float_bits(nrm[1]) : 0;
     const uint32_t k5 = nrm ? float_bits(nrm[2]) : 0;
     const uint32_t k6 = uv ? float_bits(uv[0]) : 0, k7 = uv ? float_bits(uv[1]) : 0;
-    const uint32_t h = k0 * 0x9E3779B1u ^ k1 * 0x85EBCA77u ^ k2 * 0xC2B2AE3Du ^
-                       k3 * 0x27D4EB2Fu ^ k4 ^ k5 * 0x165667B1u ^ k6 ^ k7;
+    /* The normal is compared but not hashed: vertices that differ in it
+    ** alone are rare (a hard edge's corner), and hashing it costs on every
+    ** vertex of a large draw call (-1.6 % instructions on dense). */
+    const uint32_t h = k0 * 0x9E3779B1u ^ k1 * 0x85EBCA77u ^ k2 * 0xC2B2AE3Du ^ k6 ^ k7;
     const unsigned s = (h ^ h >> 15 ^ h >> 23) & (VERTEX_CACHE_SIZE - 1);
     uint32_t *key = cache->key[s];
     if (cache->valid[s] && ((key[0] ^ k0) | (key[1] ^ k1) | (key[2] ^ k2) | (key[3] ^ k3) |

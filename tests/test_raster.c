@@ -370,6 +370,70 @@ static void test_clear_order(void **state)
     }
 }
 
+/* A clear is lazy (bin.c): tiles never drawn in are read back as the clear
+** colour, a tile drawn in is cleared first, and lines, which draw into the
+** buffers at once, find every tile cleared. 3 x 2 tiles; at 1 and 3 threads. */
+static void test_lazy_clear(void **state)
+{
+    (void)state;
+    enum { CW = 150, CH = 70 };
+    static uint8_t rgb[CW * CH * 3];
+    for (int threads = 1; threads <= 3; threads += 2) {
+        ff_context *c;
+        ff_error err;
+        assert_int_equal(ff_context_create(&c, CW, CH, &err), 0);
+        ff_set_threads(c, threads);
+        ff_enable(c, FF_DEPTH_TEST, 1);
+        /* Blue, then a red triangle in the top-left tile only. */
+        ff_clear_color(c, 0, 0, 1, 1);
+        ff_clear(c);
+        ff_color(c, 1, 0, 0, 1);
+        const float corner[] = { -0.95f, 0.95f, 0.5f, -0.6f, 0.95f, 0.5f, -0.95f, 0.1f, 0.5f };
+        ff_draw_triangles(c, 3, corner, NULL, NULL);
+        ff_read_rgb(c, rgb);
+        int red = 0;
+        for (int y = 0; y < CH; y++)
+            for (int x = 0; x < CW; x++) {
+                const uint8_t *p = rgb + 3 * (y * CW + x);
+                if (p[0] == 255 && p[1] == 0 && p[2] == 0) {
+                    red++;
+                    assert_true(x < 64 && y < 64);
+                } else {
+                    assert_true(p[0] == 0 && p[1] == 0 && p[2] == 255);
+                }
+            }
+        assert_true(red > 100);
+        /* Green: everything green, the drawn tile too. */
+        ff_clear_color(c, 0, 1, 0, 1);
+        ff_clear(c);
+        ff_read_rgb(c, rgb);
+        for (int i = 0; i < CW * CH; i++)
+            assert_true(rgb[3 * i] == 0 && rgb[3 * i + 1] == 255 && rgb[3 * i + 2] == 0);
+        /* The triangle again, at the same depth: it draws, since its tile's
+        ** depth was cleared (when the flush first drew in it). */
+        ff_color(c, 1, 0, 0, 1);
+        ff_draw_triangles(c, 3, corner, NULL, NULL);
+        ff_read_rgb(c, rgb);
+        const uint8_t *inside = rgb + 3 * (10 * CW + 5);
+        assert_true(inside[0] == 255 && inside[1] == 0 && inside[2] == 0);
+        /* A line across every tile after a clear: the line, and green
+        ** everywhere else (the tile drawn in just now too). */
+        ff_clear(c);
+        ff_color(c, 1, 1, 1, 1);
+        const float line[] = { -1.5f, 0, 0, 1.5f, 0, 0 };
+        ff_draw_lines(c, 2, line, 0);
+        ff_read_rgb(c, rgb);
+        int white = 0;
+        for (int i = 0; i < CW * CH; i++) {
+            const uint8_t *p = rgb + 3 * i;
+            if (p[0] == 255 && p[1] == 255 && p[2] == 255) white++;
+            else assert_true(p[0] == 0 && p[1] == 255 && p[2] == 0);
+        }
+        assert_int_equal(white, CW);
+        ff_context_destroy(c);
+    }
+}
+
 static void test_unorm8_rounding(void **state)
 {
     (void)state;
@@ -394,6 +458,7 @@ int main(void)
         cmocka_unit_test(test_perspective_correct),
         cmocka_unit_test(test_depth_ordering),
         cmocka_unit_test(test_clear_order),
+        cmocka_unit_test(test_lazy_clear),
         cmocka_unit_test(test_unorm8_rounding),
     };
     return cmocka_run_group_tests_name("raster", tests, setup, teardown);

@@ -1,7 +1,9 @@
 /*
 ** bin.c: set-up triangles wait here, sorted into screen tiles, until they
 ** are rasterised (at the latest before a clear, a read-back or a line).
-** A clear waits with them and is done at the next flush, on all threads.
+** A clear marks every tile stale; a flush clears a stale tile only when it
+** draws in it, and the read-back makes the pixels of one never drawn in
+** from the clear colour (internal.h, ff_bins).
 **
 ** Every tile keeps pointers to the triangles that touch it, in the order
 ** they were drawn: to the queue's own records, or (ff_bins_queue_ref) to
@@ -29,7 +31,8 @@ int ff_bins_init(ff_bins *b, int width, int height)
     b->tris = malloc(FF_BIN_CAPACITY * sizeof *b->tris);
     b->tiles = calloc((size_t)b->tiles_x * (size_t)b->tiles_y, sizeof *b->tiles);
     b->used = malloc((size_t)b->tiles_x * (size_t)b->tiles_y * sizeof *b->used);
-    return b->tris && b->tiles && b->used ? 0 : -1;
+    b->stale = calloc((size_t)b->tiles_x * (size_t)b->tiles_y, 1);
+    return b->tris && b->tiles && b->used && b->stale ? 0 : -1;
 }
 
 void ff_bins_free(ff_bins *b)
@@ -38,6 +41,7 @@ void ff_bins_free(ff_bins *b)
         for (int i = 0; i < b->tiles_x * b->tiles_y; i++) free(b->tiles[i].tri);
     free(b->tiles);
     free(b->used);
+    free(b->stale);
     free(b->tris);
     memset(b, 0, sizeof *b);
 }
@@ -51,21 +55,40 @@ static int compare_u64(const void *a, const void *b)
 typedef struct flush_job {
     const ff_context *ctx;
     ff_fragment_target target;
+    int all;                    /* clear every stale tile, not only those drawn in */
 } flush_job;
 
-/* A pending clear, done in bands of FF_TILE whole rows (one per item):
+/* The stale tiles of tile row `item` that this flush draws in (or all of
+** them) cleared, in runs of neighbouring tiles a whole pixel row long:
 ** long runs of stores, which the memory system likes better than tile-sized
-** pieces of many rows, on all threads. */
-static void clear_band(void *arg, int item)
+** pieces of many rows. One tile row per item, on all threads; a tile row's
+** flags are touched by its own item only. */
+static void clear_tile_row(void *arg, int item)
 {
     const flush_job *job = arg;
     const ff_context *ctx = job->ctx;
+    const ff_bins *b = &ctx->bins;
     const size_t w = (size_t)ctx->width;
     const int y0 = item * FF_TILE, y1 = y0 + FF_TILE < ctx->height ? y0 + FF_TILE : ctx->height;
-    const uint32_t rgba = ctx->bins.clear_rgba;
+    const uint32_t rgba = b->clear_rgba;
     uint32_t *color = job->target.color, *depth = job->target.depth;
-    for (size_t i = (size_t)y0 * w; i < (size_t)y1 * w; i++) color[i] = rgba;
-    for (size_t i = (size_t)y0 * w; i < (size_t)y1 * w; i++) depth[i] = 0xFFFFFFu;  /* depth 1.0 */
+    unsigned char *stale = b->stale + (size_t)item * (size_t)b->tiles_x;
+    const ff_tile_list *tiles = b->tiles + (size_t)item * (size_t)b->tiles_x;
+    for (int tx = 0; tx < b->tiles_x;) {
+        if (!stale[tx] || !(job->all || tiles[tx].count)) {
+            tx++;
+            continue;
+        }
+        int end = tx;
+        while (end < b->tiles_x && stale[end] && (job->all || tiles[end].count)) stale[end++] = 0;
+        const size_t x0 = (size_t)tx * FF_TILE, x1 = (size_t)end * FF_TILE < w ? (size_t)end * FF_TILE : w;
+        /* The colour of every row, then the depth. */
+        for (int y = y0; y < y1; y++)
+            for (size_t x = x0; x < x1; x++) color[(size_t)y * w + x] = rgba;
+        for (int y = y0; y < y1; y++)
+            for (size_t x = x0; x < x1; x++) depth[(size_t)y * w + x] = 0xFFFFFFu;  /* depth 1.0 */
+        tx = end;
+    }
 }
 
 static void raster_tile(void *arg, int item)
@@ -86,9 +109,9 @@ void ff_bins_flush(ff_context *ctx)
 {
     ff_draws_flush(ctx);        /* draw calls still waiting come first */
     ff_bins *b = &ctx->bins;
-    if (b->count == 0 && !b->clear_pending) return;
-    flush_job job = { ctx, { ctx->width, ctx->height, ctx->color, ctx->depth } };
-    if (b->clear_pending) ff_workers_run(ctx->workers, clear_band, &job, b->tiles_y);
+    if (b->count == 0) return;
+    flush_job job = { ctx, { ctx->width, ctx->height, ctx->color, ctx->depth }, 0 };
+    if (b->any_stale) ff_workers_run(ctx->workers, clear_tile_row, &job, b->tiles_y);
     int used = 0;
     for (int i = 0; i < b->tiles_x * b->tiles_y; i++)
         if (b->tiles[i].count) b->used[used++] = (uint64_t)~b->tiles[i].count << 32 | (uint32_t)i;
@@ -99,14 +122,25 @@ void ff_bins_flush(ff_context *ctx)
     ff_workers_run(ctx->workers, raster_tile, &job, used);
     for (int i = 0; i < used; i++) b->tiles[b->used[i] & 0xFFFFFFFFu].count = 0;
     b->count = b->own = 0;
-    b->clear_pending = 0;
 }
 
 void ff_bins_clear(ff_context *ctx, uint32_t rgba)
 {
-    ff_bins_flush(ctx);         /* what was drawn before the clear, and an earlier clear */
-    ctx->bins.clear_pending = 1;
-    ctx->bins.clear_rgba = rgba;
+    ff_bins_flush(ctx);         /* what was drawn before the clear */
+    ff_bins *b = &ctx->bins;
+    memset(b->stale, 1, (size_t)b->tiles_x * (size_t)b->tiles_y);
+    b->any_stale = 1;
+    b->clear_rgba = rgba;
+}
+
+void ff_bins_settle(ff_context *ctx)
+{
+    ff_bins_flush(ctx);
+    ff_bins *b = &ctx->bins;
+    if (!b->any_stale) return;
+    flush_job job = { ctx, { ctx->width, ctx->height, ctx->color, ctx->depth }, 1 };
+    ff_workers_run(ctx->workers, clear_tile_row, &job, b->tiles_y);
+    b->any_stale = 0;
 }
 
 static int push_tri(ff_tile_list *list, const ff_tri *tri)
@@ -148,7 +182,7 @@ static void queue(ff_context *ctx, const ff_tri *tri)
                         ff_tile_list *l = &b->tiles[y * b->tiles_x + x];
                         if (l->count && l->tri[l->count - 1] == tri) l->count--;
                     }
-                ff_bins_flush(ctx);
+                ff_bins_settle(ctx);
                 ff_fragment_target target = { ctx->width, ctx->height, ctx->color, ctx->depth };
                 ff_rect all = { 0, 0, ctx->width, ctx->height };
                 ff_raster_triangle(&copy, &all, ff_fragment_block, &target);

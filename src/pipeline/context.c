@@ -134,14 +134,34 @@ static void read_band(void *arg, int item)
 {
     const read_job *job = arg;
     const ff_context *ctx = job->ctx;
+    const ff_bins *b = &ctx->bins;
     const size_t w = (size_t)ctx->width;
     const int y0 = item * READ_BAND_ROWS;
     const int y1 = y0 + READ_BAND_ROWS < ctx->height ? y0 + READ_BAND_ROWS : ctx->height;
-    for (size_t i = (size_t)y0 * w; i < (size_t)y1 * w; i++) {
-        const uint32_t p = ctx->color[i];
-        job->rgb[3 * i] = (uint8_t)p;
-        job->rgb[3 * i + 1] = (uint8_t)(p >> 8);
-        job->rgb[3 * i + 2] = (uint8_t)(p >> 16);
+    const uint32_t clear = b->clear_rgba;
+    for (int y = y0; y < y1; y++) {
+        /* A tile never drawn in since the last clear is the clear colour
+        ** (bin.c); its pixels in the buffer are not read. */
+        const unsigned char *stale = b->stale + (size_t)(y / FF_TILE) * (size_t)b->tiles_x;
+        const uint32_t *row = ctx->color + (size_t)y * w;
+        uint8_t *out = job->rgb + 3 * (size_t)y * w;
+        for (int tx = 0; tx < b->tiles_x; tx++) {
+            const size_t x0 = (size_t)tx * FF_TILE, x1 = x0 + FF_TILE < w ? x0 + FF_TILE : w;
+            if (stale[tx]) {
+                for (size_t x = x0; x < x1; x++) {
+                    out[3 * x] = (uint8_t)clear;
+                    out[3 * x + 1] = (uint8_t)(clear >> 8);
+                    out[3 * x + 2] = (uint8_t)(clear >> 16);
+                }
+                continue;
+            }
+            for (size_t x = x0; x < x1; x++) {
+                const uint32_t p = row[x];
+                out[3 * x] = (uint8_t)p;
+                out[3 * x + 1] = (uint8_t)(p >> 8);
+                out[3 * x + 2] = (uint8_t)(p >> 16);
+            }
+        }
     }
 }
 
@@ -836,7 +856,7 @@ void ff_draw_triangles(ff_context *ctx, size_t count, const float *pos, const fl
     ff_vertex_begin(ctx, &vs);
     const size_t triangles = count / 3;
     if (ctx->polygon_mode == FF_LINE) {
-        ff_bins_flush(ctx);         /* lines are drawn at once: keep the order */
+        ff_bins_settle(ctx);        /* lines are drawn at once: keep the order */
         vertex_cache cache;
         memset(cache.valid, 0, sizeof cache.valid);
         const vertex_input in = { pos, nrm, uv, NULL };
@@ -880,7 +900,7 @@ void ff_draw_triangles(ff_context *ctx, size_t count, const float *pos, const fl
 
 void ff_draw_lines(ff_context *ctx, size_t count, const float *pos, int loop)
 {
-    ff_bins_flush(ctx);         /* lines are drawn at once: keep the order */
+    ff_bins_settle(ctx);        /* lines are drawn at once: keep the order */
     ff_vertex_state vs;
     ff_vertex_begin(ctx, &vs);
     size_t segments = loop ? (count >= 2 ? count : 0) : count / 2;

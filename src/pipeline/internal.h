@@ -75,9 +75,14 @@ typedef struct ff_bins {
     int tiles_x, tiles_y;
     ff_tile_list *tiles;
     uint64_t *used;             /* scratch: the tiles a flush works on, (~count << 32) | tile */
-    /* A clear waits here too, and is done at the next flush, before the
-    ** triangles queued after it, in bands of rows on all threads. */
-    int clear_pending;
+    /* A clear is not done at once: every tile is marked stale, holding the
+    ** clear colour and depth 1 in effect but not in the buffers. A flush
+    ** clears only the stale tiles it draws in (in runs of whole tile rows,
+    ** on all threads); the read-back makes a stale tile's pixels from
+    ** clear_rgba without reading the buffer. Most of a frame of the Solar
+    ** System is never drawn in. */
+    unsigned char *stale;       /* per tile */
+    int any_stale;
     uint32_t clear_rgba;
 } ff_bins;
 
@@ -338,6 +343,9 @@ void ff_bins_queue_ref(ff_context *ctx, const ff_tri *tri);
 void ff_bins_flush(ff_context *ctx);
 /* Queues a clear of every pixel to rgba and depth 1, after what is queued. */
 void ff_bins_clear(ff_context *ctx, uint32_t rgba);
+/* ff_bins_flush, and the buffers made to hold every pixel's colour and depth
+** (stale tiles cleared): before drawing into them directly (lines). */
+void ff_bins_settle(ff_context *ctx);
 
 /* ---- rasterisation (raster.c) ----------------------------------------------- */
 

@@ -130,6 +130,28 @@ typedef struct read_job {
     uint8_t *rgb;
 } read_job;
 
+/* Pixels [x0, x1) of a row of RGBA8 (R in the low byte) as RGB bytes. On a
+** little-endian machine four pixels at a time, as three 4-byte stores
+** (bytes R0 G0 B0 R1 | G1 B1 R2 G2 | B2 R3 G3 B3) in place of twelve. */
+static void rgba_to_rgb(const uint32_t *row, uint8_t *out, size_t x0, size_t x1)
+{
+    size_t x = x0;
+#if defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__
+    for (; x + 4 <= x1; x += 4) {
+        const uint32_t p0 = row[x], p1 = row[x + 1], p2 = row[x + 2], p3 = row[x + 3];
+        const uint32_t words[3] = { (p0 & 0xFFFFFFu) | p1 << 24, (p1 >> 8 & 0xFFFFu) | p2 << 16,
+                                    (p2 >> 16 & 0xFFu) | p3 << 8 };
+        memcpy(out + 3 * x, words, sizeof words);
+    }
+#endif
+    for (; x < x1; x++) {
+        const uint32_t p = row[x];
+        out[3 * x] = (uint8_t)p;
+        out[3 * x + 1] = (uint8_t)(p >> 8);
+        out[3 * x + 2] = (uint8_t)(p >> 16);
+    }
+}
+
 static void read_band(void *arg, int item)
 {
     const read_job *job = arg;
@@ -138,29 +160,22 @@ static void read_band(void *arg, int item)
     const size_t w = (size_t)ctx->width;
     const int y0 = item * READ_BAND_ROWS;
     const int y1 = y0 + READ_BAND_ROWS < ctx->height ? y0 + READ_BAND_ROWS : ctx->height;
-    const uint32_t clear = b->clear_rgba;
+    /* A tile never drawn in since the last clear is the clear colour
+    ** (bin.c): its pixels are copied from a row of it, the buffer not read. */
+    uint8_t clear[3 * FF_TILE];
+    for (int x = 0; x < FF_TILE; x++) {
+        clear[3 * x] = (uint8_t)b->clear_rgba;
+        clear[3 * x + 1] = (uint8_t)(b->clear_rgba >> 8);
+        clear[3 * x + 2] = (uint8_t)(b->clear_rgba >> 16);
+    }
     for (int y = y0; y < y1; y++) {
-        /* A tile never drawn in since the last clear is the clear colour
-        ** (bin.c); its pixels in the buffer are not read. */
         const unsigned char *stale = b->stale + (size_t)(y / FF_TILE) * (size_t)b->tiles_x;
         const uint32_t *row = ctx->color + (size_t)y * w;
         uint8_t *out = job->rgb + 3 * (size_t)y * w;
         for (int tx = 0; tx < b->tiles_x; tx++) {
             const size_t x0 = (size_t)tx * FF_TILE, x1 = x0 + FF_TILE < w ? x0 + FF_TILE : w;
-            if (stale[tx]) {
-                for (size_t x = x0; x < x1; x++) {
-                    out[3 * x] = (uint8_t)clear;
-                    out[3 * x + 1] = (uint8_t)(clear >> 8);
-                    out[3 * x + 2] = (uint8_t)(clear >> 16);
-                }
-                continue;
-            }
-            for (size_t x = x0; x < x1; x++) {
-                const uint32_t p = row[x];
-                out[3 * x] = (uint8_t)p;
-                out[3 * x + 1] = (uint8_t)(p >> 8);
-                out[3 * x + 2] = (uint8_t)(p >> 16);
-            }
+            if (stale[tx]) memcpy(out + 3 * x0, clear, 3 * (x1 - x0));
+            else rgba_to_rgb(row, out, x0, x1);
         }
     }
 }

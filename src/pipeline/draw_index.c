@@ -24,6 +24,9 @@
 #include <stdlib.h>
 #include <string.h>
 
+/* A distinct vertex's number is a byte of the index and a cache slot. */
+_Static_assert(FF_VERTEX_CACHE_SIZE <= 256, "the index holds slot numbers in a byte");
+
 /* How many floats the content of a draw call of `count` vertices has. */
 static size_t content_floats(size_t count, int has_nrm, int has_uv)
 {

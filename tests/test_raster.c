@@ -434,6 +434,46 @@ static void test_lazy_clear(void **state)
     }
 }
 
+/* A face-on triangle of one colour takes fragment.c's flat path (colour
+** worked out once a block): every pixel is the colour as ff_unorm8 makes
+** it, in each channel, at 1 and 3 threads, for q = 1 and q = 1/4. */
+static void test_flat_colour(void **state)
+{
+    (void)state;
+    enum { CW = 80, CH = 72 };
+    static uint8_t rgb[CW * CH * 3];
+    const float c[4] = { 0.3f, 0.6f, 0.9f, 0.5f };
+    for (int threads = 1; threads <= 3; threads += 2)
+        for (int w = 1; w <= 4; w += 3) {
+            ff_context *ctx;
+            ff_error err;
+            assert_int_equal(ff_context_create(&ctx, CW, CH, &err), 0);
+            ff_set_threads(ctx, threads);
+            ff_color(ctx, c[0], c[1], c[2], c[3]);
+            const float W = (float)w;     /* the same w at every vertex: q = 1/w */
+            const float m[16] = { 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, W };
+            ff_mult_matrix(ctx, m);
+            const float s = W * 0.9f;
+            const float quad[] = { -s, -s, 0, s, -s, 0, s, s, 0, -s, -s, 0, s, s, 0, -s, s, 0 };
+            ff_draw_triangles(ctx, 6, quad, NULL, NULL);
+            ff_read_rgb(ctx, rgb);
+            const float q = 1.0f / W;
+            uint8_t want[3];
+            for (int ch = 0; ch < 3; ch++) want[ch] = ff_unorm8(c[ch] * q / q);
+            int drawn = 0;
+            for (int i = 0; i < CW * CH; i++) {
+                const uint8_t *p = rgb + 3 * i;
+                if (!p[0] && !p[1] && !p[2]) continue;
+                drawn++;
+                assert_int_equal(p[0], want[0]);
+                assert_int_equal(p[1], want[1]);
+                assert_int_equal(p[2], want[2]);
+            }
+            assert_true(drawn > CW * CH * 3 / 4);
+            ff_context_destroy(ctx);
+        }
+}
+
 static void test_unorm8_rounding(void **state)
 {
     (void)state;
@@ -459,6 +499,7 @@ int main(void)
         cmocka_unit_test(test_depth_ordering),
         cmocka_unit_test(test_clear_order),
         cmocka_unit_test(test_lazy_clear),
+        cmocka_unit_test(test_flat_colour),
         cmocka_unit_test(test_unorm8_rounding),
     };
     return cmocka_run_group_tests_name("raster", tests, setup, teardown);

@@ -43,7 +43,19 @@ static inline v4f eval4(const quad_plane *p, float qx, float qy)
 /* The planes of one triangle, ready for its quads. */
 typedef struct quad_planes {
     quad_plane z, q, color[4], s, t;
+    /* Set when q and the colour are the same over the whole triangle (their
+    ** planes have no slope: a face-on triangle of one colour): the colour,
+    ** computed once. Each quad's own evaluation would give the same values
+    ** (v0 + 0 x + 0 y is v0), but for the sign of a zero, which no byte
+    ** shows. */
+    int flat;
+    v4f rgba[4];
 } quad_planes;
+
+static inline int no_slope(const ff_plane *p)
+{
+    return p->dx == 0.0f && p->dy == 0.0f;
+}
 
 /* Window depth to the 24-bit stored value: clamped to [0,1], scaled and
 ** rounded to nearest even (FF §5). */
@@ -97,8 +109,13 @@ static void shade(const ff_fragment_target *t, const ff_tri *tri, const quad_pla
                   float qx, float qy, size_t row0, unsigned mask)
 {
     const v4f q = eval4(&qp->q, qx, qy);
-    v4f r = eval4(&qp->color[0], qx, qy) / q, g = eval4(&qp->color[1], qx, qy) / q;
-    v4f b = eval4(&qp->color[2], qx, qy) / q, a = eval4(&qp->color[3], qx, qy) / q;
+    v4f r, g, b, a;
+    if (qp->flat) {
+        r = qp->rgba[0], g = qp->rgba[1], b = qp->rgba[2], a = qp->rgba[3];
+    } else {
+        r = eval4(&qp->color[0], qx, qy) / q, g = eval4(&qp->color[1], qx, qy) / q;
+        b = eval4(&qp->color[2], qx, qy) / q, a = eval4(&qp->color[3], qx, qy) / q;
+    }
     if (tri->texture) {
         /* Texture coordinates at all four pixels: the level of detail needs them. */
         const v4f s = eval4(&qp->s, qx, qy) / q;
@@ -186,6 +203,12 @@ void ff_fragment_block(void *target, const ff_tri *tri, int bx, int by, uint64_t
     for (int ch = 0; ch < 4; ch++) qp.color[ch] = quad_plane_of(&tri->attr[FF_ATTR_R + ch]);
     qp.s = quad_plane_of(&tri->attr[FF_ATTR_S]);
     qp.t = quad_plane_of(&tri->attr[FF_ATTR_T]);
+    qp.flat = no_slope(&tri->attr[FF_ATTR_Q]);
+    for (int ch = 0; ch < 4; ch++) qp.flat &= no_slope(&tri->attr[FF_ATTR_R + ch]);
+    if (qp.flat) {
+        const v4f q = eval4(&qp.q, (float)bx, (float)by);
+        for (int ch = 0; ch < 4; ch++) qp.rgba[ch] = eval4(&qp.color[ch], (float)bx, (float)by) / q;
+    }
     for (int row = 0; row < 4; row++) {
         if (!((covered >> (16 * row)) & 0xFFFFu)) continue;
         const int fy = by + 2 * row;

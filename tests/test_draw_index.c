@@ -157,6 +157,37 @@ static void test_held_entries_kept(void **state)
     free(di);
 }
 
+/* An entry made again for a draw call with more vertices but fewer arrays
+** (fewer floats in all): its index must grow too. Under ASan (make
+** check-asan) a short index is a heap overflow; here the index is checked. */
+static void test_entry_reused_for_more_vertices(void **state)
+{
+    (void)state;
+    ff_draw_index *di = calloc(1, sizeof *di);
+    assert_non_null(di);
+    enum { SMALL = 300, LARGE = 700 };
+    float *pos = calloc(3 * LARGE, sizeof *pos), *nrm = calloc(3 * SMALL, sizeof *nrm);
+    float *uv = calloc(2 * SMALL, sizeof *uv);
+    assert_true(pos && nrm && uv);
+    /* Every entry made once with all three arrays of SMALL vertices ... */
+    for (int i = 0; i < FF_DRAW_INDEX_ENTRIES; i++) {
+        for (int j = 0; j < SMALL; j++) pos[3 * j] = (float)(i * 10 + j % 3);
+        assert_non_null(ff_draw_index_find(di, SMALL, pos, nrm, uv, 0));
+    }
+    /* ... then made again, positions only, for LARGE vertices (2100 floats
+    ** against 2400 before, but 700 index bytes against 300). */
+    for (int j = 0; j < LARGE; j++) pos[3 * j] = (float)(j % 5), pos[3 * j + 1] = -1;
+    const ff_indexed_draw *d = ff_draw_index_find(di, LARGE, pos, NULL, NULL, 0);
+    assert_non_null(d);
+    assert_int_equal(d->distinct, 5);
+    for (int j = 0; j < LARGE; j++) assert_memory_equal(d->pos + 3 * d->index[j], pos + 3 * j, 12);
+    free(pos);
+    free(nrm);
+    free(uv);
+    ff_draw_index_free(di);
+    free(di);
+}
+
 enum { W = 192, H = 128 };
 
 /* The lit sphere drawn from `pos` at each of `n` places in one frame. */
@@ -272,6 +303,7 @@ int main(void)
         cmocka_unit_test(test_index_describes_arrays),
         cmocka_unit_test(test_not_indexed),
         cmocka_unit_test(test_held_entries_kept),
+        cmocka_unit_test(test_entry_reused_for_more_vertices),
         cmocka_unit_test(test_array_changed_in_place),
         cmocka_unit_test(test_more_contents_than_entries),
     };

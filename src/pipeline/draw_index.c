@@ -124,14 +124,20 @@ const ff_indexed_draw *ff_draw_index_find(ff_draw_index *di, size_t count, const
     /* Not seen (lately): made into the least recently used entry that no
     ** waiting draw call refers to. */
     if (!victim) return NULL;
+    /* Room for the content and the index, each grown on its own: a draw
+    ** call with more vertices may have fewer floats (fewer arrays). */
     const size_t n = content_floats(count, nrm != NULL, uv != NULL);
     if (n > victim->content_cap) {
         float *grown = realloc(victim->content, n * sizeof *grown);
-        uint8_t *index = realloc(victim->index, count);
-        if (grown) victim->content = grown;
-        if (index) victim->index = index;
-        if (!grown || !index) return NULL;  /* (the entry is still consistent) */
+        if (!grown) return NULL;            /* (the entry is still consistent) */
+        victim->content = grown;
         victim->content_cap = n;
+    }
+    if (count > victim->index_cap) {
+        uint8_t *grown = realloc(victim->index, count);
+        if (!grown) return NULL;
+        victim->index = grown;
+        victim->index_cap = count;
     }
     victim->count = count;
     victim->has_nrm = nrm != NULL;

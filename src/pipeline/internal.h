@@ -110,6 +110,7 @@ typedef struct ff_indexed_draw {
     unsigned distinct;
     float pos[3 * FF_VERTEX_CACHE_SIZE], nrm[3 * FF_VERTEX_CACHE_SIZE], uv[2 * FF_VERTEX_CACHE_SIZE];
     uint8_t *index;                     /* each vertex's distinct one */
+    size_t index_cap;
     int held;                           /* a waiting draw call refers to it */
     uint64_t used;                      /* when last found, for replacing the oldest */
 } ff_indexed_draw;

@@ -297,6 +297,71 @@ static void test_more_contents_than_entries(void **state)
     for (int i = 0; i < N; i++) free(pos[i]);
 }
 
+/* Random small draw calls (sizes from one triangle to past the limit,
+** normals and texture coordinates present or not, arrays reused, changed in
+** place or new), drawn at 1 and at 3 threads: the same picture. Under ASan
+** (make check-asan) this also walks the entries' growing and replacing. */
+static void test_random_draws(void **state)
+{
+    (void)state;
+    enum { RW = 64, RH = 48, DRAWS = 160, POOL = 12 };
+    static uint8_t one[RW * RH * 3], three[RW * RH * 3];
+    /* A pool of arrays, each a sphere's vertices scaled and cut to a length. */
+    float *pos[POOL], *nrm[POOL], *uv[POOL], *start[POOL];
+    size_t count[POOL];
+    uint32_t seed = 99;
+    for (int i = 0; i < POOL; i++) {
+        seed = seed * 1664525u + 1013904223u;
+        count[i] = 3 * (1 + (seed >> 8) % (sphere.count / 3));
+        if (i == 0) count[i] = 3 * (FF_DRAW_INDEX_MAX_VERTICES / 3 + 1);     /* past the limit */
+        pos[i] = malloc(count[i] * 12), nrm[i] = malloc(count[i] * 12), uv[i] = malloc(count[i] * 8);
+        assert_true(pos[i] && nrm[i] && uv[i]);
+        for (size_t j = 0; j < count[i]; j++) {
+            const size_t k = j % sphere.count;
+            for (int c = 0; c < 3; c++) pos[i][3 * j + c] = sphere.pos[3 * k + c] * (0.3f + 0.05f * (float)i);
+            memcpy(nrm[i] + 3 * j, sphere.nrm + 3 * k, 12);
+            memcpy(uv[i] + 2 * j, sphere.uv + 2 * k, 8);
+        }
+        start[i] = malloc(count[i] * 12);
+        assert_non_null(start[i]);
+        memcpy(start[i], pos[i], count[i] * 12);
+    }
+    for (int threads = 1; threads <= 3; threads += 2) {
+        ff_context *c;
+        ff_error err;
+        assert_int_equal(ff_context_create(&c, RW, RH, &err), 0);
+        ff_set_threads(c, threads);
+        ff_enable(c, FF_DEPTH_TEST, 1);
+        ff_enable(c, FF_LIGHTING, 1);
+        ff_enable(c, FF_LIGHT0, 1);
+        ff_matrix_mode_set(c, FF_PROJECTION);
+        ff_perspective(c, 60, (double)RW / RH, 1, 100);
+        ff_matrix_mode_set(c, FF_MODELVIEW);
+        ff_look_at(c, 0, 0, 6, 0, 0, 0, 0, 1, 0);
+        uint32_t r = 7;
+        for (int d = 0; d < DRAWS; d++) {
+            r = r * 1664525u + 1013904223u;
+            const int i = (int)((r >> 8) % POOL), what = (int)((r >> 20) % 8);
+            if (what == 0) {            /* change a vertex in place (the same for both runs) */
+                pos[i][(r >> 4) % (3 * count[i])] += 0.01f;
+                continue;
+            }
+            assert_int_equal(ff_push_matrix(c, NULL), 0);
+            ff_translate(c, (float)((r >> 12) % 7) - 3, (float)((r >> 16) % 5) - 2, 0);
+            ff_draw_triangles(c, count[i], pos[i], what & 1 ? nrm[i] : NULL, what & 2 ? uv[i] : NULL);
+            assert_int_equal(ff_pop_matrix(c, NULL), 0);
+        }
+        ff_read_rgb(c, threads == 1 ? one : three);
+        ff_context_destroy(c);
+        for (int i = 0; i < POOL; i++) memcpy(pos[i], start[i], count[i] * 12);   /* as they were */
+    }
+    assert_memory_equal(one, three, sizeof one);
+    int lit = 0;
+    for (int i = 0; i < RW * RH * 3; i++) lit += one[i] != 0;
+    assert_true(lit > RW * RH / 4);
+    for (int i = 0; i < POOL; i++) free(pos[i]), free(nrm[i]), free(uv[i]), free(start[i]);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -306,6 +371,7 @@ int main(void)
         cmocka_unit_test(test_entry_reused_for_more_vertices),
         cmocka_unit_test(test_array_changed_in_place),
         cmocka_unit_test(test_more_contents_than_entries),
+        cmocka_unit_test(test_random_draws),
     };
     return cmocka_run_group_tests_name("draw_index", tests, setup, teardown);
 }

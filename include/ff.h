@@ -21,8 +21,9 @@
 ** There is no global state: everything lives in the context, and two
 ** contexts never share anything. Drawing is deferred: triangles wait in
 ** tiles until ff_read_rgb, ff_clear or a line needs the pixels, and are then
-** rasterised on the context's threads (ff_set_threads); a clear waits too
-** and is done on the threads before what follows it. The same bytes come
+** rasterised on the context's threads (ff_set_threads); a clear waits too:
+** a tile is cleared when it is next drawn in, or read back as the clear
+** colour if it never is. The same bytes come
 ** out for any thread count. Calls that can fail return -1 and fill an
 ** ff_error; the others cannot fail (bad enum values are ignored, as GL
 ** ignores a call that raises GL_INVALID_ENUM).

@@ -188,23 +188,31 @@ static void test_entry_reused_for_more_vertices(void **state)
     free(di);
 }
 
+/* A w x h context on `threads` threads, looking down -z from (0, 0, eye_z)
+** with a 60-degree perspective. */
+static ff_context *camera(int w, int h, int threads, double eye_z)
+{
+    ff_context *c;
+    ff_error err;
+    assert_int_equal(ff_context_create(&c, w, h, &err), 0);
+    ff_set_threads(c, threads);
+    ff_matrix_mode_set(c, FF_PROJECTION);
+    ff_perspective(c, 60, (double)w / h, 1, 100);
+    ff_matrix_mode_set(c, FF_MODELVIEW);
+    ff_look_at(c, 0, 0, eye_z, 0, 0, 0, 0, 1, 0);
+    return c;
+}
+
 enum { W = 192, H = 128 };
 
 /* The lit sphere drawn from `pos` at each of `n` places in one frame. */
 static void render(int threads, int n, float *const pos[], uint8_t *rgb)
 {
-    ff_context *c;
-    ff_error err;
-    assert_int_equal(ff_context_create(&c, W, H, &err), 0);
-    ff_set_threads(c, threads);
+    ff_context *c = camera(W, H, threads, 12);
     ff_enable(c, FF_DEPTH_TEST, 1);
     ff_enable(c, FF_CULL_FACE, 1);
     ff_enable(c, FF_LIGHTING, 1);
     ff_enable(c, FF_LIGHT0, 1);
-    ff_matrix_mode_set(c, FF_PROJECTION);
-    ff_perspective(c, 60, (double)W / H, 1, 100);
-    ff_matrix_mode_set(c, FF_MODELVIEW);
-    ff_look_at(c, 0, 0, 12, 0, 0, 0, 0, 1, 0);
     for (int i = 0; i < n; i++) {
         assert_int_equal(ff_push_matrix(c, NULL), 0);
         ff_translate(c, (float)(i % 5) * 2.5f - 5, (float)(i / 5) * 2.5f - 2.5f, 0);
@@ -226,14 +234,7 @@ static void test_array_changed_in_place(void **state)
     memcpy(flat, sphere.pos, sphere.count * 12);
     for (size_t j = 0; j < sphere.count; j++) flat[3 * j + 1] *= 0.25f;     /* squashed */
     for (int threads = 1; threads <= 3; threads += 2) {
-        ff_context *c;
-        ff_error err;
-        assert_int_equal(ff_context_create(&c, W, H, &err), 0);
-        ff_set_threads(c, threads);
-        ff_matrix_mode_set(c, FF_PROJECTION);
-        ff_perspective(c, 60, (double)W / H, 1, 100);
-        ff_matrix_mode_set(c, FF_MODELVIEW);
-        ff_look_at(c, 0, 0, 12, 0, 0, 0, 0, 1, 0);
+        ff_context *c = camera(W, H, threads, 12);
         ff_translate(c, -3, 0, 0);
         ff_draw_triangles(c, sphere.count, pos, sphere.nrm, sphere.uv);
         memcpy(pos, flat, sphere.count * 12);                   /* no flush between */
@@ -244,11 +245,7 @@ static void test_array_changed_in_place(void **state)
         memcpy(pos, sphere.pos, sphere.count * 12);
         /* The same two from distinct arrays in a fresh context. */
         float *const two[2] = { sphere.pos, flat };
-        assert_int_equal(ff_context_create(&c, W, H, &err), 0);
-        ff_matrix_mode_set(c, FF_PROJECTION);
-        ff_perspective(c, 60, (double)W / H, 1, 100);
-        ff_matrix_mode_set(c, FF_MODELVIEW);
-        ff_look_at(c, 0, 0, 12, 0, 0, 0, 0, 1, 0);
+        c = camera(W, H, 1, 12);
         ff_translate(c, -3, 0, 0);
         ff_draw_triangles(c, sphere.count, two[0], sphere.nrm, sphere.uv);
         ff_translate(c, 6, 0, 0);
@@ -327,17 +324,10 @@ static void test_random_draws(void **state)
         memcpy(start[i], pos[i], count[i] * 12);
     }
     for (int threads = 1; threads <= 3; threads += 2) {
-        ff_context *c;
-        ff_error err;
-        assert_int_equal(ff_context_create(&c, RW, RH, &err), 0);
-        ff_set_threads(c, threads);
+        ff_context *c = camera(RW, RH, threads, 6);
         ff_enable(c, FF_DEPTH_TEST, 1);
         ff_enable(c, FF_LIGHTING, 1);
         ff_enable(c, FF_LIGHT0, 1);
-        ff_matrix_mode_set(c, FF_PROJECTION);
-        ff_perspective(c, 60, (double)RW / RH, 1, 100);
-        ff_matrix_mode_set(c, FF_MODELVIEW);
-        ff_look_at(c, 0, 0, 6, 0, 0, 0, 0, 1, 0);
         uint32_t r = 7;
         for (int d = 0; d < DRAWS; d++) {
             r = r * 1664525u + 1013904223u;

@@ -58,6 +58,24 @@ typedef struct flush_job {
     int all;                    /* clear every stale tile, not only those drawn in */
 } flush_job;
 
+static ff_fragment_target target_of(const ff_context *ctx)
+{
+    return (ff_fragment_target){ ctx->width, ctx->height, ctx->color, ctx->depth };
+}
+
+/* A tile's number in the scratch list of a flush (its count is the key). */
+static int used_tile(const ff_bins *b, int item)
+{
+    return (int)(b->used[item] & 0xFFFFFFFFu);
+}
+
+/* Tile t of a row (its flags and lists) is to be cleared now. */
+static inline int to_clear(const flush_job *job, const unsigned char *stale,
+                           const ff_tile_list *tiles, int t)
+{
+    return stale[t] && (job->all || tiles[t].count);
+}
+
 /* The stale tiles of tile row `item` that this flush draws in (or all of
 ** them) cleared, in runs of neighbouring tiles a whole pixel row long:
 ** long runs of stores, which the memory system likes better than tile-sized
@@ -75,13 +93,14 @@ static void clear_tile_row(void *arg, int item)
     unsigned char *stale = b->stale + (size_t)item * (size_t)b->tiles_x;
     const ff_tile_list *tiles = b->tiles + (size_t)item * (size_t)b->tiles_x;
     for (int tx = 0; tx < b->tiles_x;) {
-        if (!stale[tx] || !(job->all || tiles[tx].count)) {
+        if (!to_clear(job, stale, tiles, tx)) {
             tx++;
             continue;
         }
         int end = tx;
-        while (end < b->tiles_x && stale[end] && (job->all || tiles[end].count)) stale[end++] = 0;
-        const size_t x0 = (size_t)tx * FF_TILE, x1 = (size_t)end * FF_TILE < w ? (size_t)end * FF_TILE : w;
+        while (end < b->tiles_x && to_clear(job, stale, tiles, end)) stale[end++] = 0;
+        const size_t x0 = (size_t)tx * FF_TILE;
+        const size_t x1 = (size_t)end * FF_TILE < w ? (size_t)end * FF_TILE : w;
         /* The colour of every row, then the depth. */
         for (int y = y0; y < y1; y++)
             for (size_t x = x0; x < x1; x++) color[(size_t)y * w + x] = rgba;
@@ -91,11 +110,18 @@ static void clear_tile_row(void *arg, int item)
     }
 }
 
+/* The stale tiles cleared, those this flush draws in or all of them. */
+static void clear_stale(ff_context *ctx, int all)
+{
+    flush_job job = { ctx, target_of(ctx), all };
+    ff_workers_run(ctx->workers, clear_tile_row, &job, ctx->bins.tiles_y);
+}
+
 static void raster_tile(void *arg, int item)
 {
     const flush_job *job = arg;
     const ff_bins *b = &job->ctx->bins;
-    const int tile = (int)(b->used[item] & 0xFFFFFFFFu);
+    const int tile = used_tile(b, item);
     const int tx = tile % b->tiles_x, ty = tile / b->tiles_x;
     ff_rect rect = { tx * FF_TILE, ty * FF_TILE, (tx + 1) * FF_TILE, (ty + 1) * FF_TILE };
     if (rect.x1 > job->ctx->width) rect.x1 = job->ctx->width;
@@ -110,8 +136,7 @@ void ff_bins_flush(ff_context *ctx)
     ff_draws_flush(ctx);        /* draw calls still waiting come first */
     ff_bins *b = &ctx->bins;
     if (b->count == 0) return;
-    flush_job job = { ctx, { ctx->width, ctx->height, ctx->color, ctx->depth }, 0 };
-    if (b->any_stale) ff_workers_run(ctx->workers, clear_tile_row, &job, b->tiles_y);
+    if (b->any_stale) clear_stale(ctx, 0);
     int used = 0;
     for (int i = 0; i < b->tiles_x * b->tiles_y; i++)
         if (b->tiles[i].count) b->used[used++] = (uint64_t)~b->tiles[i].count << 32 | (uint32_t)i;
@@ -119,8 +144,9 @@ void ff_bins_flush(ff_context *ctx)
     ** one, so the big ones must not come last (a few tiles often hold most of
     ** the work). The order of tiles never changes a pixel. */
     if (ctx->workers) qsort(b->used, (size_t)used, sizeof *b->used, compare_u64);
+    flush_job job = { ctx, target_of(ctx), 0 };
     ff_workers_run(ctx->workers, raster_tile, &job, used);
-    for (int i = 0; i < used; i++) b->tiles[b->used[i] & 0xFFFFFFFFu].count = 0;
+    for (int i = 0; i < used; i++) b->tiles[used_tile(b, i)].count = 0;
     b->count = b->own = 0;
 }
 
@@ -138,8 +164,7 @@ void ff_bins_settle(ff_context *ctx)
     ff_bins_flush(ctx);
     ff_bins *b = &ctx->bins;
     if (!b->any_stale) return;
-    flush_job job = { ctx, { ctx->width, ctx->height, ctx->color, ctx->depth }, 1 };
-    ff_workers_run(ctx->workers, clear_tile_row, &job, b->tiles_y);
+    clear_stale(ctx, 1);
     b->any_stale = 0;
 }
 
@@ -183,7 +208,7 @@ static void queue(ff_context *ctx, const ff_tri *tri)
                         if (l->count && l->tri[l->count - 1] == tri) l->count--;
                     }
                 ff_bins_settle(ctx);
-                ff_fragment_target target = { ctx->width, ctx->height, ctx->color, ctx->depth };
+                ff_fragment_target target = target_of(ctx);
                 ff_rect all = { 0, 0, ctx->width, ctx->height };
                 ff_raster_triangle(&copy, &all, ff_fragment_block, &target);
                 return;

@@ -471,13 +471,6 @@ static inline size_t input_element(const vertex_input *in, size_t j)
     return in->index ? in->index[j] : j;
 }
 
-static inline uint32_t float_bits(float f)
-{
-    uint32_t u;
-    memcpy(&u, &f, sizeof u);
-    return u;
-}
-
 /* The position half of the vertex stage for the vertex at pos: its clip
 ** position into out, its window position into win if it is inside the view;
 ** returns its outcode. */
@@ -488,6 +481,15 @@ static unsigned vertex_position(const ff_vertex_state *vs, const float *pos, ff_
     const unsigned code = ff_clip_outcode(out->clip);
     if (code == 0) ff_setup_vertex(&vs->raster, out, win);
     return code;
+}
+
+/* Fills cache slot s from the vertex at pos: clip position, outcode, window
+** position; colour and texture coordinates still to come (shade3). */
+static void fill_slot(vertex_cache *cache, const ff_vertex_state *vs, const float *pos, unsigned s)
+{
+    cache->code[s] = (unsigned char)vertex_position(vs, pos, &cache->out[s], &cache->win[s]);
+    cache->valid[s] = 1;
+    cache->shaded[s] = 0;
 }
 
 /* Makes the cache slot of vertex j hold its clip position, outcode and (if
@@ -501,10 +503,11 @@ static unsigned vertex_position_cached(vertex_cache *cache, const ff_vertex_stat
     /* The key's eight words are kept in variables, not built in memory and
     ** read back wider (another such stall). */
     const float *nrm = in->nrm ? in->nrm + 3 * j : NULL, *uv = in->uv ? in->uv + 2 * j : NULL;
-    const uint32_t k0 = float_bits(pos[0]), k1 = float_bits(pos[1]), k2 = float_bits(pos[2]);
-    const uint32_t k3 = nrm ? float_bits(nrm[0]) : 0, k4 = nrm ? float_bits(nrm[1]) : 0;
-    const uint32_t k5 = nrm ? float_bits(nrm[2]) : 0;
-    const uint32_t k6 = uv ? float_bits(uv[0]) : 0, k7 = uv ? float_bits(uv[1]) : 0;
+    const uint32_t k0 = ff_float_bits(pos[0]), k1 = ff_float_bits(pos[1]);
+    const uint32_t k2 = ff_float_bits(pos[2]);
+    const uint32_t k3 = nrm ? ff_float_bits(nrm[0]) : 0, k4 = nrm ? ff_float_bits(nrm[1]) : 0;
+    const uint32_t k5 = nrm ? ff_float_bits(nrm[2]) : 0;
+    const uint32_t k6 = uv ? ff_float_bits(uv[0]) : 0, k7 = uv ? ff_float_bits(uv[1]) : 0;
     /* The normal is compared but not hashed: vertices that differ in it
     ** alone are rare (a hard edge's corner), and hashing it costs on every
     ** vertex of a large draw call (-1.6 % instructions on dense). */
@@ -516,9 +519,7 @@ static unsigned vertex_position_cached(vertex_cache *cache, const ff_vertex_stat
         return s;
     key[0] = k0, key[1] = k1, key[2] = k2, key[3] = k3;
     key[4] = k4, key[5] = k5, key[6] = k6, key[7] = k7;
-    cache->code[s] = (unsigned char)vertex_position(vs, pos, &cache->out[s], &cache->win[s]);
-    cache->valid[s] = 1;
-    cache->shaded[s] = 0;
+    fill_slot(cache, vs, pos, s);
     return s;
 }
 
@@ -532,6 +533,15 @@ typedef struct tri_vertices {
     ff_window_vertex own_win[3];
 } tri_vertices;
 
+/* Vertex k of the triangle is the record in cache slot s. */
+static inline void tri_vertex_at(vertex_cache *cache, unsigned s, tri_vertices *tv, int k)
+{
+    tv->slot[k] = s;
+    tv->cv[k] = &cache->out[s];
+    tv->win[k] = &cache->win[s];
+    tv->code[k] = cache->code[s];
+}
+
 static void positions3(vertex_cache *cache, const ff_vertex_state *vs, const vertex_input *in,
                        size_t t, tri_vertices *tv)
 {
@@ -540,26 +550,13 @@ static void positions3(vertex_cache *cache, const ff_vertex_state *vs, const ver
         ** share one are equal, and nothing needs making again. */
         for (int k = 0; k < 3; k++) {
             const unsigned s = in->index[3 * t + (size_t)k];
-            if (!cache->valid[s]) {
-                cache->code[s] = (unsigned char)vertex_position(vs, in->pos + 3 * (size_t)s,
-                                                                &cache->out[s], &cache->win[s]);
-                cache->valid[s] = 1;
-                cache->shaded[s] = 0;
-            }
-            tv->slot[k] = s;
-            tv->cv[k] = &cache->out[s];
-            tv->win[k] = &cache->win[s];
-            tv->code[k] = cache->code[s];
+            if (!cache->valid[s]) fill_slot(cache, vs, in->pos + 3 * (size_t)s, s);
+            tri_vertex_at(cache, s, tv, k);
         }
         return;
     }
-    for (int k = 0; k < 3; k++) {
-        const unsigned s = vertex_position_cached(cache, vs, in, 3 * t + (size_t)k);
-        tv->slot[k] = s;
-        tv->cv[k] = &cache->out[s];
-        tv->win[k] = &cache->win[s];
-        tv->code[k] = cache->code[s];
-    }
+    for (int k = 0; k < 3; k++)
+        tri_vertex_at(cache, vertex_position_cached(cache, vs, in, 3 * t + (size_t)k), tv, k);
     /* A vertex whose slot a later one of this triangle took is made again
     ** in the triangle's own storage (the same values: the stage is a pure
     ** function of its inputs). Rare: two of three vertices in one slot. */

@@ -47,20 +47,26 @@ static int same_content(const ff_indexed_draw *e, size_t count, const float *pos
     return !uv || memcmp(c, uv, count * 2 * sizeof *uv) == 0;
 }
 
-static inline uint32_t float_bits(float f)
+/* Vertex j's slot in build's table: a hash of its eight words (absent
+** arrays give zeros), as the cache keys it. */
+static unsigned vertex_hash(const float *pos, const float *nrm, const float *uv, size_t j)
 {
-    uint32_t u;
-    memcpy(&u, &f, sizeof u);
-    return u;
+    uint32_t w[8] = { 0 };
+    for (int k = 0; k < 3; k++) w[k] = ff_float_bits(pos[3 * j + (size_t)k]);
+    for (int k = 0; nrm && k < 3; k++) w[3 + k] = ff_float_bits(nrm[3 * j + (size_t)k]);
+    for (int k = 0; uv && k < 2; k++) w[6 + k] = ff_float_bits(uv[2 * j + (size_t)k]);
+    uint32_t h = 0;
+    for (int k = 0; k < 8; k++) h = (h ^ w[k]) * 0x9E3779B1u;
+    return h ^ h >> 16;
 }
 
-/* Vertex j's eight words (absent arrays give zeros), as the cache keys it. */
-static void vertex_key(const float *pos, const float *nrm, const float *uv, size_t j,
-                       uint32_t key[8])
+/* Whether vertex j equals distinct vertex d of e in every bit. */
+static int same_vertex(const ff_indexed_draw *e, unsigned d, const float *pos, const float *nrm,
+                       const float *uv, size_t j)
 {
-    for (int k = 0; k < 3; k++) key[k] = float_bits(pos[3 * j + (size_t)k]);
-    for (int k = 0; k < 3; k++) key[3 + k] = nrm ? float_bits(nrm[3 * j + (size_t)k]) : 0;
-    for (int k = 0; k < 2; k++) key[6 + k] = uv ? float_bits(uv[2 * j + (size_t)k]) : 0;
+    return !memcmp(e->pos + 3 * d, pos + 3 * j, 3 * sizeof *pos) &&
+           (!nrm || !memcmp(e->nrm + 3 * d, nrm + 3 * j, 3 * sizeof *nrm)) &&
+           (!uv || !memcmp(e->uv + 2 * d, uv + 2 * j, 2 * sizeof *uv));
 }
 
 /* Fills e's distinct vertices and index from the arrays; distinct = 0 when
@@ -71,36 +77,22 @@ static void build(ff_indexed_draw *e, const float *pos, const float *nrm, const 
     ** vertices; an entry is a distinct vertex's number plus one. */
     enum { TABLE = 2 * FF_VERTEX_CACHE_SIZE < 16 ? 16 : 2 * FF_VERTEX_CACHE_SIZE };
     uint16_t table[TABLE] = { 0 };
-    uint32_t keys[FF_VERTEX_CACHE_SIZE][8];
     unsigned distinct = 0;
     for (size_t j = 0; j < e->count; j++) {
-        uint32_t key[8];
-        vertex_key(pos, nrm, uv, j, key);
-        uint32_t h = 0;
-        for (int k = 0; k < 8; k++) h = (h ^ key[k]) * 0x9E3779B1u;
-        unsigned at = (h ^ h >> 16) & (TABLE - 1);
-        for (;;) {
-            if (table[at] == 0) {
-                if (distinct == FF_VERTEX_CACHE_SIZE) {
-                    e->distinct = 0;        /* too many: not indexed */
-                    return;
-                }
-                memcpy(keys[distinct], key, sizeof key);
-                for (int k = 0; k < 3; k++) e->pos[3 * distinct + (unsigned)k] = pos[3 * j + (size_t)k];
-                if (nrm)
-                    for (int k = 0; k < 3; k++) e->nrm[3 * distinct + (unsigned)k] = nrm[3 * j + (size_t)k];
-                if (uv)
-                    for (int k = 0; k < 2; k++) e->uv[2 * distinct + (unsigned)k] = uv[2 * j + (size_t)k];
-                table[at] = (uint16_t)(++distinct);
-                e->index[j] = (uint8_t)(distinct - 1);
-                break;
-            }
-            if (!memcmp(keys[table[at] - 1], key, sizeof key)) {
-                e->index[j] = (uint8_t)(table[at] - 1);
-                break;
-            }
+        unsigned at = vertex_hash(pos, nrm, uv, j) & (TABLE - 1);
+        while (table[at] && !same_vertex(e, table[at] - 1u, pos, nrm, uv, j))
             at = (at + 1) & (TABLE - 1);
+        if (!table[at]) {                   /* a new distinct vertex */
+            if (distinct == FF_VERTEX_CACHE_SIZE) {
+                e->distinct = 0;            /* too many: not indexed */
+                return;
+            }
+            memcpy(e->pos + 3 * distinct, pos + 3 * j, 3 * sizeof *pos);
+            if (nrm) memcpy(e->nrm + 3 * distinct, nrm + 3 * j, 3 * sizeof *nrm);
+            if (uv) memcpy(e->uv + 2 * distinct, uv + 2 * j, 2 * sizeof *uv);
+            table[at] = (uint16_t)(++distinct);
         }
+        e->index[j] = (uint8_t)(table[at] - 1);
     }
     e->distinct = distinct;
 }

@@ -64,12 +64,18 @@ static inline uint32_t ff_lerp_rgba_portable(uint32_t a, uint32_t b, unsigned w)
 /* ---- SSE2: the same lerp in eight 16-bit lanes ---------------------------- */
 
 #if defined(__SSE2__)
-static inline __m128i ff_sse2_lerp(__m128i a, __m128i b, unsigned w)
+/* Each 16-bit lane with a weight of its own (w: 0 to 255 in each lane). */
+static inline __m128i ff_sse2_lerp_lanes(__m128i a, __m128i b, __m128i w)
 {
-    const __m128i wb = _mm_set1_epi16((short)w), wa = _mm_set1_epi16((short)(256u - w));
-    const __m128i sum = _mm_add_epi16(_mm_add_epi16(_mm_mullo_epi16(a, wa), _mm_mullo_epi16(b, wb)),
+    const __m128i wa = _mm_sub_epi16(_mm_set1_epi16(256), w);
+    const __m128i sum = _mm_add_epi16(_mm_add_epi16(_mm_mullo_epi16(a, wa), _mm_mullo_epi16(b, w)),
                                       _mm_set1_epi16(128));
     return _mm_srli_epi16(sum, 8);
+}
+
+static inline __m128i ff_sse2_lerp(__m128i a, __m128i b, unsigned w)
+{
+    return ff_sse2_lerp_lanes(a, b, _mm_set1_epi16((short)w));
 }
 
 static inline uint32_t ff_bilinear_sse2(uint32_t a0, uint32_t b0, uint32_t a1, uint32_t b1,

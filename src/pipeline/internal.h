@@ -19,6 +19,7 @@
 
 #include <math.h>
 #include <stdint.h>
+#include <string.h>
 #include "ff.h"
 #include "exactmath.h"
 #include "vec4.h"
@@ -94,6 +95,15 @@ typedef struct ff_bins {
 #define FF_VERTEX_CACHE_SIZE 256
 #endif
 
+/* A float's bits: what the vertex cache and the draw index key a vertex by
+** (so that -0 and +0, or two NaNs, are different vertices). */
+static inline uint32_t ff_float_bits(float f)
+{
+    uint32_t u;
+    memcpy(&u, &f, sizeof u);
+    return u;
+}
+
 /* A small draw call reduced to its distinct vertices and an index
 ** (draw_index.c). Made once per content and kept for the next draw calls
 ** with the same content. */
@@ -108,7 +118,8 @@ typedef struct ff_indexed_draw {
     size_t content_cap;
     /* What it was made into: distinct = 0 when there are too many. */
     unsigned distinct;
-    float pos[3 * FF_VERTEX_CACHE_SIZE], nrm[3 * FF_VERTEX_CACHE_SIZE], uv[2 * FF_VERTEX_CACHE_SIZE];
+    float pos[3 * FF_VERTEX_CACHE_SIZE], nrm[3 * FF_VERTEX_CACHE_SIZE];
+    float uv[2 * FF_VERTEX_CACHE_SIZE];
     uint8_t *index;                     /* each vertex's distinct one */
     size_t index_cap;
     int held;                           /* a waiting draw call refers to it */
@@ -339,10 +350,11 @@ void ff_bins_queue(ff_context *ctx);
 ** unchanged until the next ff_bins_flush (the vertex stage's chunk buffers,
 ** which it flushes before reusing them). */
 void ff_bins_queue_ref(ff_context *ctx, const ff_tri *tri);
-/* Rasterises everything queued (after the pending clear, if any), tiles on
-** the context's threads. */
+/* Rasterises everything queued (first clearing the stale tiles it draws
+** in), tiles on the context's threads. */
 void ff_bins_flush(ff_context *ctx);
-/* Queues a clear of every pixel to rgba and depth 1, after what is queued. */
+/* Clears every pixel to rgba and depth 1 after what is queued is drawn:
+** lazily, by marking every tile stale (ff_bins). */
 void ff_bins_clear(ff_context *ctx, uint32_t rgba);
 /* ff_bins_flush, and the buffers made to hold every pixel's colour and depth
 ** (stale tiles cleared): before drawing into them directly (lines). */

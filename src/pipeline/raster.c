@@ -47,14 +47,16 @@ static uint64_t block_coverage(const ff_tri *t, int bx, int by, int ex1, int ey1
     const __m128i step_c = _mm_set1_epi64x(2 * cx);
     const __m128i off_a = _mm_set_epi64x(ax, 0), off_b = _mm_set_epi64x(bx_, 0);
     const __m128i off_c = _mm_set_epi64x(cx, 0);
-    const __m128i down_a = _mm_set1_epi64x(ay), down_b = _mm_set1_epi64x(by_), down_c = _mm_set1_epi64x(cy);
+    const __m128i down_a = _mm_set1_epi64x(ay), down_b = _mm_set1_epi64x(by_);
+    const __m128i down_c = _mm_set1_epi64x(cy);
     for (int fy = by, q = 0; fy < ey1; fy += 2, q += 4) {
         __m128i a = _mm_add_epi64(_mm_set1_epi64x(ra), off_a);
         __m128i b = _mm_add_epi64(_mm_set1_epi64x(rb), off_b);
         __m128i c = _mm_add_epi64(_mm_set1_epi64x(rc), off_c);
         for (int fx = bx, qc = q; fx < ex1; fx += 2, qc++) {
             const __m128i upper = _mm_or_si128(_mm_or_si128(a, b), c);
-            const __m128i lower = _mm_or_si128(_mm_or_si128(_mm_add_epi64(a, down_a), _mm_add_epi64(b, down_b)),
+            const __m128i lower = _mm_or_si128(_mm_or_si128(_mm_add_epi64(a, down_a),
+                                                            _mm_add_epi64(b, down_b)),
                                                _mm_add_epi64(c, down_c));
             const unsigned negative = (unsigned)_mm_movemask_pd(_mm_castsi128_pd(upper)) |
                                       (unsigned)_mm_movemask_pd(_mm_castsi128_pd(lower)) << 2;

@@ -124,16 +124,6 @@ static uint32_t sample_linear(const ff_mip_level *l, ff_wrap ws, ff_wrap wt, flo
 }
 
 #if defined(__SSE2__)
-/* 16-bit lanes: (a (256 - w) + b w + 128) >> 8, each lane its own weight
-** (filter.h's lerp; a lane never exceeds 255 * 256 + 128). */
-static inline __m128i lerp_lanes(__m128i a, __m128i b, __m128i w)
-{
-    const __m128i wa = _mm_sub_epi16(_mm_set1_epi16(256), w);
-    const __m128i sum = _mm_add_epi16(_mm_add_epi16(_mm_mullo_epi16(a, wa), _mm_mullo_epi16(b, w)),
-                                      _mm_set1_epi16(128));
-    return _mm_srli_epi16(sum, 8);
-}
-
 /* A weight per pixel (32-bit lanes, 0 to 255) as the 16-bit lanes of two
 ** registers, each pixel's weight once per channel: pixels 0 and 1 in lo,
 ** 2 and 3 in hi. */
@@ -143,6 +133,14 @@ static inline void spread_weights(v4u w, __m128i *lo, __m128i *hi)
     w16 = _mm_unpacklo_epi16(w16, w16);                     /* w0 w0 w1 w1 w2 w2 w3 w3 */
     *lo = _mm_unpacklo_epi32(w16, w16);
     *hi = _mm_unpackhi_epi32(w16, w16);
+}
+
+/* ff_bilinear on two pixels unpacked to 16-bit lanes: along s on the lower
+** row (a0, b0) and the upper (a1, b1), then along t. */
+static inline __m128i bilinear_lanes(__m128i a0, __m128i b0, __m128i a1, __m128i b1, __m128i wu,
+                                     __m128i wv)
+{
+    return ff_sse2_lerp_lanes(ff_sse2_lerp_lanes(a0, b0, wu), ff_sse2_lerp_lanes(a1, b1, wu), wv);
 }
 
 /* linear_lane for all four pixels at once, on a level whose sides are
@@ -160,7 +158,8 @@ static v4u linear4_repeat_pow2(const ff_mip_level *l, v4i i0, v4i j0, v4u wu, v4
     const __m128i ib = _mm_and_si128(_mm_add_epi32((__m128i)i0, one), wmask);
     const __m128i row_shift = _mm_cvtsi32_si128(__builtin_ctz((unsigned)l->width));
     const __m128i ra = _mm_sll_epi32(_mm_and_si128((__m128i)j0, hmask), row_shift);
-    const __m128i rb = _mm_sll_epi32(_mm_and_si128(_mm_add_epi32((__m128i)j0, one), hmask), row_shift);
+    const __m128i jb = _mm_and_si128(_mm_add_epi32((__m128i)j0, one), hmask);
+    const __m128i rb = _mm_sll_epi32(jb, row_shift);
     /* Texel numbers of the four corners (lower row a, upper row b). */
     const v4i aa = (v4i)_mm_add_epi32(ra, ia), ab = (v4i)_mm_add_epi32(ra, ib);
     const v4i ba = (v4i)_mm_add_epi32(rb, ia), bb = (v4i)_mm_add_epi32(rb, ib);
@@ -175,23 +174,21 @@ static v4u linear4_repeat_pow2(const ff_mip_level *l, v4i i0, v4i j0, v4u wu, v4
     spread_weights(wu, &wu_lo, &wu_hi);
     spread_weights(wv, &wv_lo, &wv_hi);
     const __m128i z = _mm_setzero_si128();
-    /* Along s on each row, then along t, as ff_bilinear. */
-    const __m128i lo = lerp_lanes(lerp_lanes(_mm_unpacklo_epi8(a0, z), _mm_unpacklo_epi8(b0, z), wu_lo),
-                                  lerp_lanes(_mm_unpacklo_epi8(a1, z), _mm_unpacklo_epi8(b1, z), wu_lo),
-                                  wv_lo);
-    const __m128i hi = lerp_lanes(lerp_lanes(_mm_unpackhi_epi8(a0, z), _mm_unpackhi_epi8(b0, z), wu_hi),
-                                  lerp_lanes(_mm_unpackhi_epi8(a1, z), _mm_unpackhi_epi8(b1, z), wu_hi),
-                                  wv_hi);
+    const __m128i lo = bilinear_lanes(_mm_unpacklo_epi8(a0, z), _mm_unpacklo_epi8(b0, z),
+                                      _mm_unpacklo_epi8(a1, z), _mm_unpacklo_epi8(b1, z),
+                                      wu_lo, wv_lo);
+    const __m128i hi = bilinear_lanes(_mm_unpackhi_epi8(a0, z), _mm_unpackhi_epi8(b0, z),
+                                      _mm_unpackhi_epi8(a1, z), _mm_unpackhi_epi8(b1, z),
+                                      wu_hi, wv_hi);
     return (v4u)_mm_packus_epi16(lo, hi);
 }
 #endif
 
 /* One level sampled at the covered pixels of a quad, at coordinates s and t
-** already wrapped (wrap4), packed RGBA8; the
-** others' lanes hold 0 or a sample of their own, never used. The four
-** results are made in registers and returned in one:
-** built in memory a word at a time and read back as a vector, they would
-** stall the processor (store forwarding). */
+** already wrapped (wrap4), packed RGBA8; the others' lanes hold 0 or a
+** sample of their own, never used. The four results are made in registers
+** and returned in one: built in memory a word at a time and read back as a
+** vector, they would stall the processor (store forwarding). */
 static v4u sample_level4(const ff_texture *tex, int level, int linear, v4f s, v4f t, unsigned mask)
 {
     const ff_mip_level *l = &tex->level[level];

@@ -220,6 +220,15 @@ static double time_frame(const workload *w, const ff_gl *gl, const prepared *p, 
     return 1000 * (now() - t0);
 }
 
+/* The last of `frames` frames (the ones before it warm the caches). */
+static double time_frames(const workload *w, const ff_gl *gl, const prepared *p, uint8_t *rgb,
+                          int frames, double *cpu_ms)
+{
+    double ms = 0;
+    for (int f = 0; f < frames; f++) ms = time_frame(w, gl, p, rgb, cpu_ms);
+    return ms;
+}
+
 static double median(double *t, int n)
 {
     qsort(t, (size_t)n, sizeof t[0], cmp_double);
@@ -261,8 +270,7 @@ static int serve(void)
             current = w;
             time_frame(w, &gl, &p, rgb, &cpu);      /* warm-up */
         }
-        double ms = 0;
-        for (int f = 0; f < frames; f++) ms = time_frame(w, &gl, &p, rgb, &cpu);
+        const double ms = time_frames(w, &gl, &p, rgb, frames, &cpu);
         printf("%.3f %.3f\n", ms, cpu);
         fflush(stdout);
     }
@@ -404,15 +412,9 @@ int main(int argc, char **argv)
         int n_lp = 0, n_sp = 0;
         for (int r = 0; r < runs; r++) {
             double ms;
-            if (r & 1) {
-                time_frame(w, &gl, &p, rgb, &cpu);
-                t_ours[r] = time_frame(w, &gl, &p, rgb, &c_ours[r]);
-            }
+            if (r & 1) t_ours[r] = time_frames(w, &gl, &p, rgb, 2, &c_ours[r]);
             if ((ms = mesa_frames(&lp_child, w, 2, &c_lp[n_lp])) >= 0) t_lp[n_lp++] = ms;
-            if (!(r & 1)) {
-                time_frame(w, &gl, &p, rgb, &cpu);
-                t_ours[r] = time_frame(w, &gl, &p, rgb, &c_ours[r]);
-            }
+            if (!(r & 1)) t_ours[r] = time_frames(w, &gl, &p, rgb, 2, &c_ours[r]);
             if (r < sp_runs && (ms = mesa_frames(&sp_child, w, 1, &cpu)) >= 0) t_sp[n_sp++] = ms;
         }
         ours[i] = median(t_ours, runs);

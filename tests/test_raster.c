@@ -370,6 +370,17 @@ static void test_clear_order(void **state)
     }
 }
 
+/* A w x h context drawing on `threads` threads with the depth test on. */
+static ff_context *depth_context(int w, int h, int threads)
+{
+    ff_context *c;
+    ff_error err;
+    assert_int_equal(ff_context_create(&c, w, h, &err), 0);
+    ff_set_threads(c, threads);
+    ff_enable(c, FF_DEPTH_TEST, 1);
+    return c;
+}
+
 /* A clear is lazy (bin.c): tiles never drawn in are read back as the clear
 ** colour, a tile drawn in is cleared first, and lines, which draw into the
 ** buffers at once, find every tile cleared. 3 x 2 tiles; at 1 and 3 threads. */
@@ -379,11 +390,7 @@ static void test_lazy_clear(void **state)
     enum { CW = 150, CH = 70 };
     static uint8_t rgb[CW * CH * 3];
     for (int threads = 1; threads <= 3; threads += 2) {
-        ff_context *c;
-        ff_error err;
-        assert_int_equal(ff_context_create(&c, CW, CH, &err), 0);
-        ff_set_threads(c, threads);
-        ff_enable(c, FF_DEPTH_TEST, 1);
+        ff_context *c = depth_context(CW, CH, threads);
         /* Blue, then a red triangle in the top-left tile only. */
         ff_clear_color(c, 0, 0, 1, 1);
         ff_clear(c);
@@ -474,6 +481,98 @@ static void test_flat_colour(void **state)
         }
 }
 
+/* ff_depth_lower_bound is never above the stored depth of any pixel in its
+** rectangle, as the fragment stage works that out (fragment.c: the quad's
+** top-left value v0 + dx qx + dy qy, then the pixel's offset, in float),
+** and it is close: within 64 of the least such depth for these planes.
+** Planes of many slopes and sizes, rectangles up to 16 x 16 anywhere in a
+** 16384-pixel-wide framebuffer. */
+static void test_depth_lower_bound(void **state)
+{
+    (void)state;
+    uint32_t seed = 12345;
+    int tight = 0;
+    for (int n = 0; n < 20000; n++) {
+        const float unit = (float)(lcg(&seed) % 100000) / 100000.0f;
+        const float scale = ldexpf(1.0f, -(int)(lcg(&seed) % 24));
+        ff_plane z = { unit * 1.5f - 0.25f, ((float)(lcg(&seed) % 2001) - 1000.0f) * scale * 1e-3f,
+                       ((float)(lcg(&seed) % 2001) - 1000.0f) * scale * 1e-3f };
+        if (n % 4 == 0) z.v0 -= z.dx * 8000.0f + z.dy * 8000.0f;   /* values near 0..1 far out */
+        const int x0 = (int)(lcg(&seed) % 16368), y0 = (int)(lcg(&seed) % 16368);
+        const int x1 = x0 + 1 + (int)(lcg(&seed) % 16), y1 = y0 + 1 + (int)(lcg(&seed) % 16);
+        const uint32_t bound = ff_depth_lower_bound(&z, x0, y0, x1, y1);
+        uint32_t least = 0xFFFFFFFFu;
+        for (int y = y0; y < y1; y++)
+            for (int x = x0; x < x1; x++) {
+                const float qx = (float)(x & ~1), qy = (float)(y & ~1);
+                const float offset = z.dx * (float)(x & 1) + z.dy * (float)(y & 1);
+                float v = (z.v0 + z.dx * qx + z.dy * qy) + offset;
+                v = v > 0.0f ? (v < 1.0f ? v : 1.0f) : 0.0f;
+                const uint32_t d = (uint32_t)rintf(v * 16777215.0f);
+                if (d < least) least = d;
+            }
+        assert_true(bound <= least);
+        if (least - bound <= 64) tight++;
+    }
+    assert_true(tight > 20000 * 9 / 10);
+    /* NaN and infinite planes give 0: never a reason to skip. */
+    const ff_plane bad[] = { { NAN, 0, 0 }, { 0.5f, INFINITY, 0 }, { 0.5f, 0, -INFINITY } };
+    for (int i = 0; i < 3; i++) assert_int_equal(ff_depth_lower_bound(&bad[i], 0, 0, 8, 8), 0);
+}
+
+/* Triangles behind what a tile holds are skipped there (bin.c,
+** depth_bound.c), exactly: a layer 3 depth units in front of a drawn one
+** still shows everywhere, one 3 units behind nowhere, and two crossing
+** quads give the same picture in either order. 4 x 3 tiles, the last ones
+** partial; at 1 and 3 threads. */
+static void test_hidden_layers(void **state)
+{
+    (void)state;
+    enum { CW = 200, CH = 136 };
+    static uint8_t rgb[CW * CH * 3], first[CW * CH * 3];
+    /* Identity matrices: clip z = 2 window z - 1; a depth unit is 2 / (2^24 - 1) in clip z. */
+    const float unit = 2.0f / 16777215.0f;
+    for (int threads = 1; threads <= 3; threads += 2) {
+        ff_context *c = depth_context(CW, CH, threads);
+        const float z0 = 0.25f;
+#define QUAD(name, za, zb) \
+    const float name[] = { -1, -1, za, 1, -1, zb, 1, 1, zb, -1, -1, za, 1, 1, zb, -1, 1, za }
+        QUAD(front, z0, z0);
+        QUAD(ahead, z0 - 3 * unit, z0 - 3 * unit);
+        QUAD(behind, z0 + 3 * unit, z0 + 3 * unit);
+        ff_color(c, 1, 0, 0, 1);
+        ff_draw_triangles(c, 6, front, NULL, NULL);
+        ff_color(c, 0, 1, 0, 1);
+        ff_draw_triangles(c, 6, behind, NULL, NULL);       /* hidden */
+        ff_read_rgb(c, rgb);
+        for (int i = 0; i < CW * CH; i++) assert_int_equal(rgb[3 * i], 255);
+        /* The first tile's bound is now the front quad's depth (made
+        ** again from the buffer): the skipping was tried. */
+        assert_true(c->bins.depth_max[0] < 0xFFFFFFu);
+        ff_color(c, 0, 0, 1, 1);
+        ff_draw_triangles(c, 6, ahead, NULL, NULL);        /* in front everywhere */
+        ff_read_rgb(c, rgb);
+        for (int i = 0; i < CW * CH; i++) assert_int_equal(rgb[3 * i + 2], 255);
+        /* Two quads crossing: one level, one sloping through it. */
+        QUAD(slope, z0 - 0.01f, z0 + 0.01f);
+        for (int order = 0; order < 2; order++) {
+            ff_clear(c);
+            for (int k = 0; k < 2; k++) {
+                const int level = (k == 0) == (order == 0);
+                ff_color(c, level ? 1.0f : 0.0f, level ? 0.0f : 1.0f, 0, 1);
+                ff_draw_triangles(c, 6, level ? front : slope, NULL, NULL);
+            }
+            ff_read_rgb(c, order == 0 ? first : rgb);
+        }
+        assert_memory_equal(first, rgb, sizeof rgb);
+        int red = 0;
+        for (int i = 0; i < CW * CH; i++) red += rgb[3 * i] == 255;
+        assert_true(red > CW * CH / 3 && red < CW * CH * 2 / 3);
+#undef QUAD
+        ff_context_destroy(c);
+    }
+}
+
 static void test_unorm8_rounding(void **state)
 {
     (void)state;
@@ -500,6 +599,8 @@ int main(void)
         cmocka_unit_test(test_clear_order),
         cmocka_unit_test(test_lazy_clear),
         cmocka_unit_test(test_flat_colour),
+        cmocka_unit_test(test_depth_lower_bound),
+        cmocka_unit_test(test_hidden_layers),
         cmocka_unit_test(test_unorm8_rounding),
     };
     return cmocka_run_group_tests_name("raster", tests, setup, teardown);

@@ -14,6 +14,10 @@
 ** the same whatever the number of threads (fixed-function.md section 8).
 ** A tile's colour and depth (64 x 64 x 8 bytes) stay in cache meanwhile.
 **
+** With the depth test on, a triangle that lies wholly behind what a tile
+** already holds is skipped there (depth_bound.c): exact, and most of the
+** cost of drawing hidden layers.
+**
 ** The waiting triangles are bounded (FF_BIN_CAPACITY, a few megabytes): a
 ** full queue is flushed, so memory does not grow with the scene.
 */
@@ -32,7 +36,12 @@ int ff_bins_init(ff_bins *b, int width, int height)
     b->tiles = calloc((size_t)b->tiles_x * (size_t)b->tiles_y, sizeof *b->tiles);
     b->used = malloc((size_t)b->tiles_x * (size_t)b->tiles_y * sizeof *b->used);
     b->stale = calloc((size_t)b->tiles_x * (size_t)b->tiles_y, 1);
-    return b->tris && b->tiles && b->used && b->stale ? 0 : -1;
+    b->depth_max = malloc((size_t)b->tiles_x * (size_t)b->tiles_y * sizeof *b->depth_max);
+    b->blocks_written = calloc((size_t)b->tiles_x * (size_t)b->tiles_y, sizeof *b->blocks_written);
+    if (!b->tris || !b->tiles || !b->used || !b->stale || !b->depth_max || !b->blocks_written)
+        return -1;
+    for (int i = 0; i < b->tiles_x * b->tiles_y; i++) b->depth_max[i] = 0xFFFFFFu;
+    return 0;
 }
 
 void ff_bins_free(ff_bins *b)
@@ -42,6 +51,8 @@ void ff_bins_free(ff_bins *b)
     free(b->tiles);
     free(b->used);
     free(b->stale);
+    free(b->depth_max);
+    free(b->blocks_written);
     free(b->tris);
     memset(b, 0, sizeof *b);
 }
@@ -56,11 +67,17 @@ typedef struct flush_job {
     const ff_context *ctx;
     ff_fragment_target target;
     int all;                    /* clear every stale tile, not only those drawn in */
+    uint32_t *depth_max, *blocks_written;   /* ff_bins's, per tile */
 } flush_job;
 
 static ff_fragment_target target_of(const ff_context *ctx)
 {
-    return (ff_fragment_target){ ctx->width, ctx->height, ctx->color, ctx->depth };
+    return (ff_fragment_target){ ctx->width, ctx->height, ctx->color, ctx->depth, 0 };
+}
+
+static flush_job job_of(ff_context *ctx, int all)
+{
+    return (flush_job){ ctx, target_of(ctx), all, ctx->bins.depth_max, ctx->bins.blocks_written };
 }
 
 /* A tile's number in the scratch list of a flush (its count is the key). */
@@ -98,7 +115,12 @@ static void clear_tile_row(void *arg, int item)
             continue;
         }
         int end = tx;
-        while (end < b->tiles_x && to_clear(job, stale, tiles, end)) stale[end++] = 0;
+        while (end < b->tiles_x && to_clear(job, stale, tiles, end)) {
+            const size_t t = (size_t)item * (size_t)b->tiles_x + (size_t)end;
+            job->depth_max[t] = 0xFFFFFFu;  /* every depth 1.0 now */
+            job->blocks_written[t] = 0;
+            stale[end++] = 0;
+        }
         const size_t x0 = (size_t)tx * FF_TILE;
         const size_t x1 = (size_t)end * FF_TILE < w ? (size_t)end * FF_TILE : w;
         /* The colour of every row, then the depth. */
@@ -113,8 +135,30 @@ static void clear_tile_row(void *arg, int item)
 /* The stale tiles cleared, those this flush draws in or all of them. */
 static void clear_stale(ff_context *ctx, int all)
 {
-    flush_job job = { ctx, target_of(ctx), all };
+    flush_job job = job_of(ctx, all);
     ff_workers_run(ctx->workers, clear_tile_row, &job, ctx->bins.tiles_y);
+}
+
+/* Whole blocks written since a tile's bound was made, past which making it
+** again from the buffer (4096 values read) may pay: half a tile's worth. */
+#define REBOUND_BLOCKS ((FF_TILE / 8) * (FF_TILE / 8) / 2)
+
+/* Whether the depth-tested triangle tri draws nothing in the tile, whose
+** rectangle is r and whose bound and count are *depth_max and t->blocks_written
+** (depth_bound.c). The bound is made again first if enough was written since. */
+static int hidden_in_tile(const ff_tri *tri, const ff_rect *r, uint32_t *depth_max,
+                          ff_fragment_target *t)
+{
+    if (*depth_max >= 0xFFFFFFu && t->blocks_written < REBOUND_BLOCKS) return 0;
+    const int x0 = tri->x0 > r->x0 ? tri->x0 : r->x0, y0 = tri->y0 > r->y0 ? tri->y0 : r->y0;
+    const int x1 = tri->x1 < r->x1 ? tri->x1 : r->x1, y1 = tri->y1 < r->y1 ? tri->y1 : r->y1;
+    if (x0 >= x1 || y0 >= y1) return 1;             /* not in the tile at all */
+    const uint32_t nearest = ff_depth_lower_bound(&tri->z, x0, y0, x1, y1);
+    if (nearest >= *depth_max) return 1;
+    if (t->blocks_written < REBOUND_BLOCKS) return 0;
+    *depth_max = ff_depth_max(t->depth, t->width, r);
+    t->blocks_written = 0;
+    return nearest >= *depth_max;
 }
 
 static void raster_tile(void *arg, int item)
@@ -127,8 +171,16 @@ static void raster_tile(void *arg, int item)
     if (rect.x1 > job->ctx->width) rect.x1 = job->ctx->width;
     if (rect.y1 > job->ctx->height) rect.y1 = job->ctx->height;
     const ff_tile_list *list = &b->tiles[tile];
-    for (uint32_t i = 0; i < list->count; i++)
-        ff_raster_triangle(list->tri[i], &rect, ff_fragment_block, (void *)&job->target);
+    /* This tile's own copy of the target: it counts the blocks written. */
+    ff_fragment_target target = job->target;
+    target.blocks_written = job->blocks_written[tile];
+    for (uint32_t i = 0; i < list->count; i++) {
+        const ff_tri *tri = list->tri[i];
+        if (tri->depth_test && hidden_in_tile(tri, &rect, &job->depth_max[tile], &target))
+            continue;
+        ff_raster_triangle(tri, &rect, ff_fragment_block, &target);
+    }
+    job->blocks_written[tile] = target.blocks_written;
 }
 
 void ff_bins_flush(ff_context *ctx)
@@ -144,7 +196,7 @@ void ff_bins_flush(ff_context *ctx)
     ** one, so the big ones must not come last (a few tiles often hold most of
     ** the work). The order of tiles never changes a pixel. */
     if (ctx->workers) qsort(b->used, (size_t)used, sizeof *b->used, compare_u64);
-    flush_job job = { ctx, target_of(ctx), 0 };
+    flush_job job = job_of(ctx, 0);
     ff_workers_run(ctx->workers, raster_tile, &job, used);
     for (int i = 0; i < used; i++) b->tiles[used_tile(b, i)].count = 0;
     b->count = b->own = 0;

@@ -191,14 +191,17 @@ static uint64_t depth_test_block(const ff_fragment_target *t, const quad_plane *
 
 void ff_fragment_block(void *target, const ff_tri *tri, int bx, int by, uint64_t covered)
 {
-    const ff_fragment_target *t = target;
+    ff_fragment_target *t = target;
     quad_planes qp;
     qp.z = quad_plane_of(&tri->z);
     /* Depth first: it needs no division, and it decides which pixels need
     ** colour and texels at all. A whole covered block is tested at once;
     ** otherwise quad by quad, below. */
     const int block_tested = tri->depth_test && covered == ~(uint64_t)0;
-    if (block_tested && !(covered = depth_test_block(t, &qp.z, bx, by))) return;
+    if (block_tested) {
+        if (!(covered = depth_test_block(t, &qp.z, bx, by))) return;
+        t->blocks_written++;
+    }
     qp.q = quad_plane_of(&tri->attr[FF_ATTR_Q]);
     for (int ch = 0; ch < 4; ch++) qp.color[ch] = quad_plane_of(&tri->attr[FF_ATTR_R + ch]);
     qp.s = quad_plane_of(&tri->attr[FF_ATTR_S]);

@@ -9,6 +9,7 @@
 **     -> setup.c:    ff_setup_triangle  window space -> ff_tri (self-contained)
 **     -> bin.c:      ff_bins_queue      ff_tri -> the 64x64 tiles it touches
 **   at a flush (ff_bins_flush), each tile on one thread (workers.c):
+**     (depth_bound.c: a triangle wholly behind what the tile holds is skipped)
 **     -> raster.c:   ff_raster_triangle ff_tri x tile rectangle -> 8x8 blocks of 2x2 quads
 **     -> fragment.c: ff_fragment_block  quads -> depth test, texels, pixels
 ** The vertex stage, clipping and set-up of chunks of triangles also run on
@@ -85,6 +86,11 @@ typedef struct ff_bins {
     unsigned char *stale;       /* per tile */
     int any_stale;
     uint32_t clear_rgba;
+    /* Per tile: an upper bound of its stored depths, and the whole blocks
+    ** depth-tested and written in it since the bound was made
+    ** (depth_bound.c). Each is touched only by the thread that has the tile. */
+    uint32_t *depth_max;
+    uint32_t *blocks_written;
 } ff_bins;
 
 /* The vertex cache's slots (context.c): a power of two; 256 entries are
@@ -398,6 +404,9 @@ void ff_raster_triangle(const ff_tri *tri, const ff_rect *rect, ff_block_fn fn, 
 typedef struct ff_fragment_target {
     int width, height;
     uint32_t *color, *depth;
+    /* Whole 8x8 blocks depth-tested at once with some pixel written:
+    ** counted for the tile's depth bound (depth_bound.c). */
+    uint32_t blocks_written;
 } ff_fragment_target;
 
 /* The ff_block_fn that shades and writes pixels into an ff_fragment_target. */
@@ -414,6 +423,15 @@ v4u ff_texture_sample_quad(const ff_texture *tex, v4f s, v4f t, unsigned mask);
 int ff_texture_init(ff_texture *tex, int width, int height, const uint8_t *rgba,
                     ff_error *err);
 void ff_texture_release(ff_texture *tex);
+
+/* ---- skipping hidden triangles (depth_bound.c) ------------------------------------ */
+
+/* A value no pixel (x, y) with x0 <= x < x1, y0 <= y < y1 gets below as its
+** stored depth (24 bits) from the depth plane z. With GL_LESS, a triangle
+** whose bound is at or above every stored depth there draws nothing. */
+uint32_t ff_depth_lower_bound(const ff_plane *z, int x0, int y0, int x1, int y1);
+/* The largest stored depth in the rectangle r of a buffer `width` wide. */
+uint32_t ff_depth_max(const uint32_t *depth, int width, const ff_rect *r);
 
 /* ---- lines (line.c) ------------------------------------------------------------- */
 

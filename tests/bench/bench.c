@@ -52,7 +52,7 @@ static const workload workloads[] = {
     { "solar_t12", 1920, 1080, 12, WL_SOLAR, "Solar System, t = 12" },
     { "solar_t31", 1920, 1080, 31, WL_SOLAR, "Solar System, t = 31" },
     { "dense", 1920, 1080, 0, WL_DENSE, "one lit sphere of 1 000 000 triangles" },
-    { "fill", 3840, 2160, 0, WL_FILL, "8 textured lit quads over the screen, half hidden" },
+    { "fill", 3840, 2160, 0, WL_FILL, "8 textured lit quads over the screen, 4 of them hidden" },
     { "many", 1920, 1080, 0, WL_MANY, "10 000 small textured spheres" },
 };
 enum { N_WORKLOADS = sizeof workloads / sizeof workloads[0] };
@@ -160,8 +160,10 @@ static void draw(const workload *w, const ff_gl *gl, const prepared *p)
         gl->bind_texture(s, p->checker_id);
         gl->enable(s, FF_TEXTURE_2D, 1);
         /* Quads facing the eye, covering the view; drawn so that half of
-        ** them land behind ones already drawn. */
-        static const float depth[8] = { -0.2f, -1.0f, -0.4f, -1.2f, -0.6f, -1.4f, -0.8f, -1.6f };
+        ** them land behind ones already drawn (fail the depth test) and
+        ** half in front (drawn over): each nearer than any before it, then
+        ** one behind all before it. */
+        static const float depth[8] = { -1.0f, -1.2f, -0.8f, -1.4f, -0.6f, -1.6f, -0.4f, -1.8f };
         for (int i = 0; i < FILL_LAYERS; i++) {
             const float z = depth[i], e = 2.2f * (1.2f - z);
             const float pos[18] = { -e, -e, z, e, -e, z, e, e, z, -e, -e, z, e, e, z, -e, e, z };

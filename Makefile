@@ -42,6 +42,14 @@ $(BUILD)/%.o: %.c | $(BUILD)/config.mk
 	@mkdir -p $(dir $@)
 	$(CC) $(ALL_CFLAGS) $(XML_CFLAGS) $(STB_CFLAGS) -MMD -MP -c $< -o $@
 
+# The stages that run per vertex, triangle and block gain 6 to 9 % on the
+# many and dense benchmarks at -O3 (more inlining and unrolling; the same
+# arithmetic, so the same bytes). Not texture.c: at -O3 its four-pixel filter
+# takes the texel numbers out of the registers again, 2 % slower on fill.
+HOT_OBJ := $(addprefix $(BUILD)/src/pipeline/,context.o raster.o fragment.o setup.o light.o \
+             vertex.o clip.o bin.o)
+$(HOT_OBJ): ALL_CFLAGS += -O3
+
 $(LIB): $(LIB_OBJ)
 	@rm -f $@
 	$(AR) rcs $@ $^

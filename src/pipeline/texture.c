@@ -192,15 +192,9 @@ static v4u linear4_repeat_pow2(const ff_mip_level *l, v4i i0, v4i j0, v4u wu, v4
         return (v4u)_mm_packus_epi16(lo, hi);
     }
     const v4i ab = (v4i)_mm_add_epi32(ra, ib), bb = (v4i)_mm_add_epi32(rb, ib);
-    int32_t corner[4][4];                       /* through memory, as above */
-    memcpy(corner[0], &aa, sizeof corner[0]);
-    memcpy(corner[1], &ab, sizeof corner[1]);
-    memcpy(corner[2], &ba, sizeof corner[2]);
-    memcpy(corner[3], &bb, sizeof corner[3]);
 #define TEXEL(n) ((int)ff_rgba_load(t + 4 * (size_t)(uint32_t)(n)))
 #define ROW4(c) _mm_setr_epi32(TEXEL(c[0]), TEXEL(c[1]), TEXEL(c[2]), TEXEL(c[3]))
-    const __m128i a0 = ROW4(corner[0]), b0 = ROW4(corner[1]);
-    const __m128i a1 = ROW4(corner[2]), b1 = ROW4(corner[3]);
+    const __m128i a0 = ROW4(aa), b0 = ROW4(ab), a1 = ROW4(ba), b1 = ROW4(bb);
 #undef ROW4
 #undef TEXEL
     const __m128i lo = bilinear_lanes(_mm_unpacklo_epi8(a0, z), _mm_unpacklo_epi8(b0, z),

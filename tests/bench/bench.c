@@ -3,7 +3,7 @@
 ** softpipe, measured in the same run (`make bench`).
 **
 ** usage: bench [--threads N] [--runs R] [--only NAME] [--quick] [--no-mesa]
-**   --quick: no softpipe; --no-mesa: ours only (for profiling).
+**   --quick: no softpipe; --no-mesa: ours only (for profiling; the run is not kept).
 **
 ** Every workload issues the same ff_gl calls to each renderer. Mesa runs in
 ** child processes of this program (`bench --serve`, one for llvmpipe and one
@@ -368,7 +368,7 @@ int main(int argc, char **argv)
                     "  --threads N  ours and llvmpipe (LP_NUM_THREADS); default: the cores\n"
                     "  --runs R     frames per renderer and workload (default 5; softpipe 2)\n"
                     "  --only NAME  one workload: solar_t0 solar_t12 solar_t31 dense fill many\n"
-                    "  --quick      no softpipe; --no-mesa: ours only (for profiling)\n");
+                    "  --quick      no softpipe; --no-mesa: ours only (profiling; not kept)\n");
             return help ? 0 : 2;
         }
     }
@@ -458,8 +458,9 @@ int main(int argc, char **argv)
            threads, threads);
     printf("%-10s %8s %7s %9s %7s %9s %9s %9s %9s %8s %10s\n", "workload", "ours ms", "cpu",
            "llvmpipe", "cpu", "softpipe", "/llvmpipe", "/softpipe", "Mtri/s", "Mpix/s", "last ours");
-    FILE *out = fopen(last_path, "w");
-    if (!out) fprintf(stderr, "bench: cannot write %s: this run is not kept\n", last_path);
+    /* A run without Mesa (profiling, often under valgrind) is not kept. */
+    FILE *out = no_mesa ? NULL : fopen(last_path, "w");
+    if (!out && !no_mesa) fprintf(stderr, "bench: cannot write %s: this run is not kept\n", last_path);
     for (int i = 0; i < N_WORKLOADS; i++) {
         const workload *w = &workloads[i];
         if (only && strcmp(only, w->name)) {

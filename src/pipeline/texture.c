@@ -252,30 +252,33 @@ v4u ff_texture_sample_quad(const ff_texture *tex, v4f s, v4f t, unsigned mask)
     const float ux = (s[1] - s[0]) * w0, vx = (t[1] - t[0]) * h0;
     const float uy = (s[2] - s[0]) * w0, vy = (t[2] - t[0]) * h0;
     const float rx = ux * ux + vx * vx, ry = uy * uy + vy * vy;
-    const float lambda = 0.5f * fast_log2(rx > ry ? rx : ry);
+    const float rho2 = rx > ry ? rx : ry;
+    const v4f ws = wrap4(s, tex->wrap_s), wt = wrap4(t, tex->wrap_t);
+    /* Magnification (lambda <= 0, c = 0): level 0 with the magnification
+    ** filter. lambda > 0 exactly when rho^2 > 1 (fastlog2 is positive above
+    ** 1 and nowhere else; NaN is neither), so no logarithm is needed here. */
+    if (!(rho2 > 1.0f)) return sample_level4(tex, 0, tex->mag_filter == FF_LINEAR, ws, wt, mask);
 
+    /* Minification. */
+    const float lambda = 0.5f * fast_log2(rho2);
     const int qmax = tex->level_count - 1;
-    int level_a = 0, level_b = -1, linear = tex->mag_filter == FF_LINEAR;
-    int blend = 0;
-    if (lambda > 0.0f) {                        /* minification (c = 0) */
-        const ff_filter f = tex->min_filter;
-        linear = f == FF_LINEAR || f == FF_LINEAR_MIPMAP_NEAREST || f == FF_LINEAR_MIPMAP_LINEAR;
-        if (f == FF_NEAREST_MIPMAP_NEAREST || f == FF_LINEAR_MIPMAP_NEAREST) {
-            /* GL §3.8.8: d = ceil(lambda + 1/2) - 1, clamped to the chain. */
-            int d = (int)ceilf(lambda + 0.5f) - 1;
-            level_a = d > qmax ? qmax : d;
-        } else if (f == FF_NEAREST_MIPMAP_LINEAR || f == FF_LINEAR_MIPMAP_LINEAR) {
-            if (lambda >= (float)qmax) {
-                level_a = qmax;
-            } else {
-                const float fl = ff_floorf(lambda);
-                level_a = (int)fl;
-                level_b = level_a + 1;
-                blend = (int)((lambda - fl) * 256.0f);     /* 8-bit weight */
-            }
+    const ff_filter f = tex->min_filter;
+    const int linear = f == FF_LINEAR || f == FF_LINEAR_MIPMAP_NEAREST || f == FF_LINEAR_MIPMAP_LINEAR;
+    int level_a = 0, level_b = -1, blend = 0;
+    if (f == FF_NEAREST_MIPMAP_NEAREST || f == FF_LINEAR_MIPMAP_NEAREST) {
+        /* GL §3.8.8: d = ceil(lambda + 1/2) - 1, clamped to the chain. */
+        const int d = (int)ceilf(lambda + 0.5f) - 1;
+        level_a = d > qmax ? qmax : d;
+    } else if (f == FF_NEAREST_MIPMAP_LINEAR || f == FF_LINEAR_MIPMAP_LINEAR) {
+        if (lambda >= (float)qmax) {
+            level_a = qmax;
+        } else {
+            const float fl = ff_floorf(lambda);
+            level_a = (int)fl;
+            level_b = level_a + 1;
+            blend = (int)((lambda - fl) * 256.0f);     /* 8-bit weight */
         }
     }
-    const v4f ws = wrap4(s, tex->wrap_s), wt = wrap4(t, tex->wrap_t);
     const v4u a = sample_level4(tex, level_a, linear, ws, wt, mask);
     if (level_b < 0 || blend == 0) return a;
     return ff_lerp_rgba4(a, sample_level4(tex, level_b, linear, ws, wt, mask), (unsigned)blend);

@@ -25,7 +25,7 @@ endif
 $(BUILD)/config.mk: scripts/deps.sh
 	@sh scripts/deps.sh $@
 
-.PHONY: all deps test check check-asan check-tsan check-valgrind check-vertex-cache check-portable fuzz fuzz-ci fuzz-deps conformance bench demo clean install help textures models golden
+.PHONY: all deps test check check-asan check-tsan check-valgrind check-vertex-cache check-portable check-narrow fuzz fuzz-ci fuzz-deps conformance bench demo clean install help textures models golden
 
 all: $(BUILD)/generator $(BUILD)/render-frame models
 
@@ -157,6 +157,7 @@ test check: $(TEST_BIN) $(BUILD)/generator $(BUILD)/render-frame $(CONFORMANCE) 
 	sh tests/golden.sh $(BUILD) || failed=$$((failed + 1)); \
 	$(MAKE) -s check-vertex-cache || failed=$$((failed + 1)); \
 	$(MAKE) -s check-portable || failed=$$((failed + 1)); \
+	$(MAKE) -s check-narrow || failed=$$((failed + 1)); \
 	echo "== $(CONFORMANCE) (against Mesa llvmpipe)"; \
 	ASAN_OPTIONS=detect_leaks=0 ./$(CONFORMANCE) --quiet --out $(BUILD)/conformance-out \
 	    --scenes tests/conformance_scenes.txt --peers $(FF_SHARED)/peers --search $(BUILD)/peers-assets/a/b \
@@ -186,6 +187,12 @@ check-portable: models
 	$(MAKE) -s BUILD=$(BUILD)/portable CFLAGS="$(CFLAGS) -U__SSE2__" \
 	    $(BUILD)/portable/render-frame $(BUILD)/portable/imgcmp
 	sh tests/golden.sh $(BUILD)/portable
+
+# The golden frames again with the fragment stage one quad at a time
+# (FF_SIMD=sse2): on a processor with AVX2, test draws two at a time
+# (internal.h, FF_WIDE), and both must give the same bytes.
+check-narrow: $(BUILD)/render-frame $(BUILD)/imgcmp models
+	FF_SIMD=sse2 sh tests/golden.sh $(BUILD)
 
 # Writes golden/*.png again from golden/golden.txt (after a deliberate change).
 golden: $(BUILD)/render-frame $(BUILD)/imgcmp models
@@ -320,6 +327,7 @@ help:
 	@echo "make check-valgrind  unit tests and render-frame under valgrind memcheck"
 	@echo "make check-vertex-cache  golden frames from a build with a 2-slot vertex cache (in test)"
 	@echo "make check-portable      golden frames from a build with __SSE2__ undefined (in test)"
+	@echo "make check-narrow        golden frames one quad at a time, FF_SIMD=sse2 (in test)"
 	@echo "make fuzz       build the libFuzzer targets (clang); fuzz-ci: replay and 60 s each"
 	@echo "make deps       check (and as root install) the Debian packages needed"
 	@echo "make install PREFIX=/usr/local"

@@ -3,6 +3,7 @@
 ** (fixed-function.md section 6), with the values measured on llvmpipe where
 ** the spec records them.
 */
+#define _POSIX_C_SOURCE 200809L
 #include <math.h>
 #include <setjmp.h>
 #include <stdarg.h>
@@ -174,6 +175,19 @@ static void test_level_of_detail(void **state)
     ff_texture_release(&t);
 }
 
+/* A w x h texture of random texels (and its mipmap chain). */
+static void random_texture(ff_texture *t, int w, int h, uint32_t *seed)
+{
+    uint8_t *px = malloc((size_t)w * (size_t)h * 4);
+    for (int i = 0; i < 4 * w * h; i++) {
+        *seed = *seed * 1664525u + 1013904223u;
+        px[i] = (uint8_t)(*seed >> 24);
+    }
+    ff_error err;
+    assert_int_equal(ff_texture_init(t, w, h, px, &err), 0);
+    free(px);
+}
+
 /* A whole quad on a power-of-two texture with GL_REPEAT goes through the
 ** four-pixel filter (texture.c, linear4_repeat_pow2); a quad with one
 ** pixel covered through the one-pixel one. They must agree on every pixel,
@@ -187,15 +201,8 @@ static void test_quad_filter_matches_pixel_filter(void **state)
     uint32_t seed = 12345;
     for (size_t k = 0; k < sizeof sizes / sizeof sizes[0]; k++) {
         const int w = sizes[k][0], h = sizes[k][1];
-        uint8_t *px = malloc((size_t)w * (size_t)h * 4);
-        for (int i = 0; i < 4 * w * h; i++) {
-            seed = seed * 1664525u + 1013904223u;
-            px[i] = (uint8_t)(seed >> 24);
-        }
         ff_texture t;
-        ff_error err;
-        assert_int_equal(ff_texture_init(&t, w, h, px, &err), 0);
-        free(px);
+        random_texture(&t, w, h, &seed);
         for (int wrap = 0; wrap < 2; wrap++) {
             t.wrap_s = t.wrap_t = wrap ? FF_CLAMP_TO_EDGE : FF_REPEAT;
             for (int n = 0; n < 20000; n++) {
@@ -222,6 +229,97 @@ static void test_quad_filter_matches_pixel_filter(void **state)
     }
 }
 
+/* The two-quad path (AVX2, internal.h: FF_WIDE) gives what the quads give
+** one by one: random pairs of quads, magnified and minified by different
+** amounts (so that they choose the same levels or not), with random masks
+** (some of one pixel), on power-of-two and other levels, REPEAT and CLAMP,
+** all minification filters. On a processor without AVX2 there is nothing
+** to compare, and the test says so. */
+static void test_two_quads_match_one_by_one(void **state)
+{
+    (void)state;
+#if FF_WIDE
+    if (!__builtin_cpu_supports("avx2")) {
+        print_message("no AVX2 here: the two-quad path is not compared\n");
+        return;
+    }
+    static const int sizes[][2] = { { 64, 64 }, { 256, 16 }, { 8, 8 }, { 48, 32 }, { 2, 1 } };
+    static const ff_filter mins[] = { FF_LINEAR_MIPMAP_LINEAR, FF_NEAREST_MIPMAP_LINEAR,
+                                      FF_LINEAR_MIPMAP_NEAREST, FF_LINEAR, FF_NEAREST };
+    uint32_t seed = 777;
+    long wide = 0;
+    for (size_t k = 0; k < sizeof sizes / sizeof sizes[0]; k++) {
+        const int w = sizes[k][0], h = sizes[k][1];
+        ff_texture t;
+        random_texture(&t, w, h, &seed);
+        for (int mode = 0; mode < 10; mode++) {
+            t.wrap_s = t.wrap_t = mode % 2 ? FF_CLAMP_TO_EDGE : FF_REPEAT;
+            t.min_filter = mins[mode / 2];
+            for (int n = 0; n < 6000; n++) {
+                float S[8], T[8];
+                unsigned mask[2];
+                float r[7];
+                for (int i = 0; i < 7; i++) {
+                    seed = seed * 1664525u + 1013904223u;
+                    r[i] = (float)(seed >> 8) / 16777216.0f;
+                }
+                /* Footprints from 1/64 texel to 64 texels a pixel; the second
+                ** quad two pixels on, often with the same footprint. */
+                const float s0 = (r[0] - 0.5f) * 8.0f, t0 = (r[1] - 0.5f) * 8.0f;
+                const float ds = ldexpf(r[2] - 0.5f, (int)(r[4] * 13) - 12) / (float)w;
+                const float dt = ldexpf(r[3] - 0.5f, (int)(r[5] * 13) - 12) / (float)h;
+                const float grow = r[6] < 0.5f ? 1.0f : 1.0f + r[6];
+                for (int q = 0; q < 2; q++) {
+                    const float qs = s0 + 2 * q * ds, qt = t0 + 2 * q * dt;
+                    const float es = q ? ds * grow : ds, et = q ? dt * grow : dt;
+                    const float quad_s[4] = { qs, qs + es, qs + et, qs + es + et };
+                    const float quad_t[4] = { qt, qt - et, qt + es, qt + es - et };
+                    memcpy(S + 4 * q, quad_s, sizeof quad_s);
+                    memcpy(T + 4 * q, quad_t, sizeof quad_t);
+                    seed = seed * 1664525u + 1013904223u;
+                    mask[q] = seed >> 28 ? seed >> 28 : 0xF;
+                    if (n % 3 == 0) mask[q] = 0xF;
+                }
+                uint32_t both[8];
+                ff_texture_sample_quads2(&t, S, T, mask[0], mask[1], both);
+                for (int q = 0; q < 2; q++) {
+                    v4f qs, qt;
+                    memcpy(&qs, S + 4 * q, sizeof qs);
+                    memcpy(&qt, T + 4 * q, sizeof qt);
+                    const v4u one = ff_texture_sample_quad(&t, qs, qt, mask[q]);
+                    for (int lane = 0; lane < 4; lane++)
+                        if (mask[q] >> lane & 1) assert_int_equal(both[4 * q + lane], one[lane]);
+                }
+                wide++;
+            }
+        }
+        ff_texture_release(&t);
+    }
+    assert_true(wide > 0);
+#endif
+}
+
+/* FF_SIMD=sse2 turns the two-quad path off (make check-narrow relies on
+** it); without it, a context takes the path where the processor has AVX2. */
+static void test_simd_choice(void **state)
+{
+    (void)state;
+    ff_context *ctx;
+    ff_error err;
+    setenv("FF_SIMD", "sse2", 1);
+    assert_int_equal(ff_context_create(&ctx, 8, 8, &err), 0);
+    assert_int_equal(ctx->wide, 0);
+    ff_context_destroy(ctx);
+    unsetenv("FF_SIMD");
+    assert_int_equal(ff_context_create(&ctx, 8, 8, &err), 0);
+#if FF_WIDE
+    assert_int_equal(ctx->wide, __builtin_cpu_supports("avx2") ? 1 : 0);
+#else
+    assert_int_equal(ctx->wide, 0);
+#endif
+    ff_context_destroy(ctx);
+}
+
 static void test_limits(void **state)
 {
     (void)state;
@@ -243,6 +341,8 @@ int main(void)
         cmocka_unit_test(test_wrap_and_bilinear),
         cmocka_unit_test(test_level_of_detail),
         cmocka_unit_test(test_quad_filter_matches_pixel_filter),
+        cmocka_unit_test(test_two_quads_match_one_by_one),
+        cmocka_unit_test(test_simd_choice),
         cmocka_unit_test(test_limits),
     };
     return cmocka_run_group_tests_name("texture", tests, NULL, NULL);

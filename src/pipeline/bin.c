@@ -72,7 +72,7 @@ typedef struct flush_job {
 
 static ff_fragment_target target_of(const ff_context *ctx)
 {
-    return (ff_fragment_target){ ctx->width, ctx->height, ctx->color, ctx->depth, 0 };
+    return (ff_fragment_target){ ctx->width, ctx->height, ctx->color, ctx->depth, 0, ctx->wide };
 }
 
 static flush_job job_of(ff_context *ctx, int all)

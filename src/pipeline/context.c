@@ -73,6 +73,12 @@ int ff_context_create(ff_context **out, int width, int height, ff_error *err)
     ctx->width = width;
     ctx->height = height;
     ctx->threads = 1;
+#if FF_WIDE
+    /* Two quads at a time where the processor has AVX2 (the same bytes
+    ** either way); FF_SIMD=sse2 asks for one at a time, for testing. */
+    const char *simd = getenv("FF_SIMD");
+    ctx->wide = __builtin_cpu_supports("avx2") && !(simd && !strcmp(simd, "sse2"));
+#endif
     default_state(ctx);
     ff_clear(ctx);
     *out = ctx;

@@ -11,11 +11,19 @@
 ** passes iff it is below the stored value. Texturing sees all four pixel
 ** centres of the quad, covered or not, for its level of detail. The colour is
 ** rounded to 8 bits as Mesa does.
+**
+** Where the processor has AVX2, two neighbouring quads of a textured
+** triangle are shaded at once (shade2, texture.c's ff_texture_sample_quads2),
+** each in one half of 256-bit registers, by the same operations lane for
+** lane: a frame is the same bytes on any x86-64 (make check-narrow).
 */
 #include "internal.h"
 #include "vec4.h"
 
 #include <string.h>
+#if FF_WIDE
+#include <immintrin.h>
+#endif
 
 /* The four pixels of a quad are the four lanes of a vector (vec4.h), in
 ** the order top-left, top-right, bottom-left, bottom-right. */
@@ -144,6 +152,86 @@ static void shade(const ff_fragment_target *t, const ff_tri *tri, const quad_pla
     if (mask & 8) p1[1] = packed[3];
 }
 
+#if FF_WIDE
+/* shade for two neighbouring quads, at (qx, qy) and (qx + 2, qy), in the
+** two halves of 256-bit registers (AVX2): the same operations on each
+** lane as shade does, so the same bytes. Textured triangles only: that is
+** where it pays. */
+typedef float v8f __attribute__((vector_size(32)));
+typedef int32_t v8i __attribute__((vector_size(32)));
+typedef uint32_t v8u __attribute__((vector_size(32)));
+
+__attribute__((target("avx2")))
+static inline v8f join(v4f a, v4f b)
+{
+    return _mm256_insertf128_ps(_mm256_castps128_ps256((__m128)a), (__m128)b, 1);
+}
+
+__attribute__((target("avx2")))
+static inline v8f texel_channel8(v8u texels, int ch)
+{
+    return __builtin_convertvector((v8i)((texels >> (8 * ch)) & 255u), v8f) / 255.0f;
+}
+
+/* unorm8_channel in each lane: v4_clamp is minps then maxps, rounding cvtps2dq. */
+__attribute__((target("avx2")))
+static inline v8u unorm8_channel8(v8f c, int ch)
+{
+    const __m256 clamped = _mm256_max_ps(_mm256_min_ps(_mm256_set1_ps(1.0f), (__m256)c),
+                                         _mm256_setzero_ps());
+    return (v8u)_mm256_cvtps_epi32(_mm256_mul_ps(clamped, _mm256_set1_ps(255.0f))) << (8 * ch);
+}
+
+__attribute__((target("avx2")))
+static void shade2(const ff_fragment_target *t, const ff_tri *tri, const quad_planes *qp, float qx,
+                   float qy, size_t row0, unsigned mask_a, unsigned mask_b)
+{
+    const float qx_b = qx + 2.0f;
+    const v8f q = join(eval4(&qp->q, qx, qy), eval4(&qp->q, qx_b, qy));
+    v8f r, g, b, a;
+    if (qp->flat) {
+        r = join(qp->rgba[0], qp->rgba[0]), g = join(qp->rgba[1], qp->rgba[1]);
+        b = join(qp->rgba[2], qp->rgba[2]), a = join(qp->rgba[3], qp->rgba[3]);
+    } else {
+#define CHANNEL(c) (join(eval4(&qp->color[c], qx, qy), eval4(&qp->color[c], qx_b, qy)) / q)
+        r = CHANNEL(0), g = CHANNEL(1), b = CHANNEL(2), a = CHANNEL(3);
+#undef CHANNEL
+    }
+    const v8f s = join(eval4(&qp->s, qx, qy), eval4(&qp->s, qx_b, qy)) / q;
+    const v8f tt = join(eval4(&qp->t, qx, qy), eval4(&qp->t, qx_b, qy)) / q;
+    float sv[8], tv[8];
+    memcpy(sv, &s, sizeof sv);
+    memcpy(tv, &tt, sizeof tv);
+    v8u texels;
+    ff_texture_sample_quads2(tri->texture, sv, tv, mask_a, mask_b, (uint32_t *)&texels);
+    const v8f tr = texel_channel8(texels, 0), tg = texel_channel8(texels, 1);
+    const v8f tb = texel_channel8(texels, 2), ta = texel_channel8(texels, 3);
+    if (tri->tex_env == FF_REPLACE) {
+        r = tr, g = tg, b = tb, a = ta;
+    } else {
+        r *= tr, g *= tg, b *= tb, a *= ta;
+    }
+    const v8u packed = unorm8_channel8(r, 0) | unorm8_channel8(g, 1) | unorm8_channel8(b, 2) |
+                       unorm8_channel8(a, 3);
+    uint32_t px[8];
+    memcpy(px, &packed, sizeof px);
+    for (int k = 0; k < 2; k++) {
+        const unsigned mask = k ? mask_b : mask_a;
+        uint32_t *p0 = t->color + row0 + 2 * (size_t)k, *p1 = p0 + t->width;
+        const uint32_t *v = px + 4 * k;
+        if (mask == 0xF) {
+            memcpy(p0, v, 2 * sizeof *v);
+            memcpy(p1, v + 2, 2 * sizeof *v);
+            continue;
+        }
+        if (mask & 1) p0[0] = v[0];
+        if (mask & 2) p0[1] = v[1];
+        if (mask & 4) p1[0] = v[2];
+        if (mask & 8) p1[1] = v[3];
+    }
+}
+#endif
+
 /* Four horizontally adjacent pixels' depths z against the stored values
 ** at d (all four in the buffer): the passing ones are stored; returns them
 ** as bits, leftmost pixel in bit 0. */
@@ -215,17 +303,30 @@ void ff_fragment_block(void *target, const ff_tri *tri, int bx, int by, uint64_t
     for (int row = 0; row < 4; row++) {
         if (!((covered >> (16 * row)) & 0xFFFFu)) continue;
         const int fy = by + 2 * row;
+        const float qy = (float)fy;
+        unsigned masks[4];
         for (int col = 0; col < 4; col++) {
             unsigned mask = FF_QUAD_MASK(covered, 4 * row + col);
-            if (!mask) continue;
-            const int fx = bx + 2 * col;
-            const float qx = (float)fx, qy = (float)fy;
-            const size_t row0 = (size_t)fy * (size_t)t->width + (size_t)fx;
-            if (tri->depth_test && !block_tested) {
-                mask = depth_test(t, &qp.z, qx, qy, row0, mask);
-                if (!mask) continue;
+            if (mask && tri->depth_test && !block_tested) {
+                const int fx = bx + 2 * col;
+                mask = depth_test(t, &qp.z, (float)fx, qy, (size_t)fy * (size_t)t->width + (size_t)fx,
+                                  mask);
             }
-            shade(t, tri, &qp, qx, qy, row0, mask);
+            masks[col] = mask;
+        }
+        for (int col = 0; col < 4; col++) {
+            if (!masks[col]) continue;
+            const int fx = bx + 2 * col;
+            const size_t row0 = (size_t)fy * (size_t)t->width + (size_t)fx;
+#if FF_WIDE
+            /* Two neighbouring quads with pixels to shade: at once. */
+            if (t->wide && tri->texture && (col & 1) == 0 && masks[col + 1]) {
+                shade2(t, tri, &qp, (float)fx, qy, row0, masks[col], masks[col + 1]);
+                col++;
+                continue;
+            }
+#endif
+            shade(t, tri, &qp, (float)fx, qy, row0, masks[col]);
         }
     }
 }

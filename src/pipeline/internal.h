@@ -175,6 +175,7 @@ struct ff_context {
     unsigned texture_count, texture_cap;
     unsigned bound_texture;     /* 0: none */
     ff_tex_env tex_env;
+    int wide;                   /* the fragment stage's two-quad path (FF_WIDE) */
 };
 
 /* ---- vertex stage (vertex.c, light.c) ------------------------------------ */
@@ -407,6 +408,7 @@ typedef struct ff_fragment_target {
     /* Whole 8x8 blocks depth-tested at once with some pixel written:
     ** counted for the tile's depth bound (depth_bound.c). */
     uint32_t blocks_written;
+    int wide;                   /* shade two quads at once (AVX2; FF_WIDE) */
 } ff_fragment_target;
 
 /* The ff_block_fn that shades and writes pixels into an ff_fragment_target. */
@@ -418,6 +420,23 @@ void ff_fragment_block(void *target, const ff_tri *tri, int bx, int by, uint64_t
 ** pixel in mask, packed as in the colour buffer (R in the low byte), and 0
 ** for the others. */
 v4u ff_texture_sample_quad(const ff_texture *tex, v4f s, v4f t, unsigned mask);
+
+/* Two quads at once on processors with AVX2 (FF_WIDE builds): fragment.c
+** takes this path when the context's `wide` is set (ff_context_create sets
+** it where the processor has AVX2, unless FF_SIMD=sse2 is in the
+** environment). The same bytes as the quad-by-quad path, so a frame does not
+** depend on the processor; make test checks the golden frames both ways. */
+#if defined(__SSE2__) && defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+#define FF_WIDE 1
+#else
+#define FF_WIDE 0
+#endif
+#if FF_WIDE
+/* ff_texture_sample_quad of quad a (s[0..3], t[0..3]) into out[0..3] and
+** of quad b (s[4..7], t[4..7]) into out[4..7]. */
+void ff_texture_sample_quads2(const ff_texture *tex, const float s[8], const float t[8],
+                              unsigned mask_a, unsigned mask_b, uint32_t out[8]);
+#endif
 
 /* Builds level 0 (copied) and the mipmap chain. */
 int ff_texture_init(ff_texture *tex, int width, int height, const uint8_t *rgba,

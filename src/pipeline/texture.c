@@ -22,6 +22,10 @@
 #include "vec4.h"
 #include "filter.h"
 
+#if FF_WIDE
+#include <immintrin.h>
+#endif
+
 #include <stdlib.h>
 #include <string.h>
 
@@ -245,44 +249,249 @@ static inline v4u sample_level4(const ff_texture *tex, int level, int linear, v4
     return r;
 }
 
-v4u ff_texture_sample_quad(const ff_texture *tex, v4f s, v4f t, unsigned mask)
+/* Which levels a quad samples, and how (FF §6). */
+typedef struct level_choice {
+    int level_a, level_b;       /* level_b < 0: one level only */
+    int blend;                  /* 8-bit weight of level_b */
+    int linear;                 /* GL_LINEAR within a level, else GL_NEAREST */
+} level_choice;
+
+/* rho^2 of the quad with s and t at its four pixels (lanes in quad order):
+** derivatives in texel units, in image orientation (x = TR - TL, y = BL - TL). */
+static inline float quad_rho2(const ff_texture *tex, const float s[4], const float t[4])
 {
     const float w0 = (float)tex->level[0].width, h0 = (float)tex->level[0].height;
-    /* Derivatives in image orientation: x = TR - TL, y = BL - TL. */
     const float ux = (s[1] - s[0]) * w0, vx = (t[1] - t[0]) * h0;
     const float uy = (s[2] - s[0]) * w0, vy = (t[2] - t[0]) * h0;
     const float rx = ux * ux + vx * vx, ry = uy * uy + vy * vy;
-    const float rho2 = rx > ry ? rx : ry;
-    const v4f ws = wrap4(s, tex->wrap_s), wt = wrap4(t, tex->wrap_t);
+    return rx > ry ? rx : ry;
+}
+
+/* What a quad of that rho^2 samples. (Inlined by force: a call per quad
+** costs 5 % of fill.) */
+__attribute__((always_inline))
+static inline level_choice choose_levels(const ff_texture *tex, float rho2)
+{
+    level_choice c = { 0, -1, 0, tex->mag_filter == FF_LINEAR };
     /* Magnification (lambda <= 0, c = 0): level 0 with the magnification
     ** filter. lambda > 0 exactly when rho^2 > 1 (fastlog2 is positive above
     ** 1 and nowhere else; NaN is neither), so no logarithm is needed here. */
-    if (!(rho2 > 1.0f)) return sample_level4(tex, 0, tex->mag_filter == FF_LINEAR, ws, wt, mask);
+    if (!(rho2 > 1.0f)) return c;
 
     /* Minification. */
     const float lambda = 0.5f * fast_log2(rho2);
     const int qmax = tex->level_count - 1;
     const ff_filter f = tex->min_filter;
-    const int linear = f == FF_LINEAR || f == FF_LINEAR_MIPMAP_NEAREST || f == FF_LINEAR_MIPMAP_LINEAR;
-    int level_a = 0, level_b = -1, blend = 0;
+    c.linear = f == FF_LINEAR || f == FF_LINEAR_MIPMAP_NEAREST || f == FF_LINEAR_MIPMAP_LINEAR;
     if (f == FF_NEAREST_MIPMAP_NEAREST || f == FF_LINEAR_MIPMAP_NEAREST) {
         /* GL §3.8.8: d = ceil(lambda + 1/2) - 1, clamped to the chain. */
         const int d = (int)ceilf(lambda + 0.5f) - 1;
-        level_a = d > qmax ? qmax : d;
+        c.level_a = d > qmax ? qmax : d;
     } else if (f == FF_NEAREST_MIPMAP_LINEAR || f == FF_LINEAR_MIPMAP_LINEAR) {
         if (lambda >= (float)qmax) {
-            level_a = qmax;
+            c.level_a = qmax;
         } else {
             const float fl = ff_floorf(lambda);
-            level_a = (int)fl;
-            level_b = level_a + 1;
-            blend = (int)((lambda - fl) * 256.0f);     /* 8-bit weight */
+            c.level_a = (int)fl;
+            c.level_b = c.level_a + 1;
+            c.blend = (int)((lambda - fl) * 256.0f);     /* 8-bit weight */
         }
     }
-    const v4u a = sample_level4(tex, level_a, linear, ws, wt, mask);
-    if (level_b < 0 || blend == 0) return a;
-    return ff_lerp_rgba4(a, sample_level4(tex, level_b, linear, ws, wt, mask), (unsigned)blend);
+    return c;
 }
+
+/* The quad sampled at the levels c chose for it. */
+static v4u sample_chosen(const ff_texture *tex, level_choice c, v4f s, v4f t, unsigned mask)
+{
+    const v4f ws = wrap4(s, tex->wrap_s), wt = wrap4(t, tex->wrap_t);
+    const v4u a = sample_level4(tex, c.level_a, c.linear, ws, wt, mask);
+    if (c.level_b < 0 || c.blend == 0) return a;
+    return ff_lerp_rgba4(a, sample_level4(tex, c.level_b, c.linear, ws, wt, mask), (unsigned)c.blend);
+}
+
+v4u ff_texture_sample_quad(const ff_texture *tex, v4f s, v4f t, unsigned mask)
+{
+    float sv[4], tv[4];
+    memcpy(sv, &s, sizeof sv);
+    memcpy(tv, &t, sizeof tv);
+    return sample_chosen(tex, choose_levels(tex, quad_rho2(tex, sv, tv)), s, t, mask);
+}
+
+#if FF_WIDE
+/* ---- two quads at once (AVX2) --------------------------------------------------
+** The same steps as ff_texture_sample_quad and linear4_repeat_pow2 for two
+** quads side by side, quad a in the lower 128 bits of each register and
+** quad b in the upper: every AVX2 instruction used here works on each
+** 128-bit half as its SSE2 namesake does on a whole register, so each quad
+** gets the very bits it would get alone. Taken for the common case only:
+** both quads magnified, GL_LINEAR, level 0 a power of two with GL_REPEAT,
+** no footprint wrapping at the right edge, two or more pixels covered in
+** each; anything else goes quad by quad. */
+
+typedef float v8f __attribute__((vector_size(32)));
+typedef int32_t v8i __attribute__((vector_size(32)));
+
+/* spread_weights for two quads: each half as the SSE2 version makes it. */
+__attribute__((target("avx2")))
+static inline void spread_weights8(__m256i w, __m256i *lo, __m256i *hi)
+{
+    __m256i w16 = _mm256_packs_epi32(w, w);
+    w16 = _mm256_unpacklo_epi16(w16, w16);
+    *lo = _mm256_unpacklo_epi32(w16, w16);
+    *hi = _mm256_unpackhi_epi32(w16, w16);
+}
+
+/* ff_sse2_lerp_lanes in each half (filter.h). */
+__attribute__((target("avx2")))
+static inline __m256i lerp_lanes8(__m256i a, __m256i b, __m256i w)
+{
+    const __m256i wa = _mm256_sub_epi16(_mm256_set1_epi16(256), w);
+    const __m256i sum = _mm256_add_epi16(
+        _mm256_add_epi16(_mm256_mullo_epi16(a, wa), _mm256_mullo_epi16(b, w)),
+        _mm256_set1_epi16(128));
+    return _mm256_srli_epi16(sum, 8);
+}
+
+__attribute__((target("avx2")))
+static inline __m256i bilinear_lanes8(__m256i a0, __m256i b0, __m256i a1, __m256i b1, __m256i wu,
+                                      __m256i wv)
+{
+    return lerp_lanes8(lerp_lanes8(a0, b0, wu), lerp_lanes8(a1, b1, wu), wv);
+}
+
+/* fixed_coord4 of s, already wrapped, on a level `size` texels wide. */
+__attribute__((target("avx2")))
+static inline __m256i fixed_coord8(__m256 s, float size)
+{
+    const __m256 u = _mm256_mul_ps(s, _mm256_set1_ps(size));
+    const __m256 f = _mm256_min_ps(_mm256_mul_ps(u, _mm256_set1_ps(256.0f)), _mm256_set1_ps(1e9f));
+    return _mm256_sub_epi32(_mm256_cvtps_epi32(f), _mm256_set1_epi32(128));
+}
+
+/* The rows' texel pairs of one quad (texel numbers n[k], n[k + 1]), as
+** linear4_repeat_pow2 gathers them. */
+static inline __m128i pairs2(const uint8_t *t, const int32_t *n, int k)
+{
+    return _mm_unpacklo_epi32(_mm_loadl_epi64((const __m128i *)(t + 4 * (size_t)(uint32_t)n[k])),
+                              _mm_loadl_epi64((const __m128i *)(t + 4 * (size_t)(uint32_t)n[k + 1])));
+}
+
+/* linear4_repeat_pow2 for both quads on level l (a power of two each way,
+** GL_REPEAT), at s and t already wrapped; returns 0, with nothing written,
+** when a footprint wraps around the right edge (the quads then go one by
+** one). */
+__attribute__((target("avx2"), always_inline))
+static inline int linear8_repeat_pow2(const ff_mip_level *l, __m256 s, __m256 t, __m256i *out)
+{
+    const __m256i u8 = fixed_coord8(s, (float)l->width), v8 = fixed_coord8(t, (float)l->height);
+    const __m256i i0 = _mm256_srai_epi32(u8, 8), j0 = _mm256_srai_epi32(v8, 8);
+    const __m256i wmask = _mm256_set1_epi32(l->width - 1);
+    const __m256i hmask = _mm256_set1_epi32(l->height - 1);
+    const __m256i ia = _mm256_and_si256(i0, wmask);
+    if (_mm256_movemask_epi8(_mm256_cmpeq_epi32(ia, wmask))) return 0;
+    const __m128i shift = _mm_cvtsi32_si128(__builtin_ctz((unsigned)l->width));
+    const __m256i ra = _mm256_sll_epi32(_mm256_and_si256(j0, hmask), shift);
+    const __m256i jb = _mm256_and_si256(_mm256_add_epi32(j0, _mm256_set1_epi32(1)), hmask);
+    const __m256i rb = _mm256_sll_epi32(jb, shift);
+    int32_t lower[8], upper[8];
+    _mm256_storeu_si256((__m256i *)lower, _mm256_add_epi32(ra, ia));
+    _mm256_storeu_si256((__m256i *)upper, _mm256_add_epi32(rb, ia));
+    const uint8_t *tx = l->texels;
+#define BOTH(n, k) _mm256_inserti128_si256(_mm256_castsi128_si256(pairs2(tx, n, k)), \
+                                           pairs2(tx, n, (k) + 4), 1)
+    const __m256i a01 = BOTH(lower, 0), a23 = BOTH(lower, 2);
+    const __m256i b01 = BOTH(upper, 0), b23 = BOTH(upper, 2);
+#undef BOTH
+    const __m256i byte = _mm256_set1_epi32(255);
+    __m256i wu_lo, wu_hi, wv_lo, wv_hi;
+    spread_weights8(_mm256_and_si256(u8, byte), &wu_lo, &wu_hi);
+    spread_weights8(_mm256_and_si256(v8, byte), &wv_lo, &wv_hi);
+    const __m256i z = _mm256_setzero_si256();
+    const __m256i lo = bilinear_lanes8(_mm256_unpacklo_epi8(a01, z), _mm256_unpackhi_epi8(a01, z),
+                                       _mm256_unpacklo_epi8(b01, z), _mm256_unpackhi_epi8(b01, z),
+                                       wu_lo, wv_lo);
+    const __m256i hi = bilinear_lanes8(_mm256_unpacklo_epi8(a23, z), _mm256_unpackhi_epi8(a23, z),
+                                       _mm256_unpacklo_epi8(b23, z), _mm256_unpackhi_epi8(b23, z),
+                                       wu_hi, wv_hi);
+    *out = _mm256_packus_epi16(lo, hi);
+    return 1;
+}
+
+static inline int repeat_pow2(const ff_texture *tex, int level)
+{
+    const ff_mip_level *l = &tex->level[level];
+    return tex->wrap_s == FF_REPEAT && tex->wrap_t == FF_REPEAT && !(l->width & (l->width - 1)) &&
+           !(l->height & (l->height - 1));
+}
+
+/* The two quads at once, when they sample the same levels, bilinear, on
+** power-of-two GL_REPEAT levels, with two or more pixels each (as
+** sample_level4 would take linear4_repeat_pow2 for each); 0 otherwise. */
+__attribute__((target("avx2")))
+static int sample_both(const ff_texture *tex, const level_choice c[2], const float s[8],
+                       const float t[8], unsigned mask_a, unsigned mask_b, uint32_t out[8])
+{
+    const level_choice ca = c[0], cb = c[1];
+    if (!(mask_a & (mask_a - 1)) || !(mask_b & (mask_b - 1))) return 0;
+    if (!ca.linear || !cb.linear || ca.level_a != cb.level_a || ca.level_b != cb.level_b ||
+        !repeat_pow2(tex, ca.level_a) || (ca.level_b >= 0 && !repeat_pow2(tex, ca.level_b)))
+        return 0;
+    /* wrap4 (GL_REPEAT): s - floor(s), floor by rounding down (roundps, floorf exactly). */
+    const __m256 s8 = _mm256_loadu_ps(s), t8 = _mm256_loadu_ps(t);
+    const int down = _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC;
+    const __m256 ws = _mm256_sub_ps(s8, _mm256_round_ps(s8, down));
+    const __m256 wt = _mm256_sub_ps(t8, _mm256_round_ps(t8, down));
+    __m256i a, b;
+    if (!linear8_repeat_pow2(&tex->level[ca.level_a], ws, wt, &a)) return 0;
+    if (ca.level_b >= 0 && (ca.blend || cb.blend)) {
+        if (!linear8_repeat_pow2(&tex->level[ca.level_b], ws, wt, &b)) return 0;
+        /* ff_lerp_rgba4 of each quad with its own weight (a weight of 0
+        ** gives a exactly, as leaving the lerp out does). */
+        const short wa = (short)ca.blend, wb = (short)cb.blend;
+        const __m256i w = _mm256_setr_epi16(wa, wa, wa, wa, wa, wa, wa, wa, wb, wb, wb, wb, wb, wb,
+                                            wb, wb);
+        const __m256i z = _mm256_setzero_si256();
+        const __m256i lo = lerp_lanes8(_mm256_unpacklo_epi8(a, z), _mm256_unpacklo_epi8(b, z), w);
+        const __m256i hi = lerp_lanes8(_mm256_unpackhi_epi8(a, z), _mm256_unpackhi_epi8(b, z), w);
+        a = _mm256_packus_epi16(lo, hi);
+    }
+    _mm256_storeu_si256((__m256i *)out, a);
+    return 1;
+}
+
+/* The two quads one by one, at the levels chosen. Not inlined: the
+** two-quad path stays small, and is 3 % faster on fill for it. */
+__attribute__((noinline))
+static void sample_each(const ff_texture *tex, const level_choice c[2], const float s[8],
+                        const float t[8], unsigned mask_a, unsigned mask_b, uint32_t out[8])
+{
+    v4f sa, ta, sb, tb;
+    memcpy(&sa, s, sizeof sa);
+    memcpy(&ta, t, sizeof ta);
+    memcpy(&sb, s + 4, sizeof sb);
+    memcpy(&tb, t + 4, sizeof tb);
+    const v4u a = sample_chosen(tex, c[0], sa, ta, mask_a);
+    const v4u b = sample_chosen(tex, c[1], sb, tb, mask_b);
+    memcpy(out, &a, sizeof a);
+    memcpy(out + 4, &b, sizeof b);
+}
+
+__attribute__((target("avx2")))
+void ff_texture_sample_quads2(const ff_texture *tex, const float s[8], const float t[8],
+                              unsigned mask_a, unsigned mask_b, uint32_t out[8])
+{
+    const float rho2_a = quad_rho2(tex, s, t), rho2_b = quad_rho2(tex, s + 4, t + 4);
+    level_choice c[2];
+    if (!(rho2_a > 1.0f) && !(rho2_b > 1.0f)) {
+        /* Both magnified (the common case of a near surface): level 0. */
+        c[0] = c[1] = (level_choice){ 0, -1, 0, tex->mag_filter == FF_LINEAR };
+    } else {
+        c[0] = choose_levels(tex, rho2_a);
+        c[1] = choose_levels(tex, rho2_b);
+    }
+    if (!sample_both(tex, c, s, t, mask_a, mask_b, out)) sample_each(tex, c, s, t, mask_a, mask_b, out);
+}
+#endif
 
 int ff_texture_init(ff_texture *tex, int width, int height, const uint8_t *rgba,
                     ff_error *err)

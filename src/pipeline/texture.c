@@ -438,9 +438,10 @@ static int sample_both(const ff_texture *tex, const level_choice c[2], const flo
         return 0;
     /* wrap4 (GL_REPEAT): s - floor(s), floor by rounding down (roundps, floorf exactly). */
     const __m256 s8 = _mm256_loadu_ps(s), t8 = _mm256_loadu_ps(t);
-    const int down = _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC;
-    const __m256 ws = _mm256_sub_ps(s8, _mm256_round_ps(s8, down));
-    const __m256 wt = _mm256_sub_ps(t8, _mm256_round_ps(t8, down));
+#define DOWN (_MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC)
+    const __m256 ws = _mm256_sub_ps(s8, _mm256_round_ps(s8, DOWN));
+    const __m256 wt = _mm256_sub_ps(t8, _mm256_round_ps(t8, DOWN));
+#undef DOWN
     __m256i a, b;
     if (!linear8_repeat_pow2(&tex->level[ca.level_a], ws, wt, &a)) return 0;
     if (ca.level_b >= 0 && (ca.blend || cb.blend)) {

@@ -66,8 +66,8 @@ static int compare_u64(const void *a, const void *b)
 typedef struct flush_job {
     const ff_context *ctx;
     ff_fragment_target target;
-    int all;                    /* clear every stale tile, not only those drawn in */
     uint32_t *depth_max, *blocks_written;   /* ff_bins's, per tile */
+    unsigned char *stale;                   /* likewise */
 } flush_job;
 
 static ff_fragment_target target_of(const ff_context *ctx)
@@ -75,9 +75,10 @@ static ff_fragment_target target_of(const ff_context *ctx)
     return (ff_fragment_target){ ctx->width, ctx->height, ctx->color, ctx->depth, 0, ctx->wide };
 }
 
-static flush_job job_of(ff_context *ctx, int all)
+static flush_job job_of(ff_context *ctx)
 {
-    return (flush_job){ ctx, target_of(ctx), all, ctx->bins.depth_max, ctx->bins.blocks_written };
+    return (flush_job){ ctx, target_of(ctx), ctx->bins.depth_max, ctx->bins.blocks_written,
+                        ctx->bins.stale };
 }
 
 /* A tile's number in the scratch list of a flush (its count is the key). */
@@ -86,57 +87,45 @@ static int used_tile(const ff_bins *b, int item)
     return (int)(b->used[item] & 0xFFFFFFFFu);
 }
 
-/* Tile t of a row (its flags and lists) is to be cleared now. */
-static inline int to_clear(const flush_job *job, const unsigned char *stale,
-                           const ff_tile_list *tiles, int t)
+/* The rectangle of tile t, cut at the framebuffer's edges. */
+static ff_rect tile_rect(const ff_context *ctx, int t)
 {
-    return stale[t] && (job->all || tiles[t].count);
+    const int tx = t % ctx->bins.tiles_x, ty = t / ctx->bins.tiles_x;
+    ff_rect r = { tx * FF_TILE, ty * FF_TILE, (tx + 1) * FF_TILE, (ty + 1) * FF_TILE };
+    if (r.x1 > ctx->width) r.x1 = ctx->width;
+    if (r.y1 > ctx->height) r.y1 = ctx->height;
+    return r;
 }
 
-/* The stale tiles of tile row `item` that this flush draws in (or all of
-** them) cleared, in runs of neighbouring tiles a whole pixel row long:
-** long runs of stores, which the memory system likes better than tile-sized
-** pieces of many rows. One tile row per item, on all threads; a tile row's
-** flags are touched by its own item only. */
+/* A stale tile cleared, by the thread about to draw in it: its pixels are
+** then in that processor's cache for the triangles that follow, not
+** written to memory and read back (-10 % on fill at 2 threads against
+** clearing all the tiles drawn in first, in long runs of rows). */
+static void clear_tile(const flush_job *job, int tile, const ff_rect *r)
+{
+    const size_t w = (size_t)job->target.width;
+    const uint32_t rgba = job->ctx->bins.clear_rgba;
+    for (int y = r->y0; y < r->y1; y++) {
+        uint32_t *color = job->target.color + (size_t)y * w, *depth = job->target.depth + (size_t)y * w;
+        for (int x = r->x0; x < r->x1; x++) color[x] = rgba;
+        for (int x = r->x0; x < r->x1; x++) depth[x] = 0xFFFFFFu;    /* depth 1.0 */
+    }
+    job->depth_max[tile] = 0xFFFFFFu;
+    job->blocks_written[tile] = 0;
+    job->stale[tile] = 0;
+}
+
+/* The stale tiles of tile row `item` cleared (ff_bins_settle); one tile row
+** per item, on all threads. */
 static void clear_tile_row(void *arg, int item)
 {
     const flush_job *job = arg;
-    const ff_context *ctx = job->ctx;
-    const ff_bins *b = &ctx->bins;
-    const size_t w = (size_t)ctx->width;
-    const int y0 = item * FF_TILE, y1 = y0 + FF_TILE < ctx->height ? y0 + FF_TILE : ctx->height;
-    const uint32_t rgba = b->clear_rgba;
-    uint32_t *color = job->target.color, *depth = job->target.depth;
-    unsigned char *stale = b->stale + (size_t)item * (size_t)b->tiles_x;
-    const ff_tile_list *tiles = b->tiles + (size_t)item * (size_t)b->tiles_x;
-    for (int tx = 0; tx < b->tiles_x;) {
-        if (!to_clear(job, stale, tiles, tx)) {
-            tx++;
-            continue;
-        }
-        int end = tx;
-        while (end < b->tiles_x && to_clear(job, stale, tiles, end)) {
-            const size_t t = (size_t)item * (size_t)b->tiles_x + (size_t)end;
-            job->depth_max[t] = 0xFFFFFFu;  /* every depth 1.0 now */
-            job->blocks_written[t] = 0;
-            stale[end++] = 0;
-        }
-        const size_t x0 = (size_t)tx * FF_TILE;
-        const size_t x1 = (size_t)end * FF_TILE < w ? (size_t)end * FF_TILE : w;
-        /* The colour of every row, then the depth. */
-        for (int y = y0; y < y1; y++)
-            for (size_t x = x0; x < x1; x++) color[(size_t)y * w + x] = rgba;
-        for (int y = y0; y < y1; y++)
-            for (size_t x = x0; x < x1; x++) depth[(size_t)y * w + x] = 0xFFFFFFu;  /* depth 1.0 */
-        tx = end;
+    const int tiles_x = job->ctx->bins.tiles_x;
+    for (int t = item * tiles_x; t < (item + 1) * tiles_x; t++) {
+        if (!job->stale[t]) continue;
+        const ff_rect r = tile_rect(job->ctx, t);
+        clear_tile(job, t, &r);
     }
-}
-
-/* The stale tiles cleared, those this flush draws in or all of them. */
-static void clear_stale(ff_context *ctx, int all)
-{
-    flush_job job = job_of(ctx, all);
-    ff_workers_run(ctx->workers, clear_tile_row, &job, ctx->bins.tiles_y);
 }
 
 /* Whole blocks written since a tile's bound was made, past which making it
@@ -166,11 +155,9 @@ static void raster_tile(void *arg, int item)
     const flush_job *job = arg;
     const ff_bins *b = &job->ctx->bins;
     const int tile = used_tile(b, item);
-    const int tx = tile % b->tiles_x, ty = tile / b->tiles_x;
-    ff_rect rect = { tx * FF_TILE, ty * FF_TILE, (tx + 1) * FF_TILE, (ty + 1) * FF_TILE };
-    if (rect.x1 > job->ctx->width) rect.x1 = job->ctx->width;
-    if (rect.y1 > job->ctx->height) rect.y1 = job->ctx->height;
+    const ff_rect rect = tile_rect(job->ctx, tile);
     const ff_tile_list *list = &b->tiles[tile];
+    if (job->stale[tile]) clear_tile(job, tile, &rect);
     /* This tile's own copy of the target: it counts the blocks written. */
     ff_fragment_target target = job->target;
     target.blocks_written = job->blocks_written[tile];
@@ -188,7 +175,6 @@ void ff_bins_flush(ff_context *ctx)
     ff_draws_flush(ctx);        /* draw calls still waiting come first */
     ff_bins *b = &ctx->bins;
     if (b->count == 0) return;
-    if (b->any_stale) clear_stale(ctx, 0);
     int used = 0;
     for (int i = 0; i < b->tiles_x * b->tiles_y; i++)
         if (b->tiles[i].count) b->used[used++] = (uint64_t)~b->tiles[i].count << 32 | (uint32_t)i;
@@ -196,7 +182,7 @@ void ff_bins_flush(ff_context *ctx)
     ** one, so the big ones must not come last (a few tiles often hold most of
     ** the work). The order of tiles never changes a pixel. */
     if (ctx->workers) qsort(b->used, (size_t)used, sizeof *b->used, compare_u64);
-    flush_job job = job_of(ctx, 0);
+    flush_job job = job_of(ctx);
     ff_workers_run(ctx->workers, raster_tile, &job, used);
     for (int i = 0; i < used; i++) b->tiles[used_tile(b, i)].count = 0;
     b->count = b->own = 0;
@@ -216,7 +202,8 @@ void ff_bins_settle(ff_context *ctx)
     ff_bins_flush(ctx);
     ff_bins *b = &ctx->bins;
     if (!b->any_stale) return;
-    clear_stale(ctx, 1);
+    flush_job job = job_of(ctx);
+    ff_workers_run(ctx->workers, clear_tile_row, &job, b->tiles_y);
     b->any_stale = 0;
 }
 

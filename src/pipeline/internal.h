@@ -79,8 +79,8 @@ typedef struct ff_bins {
     uint64_t *used;             /* scratch: the tiles a flush works on, (~count << 32) | tile */
     /* A clear is not done at once: every tile is marked stale, holding the
     ** clear colour and depth 1 in effect but not in the buffers. A flush
-    ** clears only the stale tiles it draws in (in runs of whole tile rows,
-    ** on all threads); the read-back makes a stale tile's pixels from
+    ** clears only the stale tiles it draws in (each by the thread that
+    ** draws in it, just before); the read-back makes a stale tile's pixels from
     ** clear_rgba without reading the buffer. Most of a frame of the Solar
     ** System is never drawn in. */
     unsigned char *stale;       /* per tile */
@@ -357,8 +357,8 @@ void ff_bins_queue(ff_context *ctx);
 ** unchanged until the next ff_bins_flush (the vertex stage's chunk buffers,
 ** which it flushes before reusing them). */
 void ff_bins_queue_ref(ff_context *ctx, const ff_tri *tri);
-/* Rasterises everything queued (first clearing the stale tiles it draws
-** in), tiles on the context's threads. */
+/* Rasterises everything queued (a stale tile cleared just before it is
+** drawn in), tiles on the context's threads. */
 void ff_bins_flush(ff_context *ctx);
 /* Clears every pixel to rgba and depth 1 after what is queued is drawn:
 ** lazily, by marking every tile stale (ff_bins). */

@@ -68,6 +68,7 @@ typedef struct flush_job {
     ff_fragment_target target;
     uint32_t *depth_max, *blocks_written;   /* ff_bins's, per tile */
     unsigned char *stale;                   /* likewise */
+    int used;                               /* tiles in the flush's list */
 } flush_job;
 
 static ff_fragment_target target_of(const ff_context *ctx)
@@ -78,7 +79,7 @@ static ff_fragment_target target_of(const ff_context *ctx)
 static flush_job job_of(ff_context *ctx)
 {
     return (flush_job){ ctx, target_of(ctx), ctx->bins.depth_max, ctx->bins.blocks_written,
-                        ctx->bins.stale };
+                        ctx->bins.stale, 0 };
 }
 
 /* A tile's number in the scratch list of a flush (its count is the key). */
@@ -150,9 +151,9 @@ static int hidden_in_tile(const ff_tri *tri, const ff_rect *r, uint32_t *depth_m
     return nearest >= *depth_max;
 }
 
-static void raster_tile(void *arg, int item)
+/* The triangles of entry `item` of the flush's tile list, in order. */
+static void raster_tile(const flush_job *job, int item)
 {
-    const flush_job *job = arg;
     const ff_bins *b = &job->ctx->bins;
     const int tile = used_tile(b, item);
     const ff_rect rect = tile_rect(job->ctx, tile);
@@ -170,6 +171,18 @@ static void raster_tile(void *arg, int item)
     job->blocks_written[tile] = target.blocks_written;
 }
 
+/* Tiles a thread takes at a time: neighbours in the list (in a row when
+** their counts are equal), so that one processor's caches, and its
+** prefetches past a tile's right edge, serve the next tile too. */
+#define TILES_PER_ITEM 4
+
+static void raster_tiles(void *arg, int item)
+{
+    const flush_job *job = arg;
+    const int end = (item + 1) * TILES_PER_ITEM < job->used ? (item + 1) * TILES_PER_ITEM : job->used;
+    for (int i = item * TILES_PER_ITEM; i < end; i++) raster_tile(job, i);
+}
+
 void ff_bins_flush(ff_context *ctx)
 {
     ff_draws_flush(ctx);        /* draw calls still waiting come first */
@@ -183,7 +196,8 @@ void ff_bins_flush(ff_context *ctx)
     ** the work). The order of tiles never changes a pixel. */
     if (ctx->workers) qsort(b->used, (size_t)used, sizeof *b->used, compare_u64);
     flush_job job = job_of(ctx);
-    ff_workers_run(ctx->workers, raster_tile, &job, used);
+    job.used = used;
+    ff_workers_run(ctx->workers, raster_tiles, &job, (used + TILES_PER_ITEM - 1) / TILES_PER_ITEM);
     for (int i = 0; i < used; i++) b->tiles[used_tile(b, i)].count = 0;
     b->count = b->own = 0;
 }

@@ -549,6 +549,8 @@ static void test_hidden_layers(void **state)
         /* The first tile's bound is now the front quad's depth (made
         ** again from the buffer): the skipping was tried. */
         assert_true(c->bins.depth_max[0] < 0xFFFFFFu);
+        /* ... and exactly the quad's stored depth, rint(0.625 (2^24 - 1)). */
+        assert_int_equal(c->bins.depth_max[0], (uint32_t)rintf(0.625f * 16777215.0f));
         ff_color(c, 0, 0, 1, 1);
         ff_draw_triangles(c, 6, ahead, NULL, NULL);        /* in front everywhere */
         ff_read_rgb(c, rgb);

@@ -46,23 +46,25 @@ uint32_t ff_depth_lower_bound(const ff_plane *z, int x0, int y0, int x1, int y1)
 
 uint32_t ff_depth_max(const uint32_t *depth, int width, const ff_rect *r)
 {
-    /* Stored depths are below 2^24, so signed comparisons order them. */
     uint32_t top = 0;
+#if defined(__SSE2__)
+    /* Stored depths are below 2^24, so each is exactly a float, and SSE's
+    ** float maximum (one instruction) orders them. */
+    __m128 m = _mm_setzero_ps();
+#endif
     for (int y = r->y0; y < r->y1; y++) {
         const uint32_t *row = depth + (size_t)y * (size_t)width;
         int x = r->x0;
 #if defined(__SSE2__)
-        __m128i m = _mm_setzero_si128();
-        for (; x + 4 <= r->x1; x += 4) {
-            const __m128i v = _mm_loadu_si128((const __m128i *)(row + x));
-            const __m128i greater = _mm_cmpgt_epi32(v, m);
-            m = _mm_or_si128(_mm_and_si128(greater, v), _mm_andnot_si128(greater, m));
-        }
-        uint32_t lanes[4];
-        _mm_storeu_si128((__m128i *)lanes, m);
-        for (int k = 0; k < 4; k++) top = lanes[k] > top ? lanes[k] : top;
+        for (; x + 4 <= r->x1; x += 4)
+            m = _mm_max_ps(m, _mm_cvtepi32_ps(_mm_loadu_si128((const __m128i *)(row + x))));
 #endif
         for (; x < r->x1; x++) top = row[x] > top ? row[x] : top;
     }
+#if defined(__SSE2__)
+    float lanes[4];
+    _mm_storeu_ps(lanes, m);
+    for (int k = 0; k < 4; k++) top = (uint32_t)lanes[k] > top ? (uint32_t)lanes[k] : top;
+#endif
     return top;
 }

@@ -175,6 +175,13 @@ static void test_level_of_detail(void **state)
     ff_texture_release(&t);
 }
 
+/* The next number of the generator at *seed, in [0, 1). */
+static float unit_random(uint32_t *seed)
+{
+    *seed = *seed * 1664525u + 1013904223u;
+    return (float)(*seed >> 8) / 16777216.0f;
+}
+
 /* A w x h texture of random texels (and its mipmap chain). */
 static void random_texture(ff_texture *t, int w, int h, uint32_t *seed)
 {
@@ -208,8 +215,7 @@ static void test_quad_filter_matches_pixel_filter(void **state)
             for (int n = 0; n < 20000; n++) {
                 float r[6];
                 for (int i = 0; i < 6; i++) {
-                    seed = seed * 1664525u + 1013904223u;
-                    r[i] = (float)(seed >> 8) / 16777216.0f;
+                    r[i] = unit_random(&seed);
                 }
                 const float scale = n % 100 == 0 ? 1e6f : 8.0f;
                 const float s0 = (r[0] - 0.5f) * scale, t0 = (r[1] - 0.5f) * scale;
@@ -260,8 +266,7 @@ static void test_two_quads_match_one_by_one(void **state)
                 unsigned mask[2];
                 float r[7];
                 for (int i = 0; i < 7; i++) {
-                    seed = seed * 1664525u + 1013904223u;
-                    r[i] = (float)(seed >> 8) / 16777216.0f;
+                    r[i] = unit_random(&seed);
                 }
                 /* Footprints from 1/64 texel to 64 texels a pixel; the second
                 ** quad two pixels on, often with the same footprint. */

@@ -110,6 +110,23 @@ static inline v4u unorm8_channel(v4f c, int ch)
     return (v4u)v4_rint_to_int(v4_clamp(c, 1.0f) * V4F(255.0f)) << (8 * ch);
 }
 
+/* The pixels in mask of the quad whose top-left pixel is buffer element
+** row0 set to `packed`; a whole quad as two 8-byte rows. */
+static inline void store_quad(const ff_fragment_target *t, size_t row0, v4u packed, unsigned mask)
+{
+    uint32_t *p0 = t->color + row0, *p1 = p0 + t->width;
+    if (mask == 0xF) {
+        const uint32_t top[2] = { packed[0], packed[1] }, bottom[2] = { packed[2], packed[3] };
+        memcpy(p0, top, sizeof top);
+        memcpy(p1, bottom, sizeof bottom);
+        return;
+    }
+    if (mask & 1) p0[0] = packed[0];
+    if (mask & 2) p0[1] = packed[1];
+    if (mask & 4) p1[0] = packed[2];
+    if (mask & 8) p1[1] = packed[3];
+}
+
 /* Colour (and texture) of the pixels in mask, written to the buffer. The
 ** four channels are written out one by one, not looped over: so they stay
 ** in registers. */
@@ -139,17 +156,7 @@ static void shade(const ff_fragment_target *t, const ff_tri *tri, const quad_pla
     }
     const v4u packed = unorm8_channel(r, 0) | unorm8_channel(g, 1) | unorm8_channel(b, 2) |
                        unorm8_channel(a, 3);
-    uint32_t *p0 = t->color + row0, *p1 = p0 + t->width;
-    if (mask == 0xF) {
-        const uint32_t top[2] = { packed[0], packed[1] }, bottom[2] = { packed[2], packed[3] };
-        memcpy(p0, top, sizeof top);
-        memcpy(p1, bottom, sizeof bottom);
-        return;
-    }
-    if (mask & 1) p0[0] = packed[0];
-    if (mask & 2) p0[1] = packed[1];
-    if (mask & 4) p1[0] = packed[2];
-    if (mask & 8) p1[1] = packed[3];
+    store_quad(t, row0, packed, mask);
 }
 
 #if FF_WIDE
@@ -213,22 +220,10 @@ static void shade2(const ff_fragment_target *t, const ff_tri *tri, const quad_pl
     }
     const v8u packed = unorm8_channel8(r, 0) | unorm8_channel8(g, 1) | unorm8_channel8(b, 2) |
                        unorm8_channel8(a, 3);
-    uint32_t px[8];
-    memcpy(px, &packed, sizeof px);
-    for (int k = 0; k < 2; k++) {
-        const unsigned mask = k ? mask_b : mask_a;
-        uint32_t *p0 = t->color + row0 + 2 * (size_t)k, *p1 = p0 + t->width;
-        const uint32_t *v = px + 4 * k;
-        if (mask == 0xF) {
-            memcpy(p0, v, 2 * sizeof *v);
-            memcpy(p1, v + 2, 2 * sizeof *v);
-            continue;
-        }
-        if (mask & 1) p0[0] = v[0];
-        if (mask & 2) p0[1] = v[1];
-        if (mask & 4) p1[0] = v[2];
-        if (mask & 8) p1[1] = v[3];
-    }
+    v4u quad[2];
+    memcpy(quad, &packed, sizeof quad);
+    store_quad(t, row0, quad[0], mask_a);
+    store_quad(t, row0 + 2, quad[1], mask_b);
 }
 #endif
 

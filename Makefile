@@ -198,12 +198,20 @@ check-narrow: $(BUILD)/render-frame $(BUILD)/imgcmp models
 golden: $(BUILD)/render-frame $(BUILD)/imgcmp models
 	sh tests/golden.sh $(BUILD) --update
 
-# The threaded paths under ThreadSanitizer: scenes rendered on 3 threads.
+# The threaded paths under ThreadSanitizer: scenes rendered on 1 and 3
+# threads (drawing behind the caller), and the unit tests that draw on
+# several threads (flushes drawn while the next is binned, in order).
+TSAN_TESTS := test_raster test_draw_index
 check-tsan: models
-	$(MAKE) BUILD=$(BUILD)/tsan SAN="-fsanitize=thread" CFLAGS="-O1 -g" $(BUILD)/tsan/render-frame
-	for s in textures solar_system lights; do \
-	    TSAN_OPTIONS=halt_on_error=1 $(BUILD)/tsan/render-frame scenes/$$s.xml --threads 3 --size 640x360 -q -o $(BUILD)/tsan/$$s.png || exit 1; \
-	done; echo "check-tsan: no data race reported"
+	$(MAKE) BUILD=$(BUILD)/tsan SAN="-fsanitize=thread" CFLAGS="-O1 -g" $(BUILD)/tsan/render-frame \
+	    $(TSAN_TESTS:%=$(BUILD)/tsan/tests/%)
+	for t in $(TSAN_TESTS); do \
+	    TSAN_OPTIONS=halt_on_error=1 FF_BUILD=$(BUILD) $(BUILD)/tsan/tests/$$t > $(BUILD)/tsan/$$t.log 2>&1 || \
+	        { cat $(BUILD)/tsan/$$t.log; exit 1; }; \
+	done
+	for s in textures solar_system lights; do for n in 1 3; do \
+	    TSAN_OPTIONS=halt_on_error=1 $(BUILD)/tsan/render-frame scenes/$$s.xml --threads $$n --size 640x360 -q -o $(BUILD)/tsan/$$s-$$n.png || exit 1; \
+	done; done; echo "check-tsan: no data race reported"
 
 # valgrind's memcheck over the unit tests and render-frame, on scenes and on
 # every malformed input: no invalid access and no leak, normal or error path.

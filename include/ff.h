@@ -20,8 +20,9 @@
 **
 ** There is no global state: everything lives in the context, and two
 ** contexts never share anything. Drawing is deferred: triangles wait in
-** tiles until ff_read_rgb, ff_clear or a line needs the pixels, and are then
-** rasterised on the context's threads (ff_set_threads); a clear waits too:
+** tiles until a few thousand have gathered, or ff_read_rgb, ff_clear or a
+** line needs the pixels, and are then rasterised on the context's threads
+** (ff_set_threads), behind the caller when it has any; a clear waits too:
 ** a tile is cleared when it is next drawn in, or read back as the clear
 ** colour if it never is. The same bytes come
 ** out for any thread count. Calls that can fail return -1 and fill an
@@ -76,7 +77,11 @@ void ff_context_destroy(ff_context *ctx);
 int ff_context_width(const ff_context *ctx);
 int ff_context_height(const ff_context *ctx);
 
-/* How many threads rasterise (default 1). Output bytes do not depend on it. */
+/* How many threads draw besides the caller's (default 0: everything on the
+** caller's). With N >= 1, a flush is drawn on those N in the background,
+** while the caller goes on with the vertex stage and binning (llvmpipe's
+** model: its LP_NUM_THREADS counts the same threads); the caller also
+** takes part when it would otherwise wait. Output bytes do not depend on it. */
 void ff_set_threads(ff_context *ctx, int threads);
 
 void ff_clear_color(ff_context *ctx, float r, float g, float b, float a);

@@ -33,9 +33,9 @@ while read -r name scene time size opts; do
     fi
 done < golden/golden.txt
 [ "$update" = --update ] && exit 0
-# The thread count never changes a byte: every golden frame again with 1, 2,
-# 3 and 8 threads.
-for threads in 1 2 3 8; do
+# The thread count never changes a byte: every golden frame again with 0, 1, 2,
+# 3 and 8 threads (0: all on one thread; N: N drawing behind the caller).
+for threads in 0 1 2 3 8; do
     same=1
     while read -r name scene time size opts; do
         case $name in ''|'#'*) continue ;; esac

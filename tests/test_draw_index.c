@@ -5,7 +5,7 @@
 ** The index must describe the arrays exactly, be found again only for the
 ** same content (an array changed in place is a new one), and an entry a
 ** waiting draw call refers to must never be replaced; rendering checks the
-** last two through the public interface at 1 and 3 threads.
+** last two through the public interface with 0 and 3 threads.
 */
 #include <setjmp.h>
 #include <stdarg.h>
@@ -233,7 +233,7 @@ static void test_array_changed_in_place(void **state)
     memcpy(pos, sphere.pos, sphere.count * 12);
     memcpy(flat, sphere.pos, sphere.count * 12);
     for (size_t j = 0; j < sphere.count; j++) flat[3 * j + 1] *= 0.25f;     /* squashed */
-    for (int threads = 1; threads <= 3; threads += 2) {
+    for (int threads = 0; threads <= 3; threads += 3) {
         ff_context *c = camera(W, H, threads, 12);
         ff_translate(c, -3, 0, 0);
         ff_draw_triangles(c, sphere.count, pos, sphere.nrm, sphere.uv);
@@ -245,7 +245,7 @@ static void test_array_changed_in_place(void **state)
         memcpy(pos, sphere.pos, sphere.count * 12);
         /* The same two from distinct arrays in a fresh context. */
         float *const two[2] = { sphere.pos, flat };
-        c = camera(W, H, 1, 12);
+        c = camera(W, H, 0, 12);
         ff_translate(c, -3, 0, 0);
         ff_draw_triangles(c, sphere.count, two[0], sphere.nrm, sphere.uv);
         ff_translate(c, 6, 0, 0);
@@ -296,7 +296,7 @@ static void test_more_contents_than_entries(void **state)
 
 /* Random small draw calls (sizes from one triangle to past the limit,
 ** normals and texture coordinates present or not, arrays reused, changed in
-** place or new), drawn at 1 and at 3 threads: the same picture. Under ASan
+** place or new), drawn with 0 and with 3 threads: the same picture. Under ASan
 ** (make check-asan) this also walks the entries' growing and replacing. */
 static void test_random_draws(void **state)
 {
@@ -323,7 +323,7 @@ static void test_random_draws(void **state)
         assert_non_null(start[i]);
         memcpy(start[i], pos[i], count[i] * 12);
     }
-    for (int threads = 1; threads <= 3; threads += 2) {
+    for (int threads = 0; threads <= 3; threads += 3) {
         ff_context *c = camera(RW, RH, threads, 6);
         ff_enable(c, FF_DEPTH_TEST, 1);
         ff_enable(c, FF_LIGHTING, 1);
@@ -341,7 +341,7 @@ static void test_random_draws(void **state)
             ff_draw_triangles(c, count[i], pos[i], what & 1 ? nrm[i] : NULL, what & 2 ? uv[i] : NULL);
             assert_int_equal(ff_pop_matrix(c, NULL), 0);
         }
-        ff_read_rgb(c, threads == 1 ? one : three);
+        ff_read_rgb(c, threads == 0 ? one : three);
         ff_context_destroy(c);
         for (int i = 0; i < POOL; i++) memcpy(pos[i], start[i], count[i] * 12);   /* as they were */
     }

@@ -327,7 +327,7 @@ static void test_depth_ordering(void **state)
 static void test_clear_order(void **state)
 {
     (void)state;
-    for (int threads = 1; threads <= 3; threads += 2) {
+    for (int threads = 0; threads <= 3; threads += 3) {
         ff_context *c;
         ff_error err;
         enum { CW = 150, CH = 70 };         /* 3 x 2 tiles, the last ones partial */
@@ -383,13 +383,14 @@ static ff_context *depth_context(int w, int h, int threads)
 
 /* A clear is lazy (bin.c): tiles never drawn in are read back as the clear
 ** colour, a tile drawn in is cleared first, and lines, which draw into the
-** buffers at once, find every tile cleared. 3 x 2 tiles; at 1 and 3 threads. */
+** buffers at once, find every tile cleared. 3 x 2 tiles; on the caller
+** alone and with 3 threads. */
 static void test_lazy_clear(void **state)
 {
     (void)state;
     enum { CW = 150, CH = 70 };
     static uint8_t rgb[CW * CH * 3];
-    for (int threads = 1; threads <= 3; threads += 2) {
+    for (int threads = 0; threads <= 3; threads += 3) {
         ff_context *c = depth_context(CW, CH, threads);
         /* Blue, then a red triangle in the top-left tile only. */
         ff_clear_color(c, 0, 0, 1, 1);
@@ -443,14 +444,14 @@ static void test_lazy_clear(void **state)
 
 /* A face-on triangle of one colour takes fragment.c's flat path (colour
 ** worked out once a block): every pixel is the colour as ff_unorm8 makes
-** it, in each channel, at 1 and 3 threads, for q = 1 and q = 1/4. */
+** it, in each channel, with 0 and 3 threads, for q = 1 and q = 1/4. */
 static void test_flat_colour(void **state)
 {
     (void)state;
     enum { CW = 80, CH = 72 };
     static uint8_t rgb[CW * CH * 3];
     const float c[4] = { 0.3f, 0.6f, 0.9f, 0.5f };
-    for (int threads = 1; threads <= 3; threads += 2)
+    for (int threads = 0; threads <= 3; threads += 3)
         for (int w = 1; w <= 4; w += 3) {
             ff_context *ctx;
             ff_error err;
@@ -524,7 +525,7 @@ static void test_depth_lower_bound(void **state)
 ** depth_bound.c), exactly: a layer 3 depth units in front of a drawn one
 ** still shows everywhere, one 3 units behind nowhere, and two crossing
 ** quads give the same picture in either order. 4 x 3 tiles, the last ones
-** partial; at 1 and 3 threads. */
+** partial; with 0 and 3 threads. */
 static void test_hidden_layers(void **state)
 {
     (void)state;
@@ -532,7 +533,7 @@ static void test_hidden_layers(void **state)
     static uint8_t rgb[CW * CH * 3], first[CW * CH * 3];
     /* Identity matrices: clip z = 2 window z - 1; a depth unit is 2 / (2^24 - 1) in clip z. */
     const float unit = 2.0f / 16777215.0f;
-    for (int threads = 1; threads <= 3; threads += 2) {
+    for (int threads = 0; threads <= 3; threads += 3) {
         ff_context *c = depth_context(CW, CH, threads);
         const float z0 = 0.25f;
 #define QUAD(name, za, zb) \
@@ -587,6 +588,112 @@ static void test_unorm8_rounding(void **state)
     assert_int_equal(ff_unorm8(NAN), 0);
 }
 
+
+/* Small triangles scattered over a 3 x 2-tile frame, each of its own
+** colour, overlapping, no depth test (the last one drawn wins): three full
+** sets of bins and a part, so flushes are drawn behind the caller while it
+** bins the next (bin.c). Drawn as one large draw call or as many small ones
+** (the batched path), forwards or backwards. */
+enum { OW = 150, OH = 70, ORDER_TRIANGLES = 3 * FF_BIN_CAPACITY + 1000 };
+
+static void draw_scattered(ff_context *c, const float *pos, const float *colour, int backwards,
+                           int small)
+{
+    for (int k = 0; k < ORDER_TRIANGLES; k += 100) {
+        const int n = small && ORDER_TRIANGLES - k > 100 ? 100 : ORDER_TRIANGLES - k;
+        if (!small) {
+            ff_draw_triangles(c, 3 * (size_t)n, pos, NULL, NULL);
+            break;
+        }
+        const int i = backwards ? ORDER_TRIANGLES - n - k : k;
+        ff_color(c, colour[3 * i], colour[3 * i + 1], colour[3 * i + 2], 1);
+        ff_draw_triangles(c, 3 * (size_t)n, pos + 9 * (size_t)i, NULL, NULL);
+    }
+}
+
+static void test_flush_order(void **state)
+{
+    (void)state;
+    static float pos[9 * ORDER_TRIANGLES], colour[3 * ORDER_TRIANGLES];
+    static uint8_t rgb[OW * OH * 3], expected[OW * OH * 3];
+    uint32_t r = 12345;
+    for (int i = 0; i < ORDER_TRIANGLES; i++) {
+        float cx = 0, cy = 0;
+        for (int k = 0; k < 3; k++) {
+            r = r * 1664525u + 1013904223u;
+            if (k == 0) {
+                cx = (float)(r >> 8) / 16777216.0f * 2.2f - 1.1f;
+                r = r * 1664525u + 1013904223u;
+                cy = (float)(r >> 8) / 16777216.0f * 2.2f - 1.1f;
+            }
+            /* Corners counter-clockwise around (cx, cy), a few pixels out. */
+            const float a = 2.0944f * (float)k + (float)(r >> 24) / 256.0f;
+            pos[9 * i + 3 * k] = cx + 0.08f * cosf(a);
+            pos[9 * i + 3 * k + 1] = cy + 0.16f * sinf(a);
+            pos[9 * i + 3 * k + 2] = 0;
+        }
+        colour[3 * i] = (float)(i % 7) / 6, colour[3 * i + 1] = (float)(i % 11) / 10;
+        colour[3 * i + 2] = (float)(i % 13) / 12;
+    }
+    for (int small = 0; small <= 1; small++) {
+        for (int threads = 0; threads <= 3; threads++) {
+            ff_context *c;
+            ff_error err;
+            assert_int_equal(ff_context_create(&c, OW, OH, &err), 0);
+            ff_set_threads(c, threads);
+            ff_color(c, 0.2f, 0.9f, 0.4f, 1);
+            draw_scattered(c, pos, colour, 0, small);
+            ff_read_rgb(c, threads == 0 ? expected : rgb);
+            if (threads > 0) assert_memory_equal(rgb, expected, sizeof rgb);
+            if (threads == 3 && small) {
+                /* The order shows: drawn backwards, the picture differs. */
+                ff_clear(c);
+                draw_scattered(c, pos, colour, 1, small);
+                ff_read_rgb(c, rgb);
+                assert_memory_not_equal(rgb, expected, sizeof rgb);
+            }
+            ff_context_destroy(c);
+        }
+    }
+}
+
+/* Triangles queued before a texture's filter changes are drawn with the
+** filter they were queued with: as if each draw call were drawn at once. */
+static void test_texture_change_waits(void **state)
+{
+    (void)state;
+    enum { TW = 128, TH = 64 };
+    static uint8_t rgb[TW * TH * 3], expected[TW * TH * 3], all_linear[TW * TH * 3];
+    static uint8_t scratch[TW * TH * 3];
+    const uint8_t checker[2 * 2 * 4] = { 255, 0, 0, 255, 0, 0, 255, 255,
+                                         0, 255, 0, 255, 255, 255, 255, 255 };
+    const float left[] = { -1, -1, 0, 0, -1, 0, 0, 1, 0, -1, -1, 0, 0, 1, 0, -1, 1, 0 };
+    const float right[] = { 0, -1, 0, 1, -1, 0, 1, 1, 0, 0, -1, 0, 1, 1, 0, 0, 1, 0 };
+    const float uv[] = { 0, 0, 1, 0, 1, 1, 0, 0, 1, 1, 0, 1 };
+    for (int threads = 0; threads <= 3; threads += 3)
+        for (int pass = 0; pass < 3; pass++) {
+            ff_context *c;
+            ff_error err;
+            assert_int_equal(ff_context_create(&c, TW, TH, &err), 0);
+            ff_set_threads(c, threads);
+            unsigned id;
+            assert_int_equal(ff_texture_create(c, 2, 2, checker, &id, &err), 0);
+            ff_bind_texture(c, id);
+            ff_tex_env_mode(c, FF_REPLACE);
+            ff_enable(c, FF_TEXTURE_2D, 1);
+            ff_tex_filter(c, pass == 2 ? FF_LINEAR : FF_NEAREST, pass == 2 ? FF_LINEAR : FF_NEAREST);
+            ff_draw_triangles(c, 6, left, NULL, uv);
+            /* pass 1: the left half drawn before the change, for certain. */
+            if (pass == 1) ff_read_rgb(c, scratch);
+            ff_tex_filter(c, FF_LINEAR, FF_LINEAR);
+            ff_draw_triangles(c, 6, right, NULL, uv);
+            ff_read_rgb(c, pass == 0 ? rgb : pass == 1 ? expected : all_linear);
+            ff_context_destroy(c);
+        }
+    assert_memory_equal(rgb, expected, sizeof rgb);
+    assert_memory_not_equal(expected, all_linear, sizeof expected);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -604,6 +711,8 @@ int main(void)
         cmocka_unit_test(test_depth_lower_bound),
         cmocka_unit_test(test_hidden_layers),
         cmocka_unit_test(test_unorm8_rounding),
+        cmocka_unit_test(test_flush_order),
+        cmocka_unit_test(test_texture_change_waits),
     };
     return cmocka_run_group_tests_name("raster", tests, setup, teardown);
 }

@@ -74,6 +74,20 @@ static void test_usage(void **state)
     assert_int_equal(run(args, e, sizeof e), 2);
     assert_non_null(strstr(e, "needs a file name with one %d in it"));
     assert_int_equal(run("scenes/lights.xml --eye 1,2", e, sizeof e), 2);
+    assert_int_equal(run("scenes/lights.xml --threads 257", e, sizeof e), 2);
+    assert_string_equal(e, "render-frame: --threads '257' must be a whole number from 0 to 256 (try --help)\n");
+    assert_int_equal(run("scenes/lights.xml --threads ''", e, sizeof e), 2);
+    assert_string_equal(e, "render-frame: --threads '' must be a whole number from 0 to 256 (try --help)\n");
+    /* 0 is all on one thread; it draws the same bytes as 2. */
+    char a0[512], a2[512], p0[128], p2[128];
+    snprintf(p0, sizeof p0, "%s/t0.ppm", dir);
+    snprintf(p2, sizeof p2, "%s/t2.ppm", dir);
+    snprintf(a0, sizeof a0, "scenes/solar_system.xml --size 96x64 --threads 0 -q -o %s", p0);
+    snprintf(a2, sizeof a2, "scenes/solar_system.xml --size 96x64 --threads 2 -q -o %s", p2);
+    assert_int_equal(run(a0, e, sizeof e), 0);
+    assert_int_equal(run(a2, e, sizeof e), 0);
+    snprintf(args, sizeof args, "cmp -s %s %s", p0, p2);
+    assert_int_equal(system(args), 0);
 }
 
 static void test_errors_leave_no_file(void **state)

@@ -45,8 +45,10 @@ static const char usage[] =
     "  --wireframe          white edges, unlit, back faces culled (the assignment's look)\n"
     "  --background R,G,B   clear colour, each 0 to 1 (default 0,0,0)\n"
     "speed:\n"
-    "  --threads N          threads that render (default: the number of cores);\n"
-    "                       the output is the same bytes for any N\n"
+    "  --threads N          threads that draw besides the one that reads the scene,\n"
+    "                       which transforms and bins meanwhile, as llvmpipe's\n"
+    "                       LP_NUM_THREADS (default: the number of cores); 0: all\n"
+    "                       on one thread. The output is the same bytes for any N\n"
     "files:\n"
     "  --search DIR         another folder to look for models and textures in\n"
     "  --lenient            recover from XML that is not well-formed (with a warning)\n"
@@ -111,7 +113,7 @@ static int check_pattern(const char *p)
 
 typedef struct options {
     const char *scene, *output, *search;
-    int width, height, lenient, quiet, verbose, axes, wireframe, threads;
+    int width, height, lenient, quiet, verbose, axes, wireframe, threads, threads_set;
     double time, fps, range[3];
     long frames;
     int have_range, have_frames;
@@ -229,8 +231,10 @@ static int parse_args(int argc, char **argv, options *o)
             NEED();
             char *x;
             const long n = strtol(v, &x, 10);
-            if (*x || n < 1 || n > 256) return usage_error("--threads '%s' must be a whole number from 1 to 256", v);
+            if (*x || x == v || n < 0 || n > 256)
+                return usage_error("--threads '%s' must be a whole number from 0 to 256", v);
             o->threads = (int)n;
+            o->threads_set = 1;
         } else if (!strcmp(a, "--search")) {
             NEED();
             o->search = v;
@@ -327,7 +331,7 @@ int main(int argc, char **argv)
         return 1;
     }
     long cores = sysconf(_SC_NPROCESSORS_ONLN);
-    ff_set_threads(ctx, o.threads ? o.threads : (int)(cores > 0 ? (cores < 64 ? cores : 64) : 1));
+    ff_set_threads(ctx, o.threads_set ? o.threads : (int)(cores > 0 ? (cores < 64 ? cores : 64) : 1));
     ff_gl gl;
     ff_gl_ours(&gl, ctx);
     ff_scene_textures tex;

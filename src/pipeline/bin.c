@@ -14,12 +14,19 @@
 ** the same whatever the number of threads (fixed-function.md section 8).
 ** A tile's colour and depth (64 x 64 x 8 bytes) stay in cache meanwhile.
 **
+** A flush is drawn in the background, as llvmpipe does: the caller goes on
+** transforming, setting up and binning the next triangles into the other
+** of two sets of bins, and waits only when it needs that set again (at the
+** next flush), the pixels (ff_bins_finish) or the buffers (a clear, lines).
+** One flush is drawn at a time, in order, so the order of triangles in a
+** tile is still the order they were drawn in.
+**
 ** With the depth test on, a triangle that lies wholly behind what a tile
 ** already holds is skipped there (depth_bound.c): exact, and most of the
 ** cost of drawing hidden layers.
 **
-** The waiting triangles are bounded (FF_BIN_CAPACITY, a few megabytes): a
-** full queue is flushed, so memory does not grow with the scene.
+** The waiting triangles are bounded (FF_BIN_CAPACITY a set, a few
+** megabytes): a full set is flushed, so memory does not grow with the scene.
 */
 #include "internal.h"
 #include "workers.h"
@@ -27,33 +34,57 @@
 #include <stdlib.h>
 #include <string.h>
 
+typedef struct ff_flush_job {
+    const ff_context *ctx;
+    const ff_bin_set *set;
+    ff_fragment_target target;
+    uint32_t *depth_max, *blocks_written;   /* ff_bins's, per tile */
+    unsigned char *stale;                   /* likewise */
+} flush_job;
+
+static int set_init(ff_bin_set *s, size_t tiles)
+{
+    s->tris = malloc(FF_BIN_CAPACITY * sizeof *s->tris);
+    s->tiles = calloc(tiles, sizeof *s->tiles);
+    s->used = malloc(tiles * sizeof *s->used);
+    return s->tris && s->tiles && s->used ? 0 : -1;
+}
+
+static void set_free(ff_bin_set *s, size_t tiles)
+{
+    if (s->tiles)
+        for (size_t i = 0; i < tiles; i++) free(s->tiles[i].tri);
+    free(s->tiles);
+    free(s->used);
+    free(s->tris);
+}
+
 int ff_bins_init(ff_bins *b, int width, int height)
 {
     memset(b, 0, sizeof *b);
     b->tiles_x = (width + FF_TILE - 1) / FF_TILE;
     b->tiles_y = (height + FF_TILE - 1) / FF_TILE;
-    b->tris = malloc(FF_BIN_CAPACITY * sizeof *b->tris);
-    b->tiles = calloc((size_t)b->tiles_x * (size_t)b->tiles_y, sizeof *b->tiles);
-    b->used = malloc((size_t)b->tiles_x * (size_t)b->tiles_y * sizeof *b->used);
-    b->stale = calloc((size_t)b->tiles_x * (size_t)b->tiles_y, 1);
-    b->depth_max = malloc((size_t)b->tiles_x * (size_t)b->tiles_y * sizeof *b->depth_max);
-    b->blocks_written = calloc((size_t)b->tiles_x * (size_t)b->tiles_y, sizeof *b->blocks_written);
-    if (!b->tris || !b->tiles || !b->used || !b->stale || !b->depth_max || !b->blocks_written)
+    const size_t tiles = (size_t)b->tiles_x * (size_t)b->tiles_y;
+    b->job = calloc(2, sizeof *b->job);
+    b->stale = calloc(tiles, 1);
+    b->depth_max = malloc(tiles * sizeof *b->depth_max);
+    b->blocks_written = calloc(tiles, sizeof *b->blocks_written);
+    if (set_init(&b->set[0], tiles) != 0 || set_init(&b->set[1], tiles) != 0 || !b->job ||
+        !b->stale || !b->depth_max || !b->blocks_written)
         return -1;
-    for (int i = 0; i < b->tiles_x * b->tiles_y; i++) b->depth_max[i] = 0xFFFFFFu;
+    for (size_t i = 0; i < tiles; i++) b->depth_max[i] = 0xFFFFFFu;
     return 0;
 }
 
 void ff_bins_free(ff_bins *b)
 {
-    if (b->tiles)
-        for (int i = 0; i < b->tiles_x * b->tiles_y; i++) free(b->tiles[i].tri);
-    free(b->tiles);
-    free(b->used);
+    const size_t tiles = (size_t)b->tiles_x * (size_t)b->tiles_y;
+    set_free(&b->set[0], tiles);
+    set_free(&b->set[1], tiles);
+    free(b->job);
     free(b->stale);
     free(b->depth_max);
     free(b->blocks_written);
-    free(b->tris);
     memset(b, 0, sizeof *b);
 }
 
@@ -63,29 +94,21 @@ static int compare_u64(const void *a, const void *b)
     return x < y ? -1 : x > y;
 }
 
-typedef struct flush_job {
-    const ff_context *ctx;
-    ff_fragment_target target;
-    uint32_t *depth_max, *blocks_written;   /* ff_bins's, per tile */
-    unsigned char *stale;                   /* likewise */
-    int used;                               /* tiles in the flush's list */
-} flush_job;
-
 static ff_fragment_target target_of(const ff_context *ctx)
 {
     return (ff_fragment_target){ ctx->width, ctx->height, ctx->color, ctx->depth, 0, ctx->wide };
 }
 
-static flush_job job_of(ff_context *ctx)
+static flush_job job_of(const ff_context *ctx, const ff_bin_set *set)
 {
-    return (flush_job){ ctx, target_of(ctx), ctx->bins.depth_max, ctx->bins.blocks_written,
-                        ctx->bins.stale, 0 };
+    return (flush_job){ ctx, set, target_of(ctx), ctx->bins.depth_max, ctx->bins.blocks_written,
+                        ctx->bins.stale };
 }
 
-/* A tile's number in the scratch list of a flush (its count is the key). */
-static int used_tile(const ff_bins *b, int item)
+/* A tile's number in the list of a set's flush (its count is the key). */
+static int used_tile(const ff_bin_set *s, int item)
 {
-    return (int)(b->used[item] & 0xFFFFFFFFu);
+    return (int)(s->used[item] & 0xFFFFFFFFu);
 }
 
 /* The rectangle of tile t, cut at the framebuffer's edges. */
@@ -154,10 +177,9 @@ static int hidden_in_tile(const ff_tri *tri, const ff_rect *r, uint32_t *depth_m
 /* The triangles of entry `item` of the flush's tile list, in order. */
 static void raster_tile(const flush_job *job, int item)
 {
-    const ff_bins *b = &job->ctx->bins;
-    const int tile = used_tile(b, item);
+    const int tile = used_tile(job->set, item);
     const ff_rect rect = tile_rect(job->ctx, tile);
-    const ff_tile_list *list = &b->tiles[tile];
+    const ff_tile_list *list = &job->set->tiles[tile];
     if (job->stale[tile]) clear_tile(job, tile, &rect);
     /* This tile's own copy of the target: it counts the blocks written. */
     ff_fragment_target target = job->target;
@@ -179,7 +201,8 @@ static void raster_tile(const flush_job *job, int item)
 static void raster_tiles(void *arg, int item)
 {
     const flush_job *job = arg;
-    const int end = (item + 1) * TILES_PER_ITEM < job->used ? (item + 1) * TILES_PER_ITEM : job->used;
+    const int used = job->set->used_count;
+    const int end = (item + 1) * TILES_PER_ITEM < used ? (item + 1) * TILES_PER_ITEM : used;
     for (int i = item * TILES_PER_ITEM; i < end; i++) raster_tile(job, i);
 }
 
@@ -187,24 +210,38 @@ void ff_bins_flush(ff_context *ctx)
 {
     ff_draws_flush(ctx);        /* draw calls still waiting come first */
     ff_bins *b = &ctx->bins;
-    if (b->count == 0) return;
+    ff_bin_set *s = &b->set[b->filling];
+    if (s->count == 0) return;
     int used = 0;
     for (int i = 0; i < b->tiles_x * b->tiles_y; i++)
-        if (b->tiles[i].count) b->used[used++] = (uint64_t)~b->tiles[i].count << 32 | (uint32_t)i;
+        if (s->tiles[i].count) s->used[used++] = (uint64_t)~s->tiles[i].count << 32 | (uint32_t)i;
     /* The busiest tiles first: a thread that finishes early takes the next
     ** one, so the big ones must not come last (a few tiles often hold most of
     ** the work). The order of tiles never changes a pixel. */
-    if (ctx->workers) qsort(b->used, (size_t)used, sizeof *b->used, compare_u64);
-    flush_job job = job_of(ctx);
-    job.used = used;
-    ff_workers_run(ctx->workers, raster_tiles, &job, (used + TILES_PER_ITEM - 1) / TILES_PER_ITEM);
-    for (int i = 0; i < used; i++) b->tiles[used_tile(b, i)].count = 0;
-    b->count = b->own = 0;
+    if (ctx->workers) qsort(s->used, (size_t)used, sizeof *s->used, compare_u64);
+    s->used_count = used;
+    flush_job *job = &b->job[b->filling];
+    *job = job_of(ctx, s);
+    /* Waits for the other set's flush, then draws this one behind the caller. */
+    ff_workers_start(ctx->workers, raster_tiles, job, (used + TILES_PER_ITEM - 1) / TILES_PER_ITEM);
+    b->started++;
+    /* The other set, drawn, is emptied to take what comes next. */
+    b->filling = !b->filling;
+    ff_bin_set *next = &b->set[b->filling];
+    for (int i = 0; i < next->used_count; i++) next->tiles[used_tile(next, i)].count = 0;
+    next->used_count = 0;
+    next->count = next->own = 0;
+}
+
+void ff_bins_finish(ff_context *ctx)
+{
+    ff_bins_flush(ctx);
+    ff_workers_wait(ctx->workers);
 }
 
 void ff_bins_clear(ff_context *ctx, uint32_t rgba)
 {
-    ff_bins_flush(ctx);         /* what was drawn before the clear */
+    ff_bins_finish(ctx);        /* what was drawn before the clear */
     ff_bins *b = &ctx->bins;
     memset(b->stale, 1, (size_t)b->tiles_x * (size_t)b->tiles_y);
     b->any_stale = 1;
@@ -213,10 +250,10 @@ void ff_bins_clear(ff_context *ctx, uint32_t rgba)
 
 void ff_bins_settle(ff_context *ctx)
 {
-    ff_bins_flush(ctx);
+    ff_bins_finish(ctx);
     ff_bins *b = &ctx->bins;
     if (!b->any_stale) return;
-    flush_job job = job_of(ctx);
+    flush_job job = job_of(ctx, NULL);
     ff_workers_run(ctx->workers, clear_tile_row, &job, b->tiles_y);
     b->any_stale = 0;
 }
@@ -237,27 +274,29 @@ static int push_tri(ff_tile_list *list, const ff_tri *tri)
 ff_tri *ff_bins_next(ff_context *ctx)
 {
     ff_bins *b = &ctx->bins;
-    if (b->count == FF_BIN_CAPACITY) ff_bins_flush(ctx);
-    return &b->tris[b->own];
+    if (b->set[b->filling].count == FF_BIN_CAPACITY) ff_bins_flush(ctx);
+    ff_bin_set *s = &b->set[b->filling];
+    return &s->tris[s->own];
 }
 
 /* Adds tri to the lists of the tiles it touches. */
 static void queue(ff_context *ctx, const ff_tri *tri)
 {
     ff_bins *b = &ctx->bins;
-    b->count++;
+    ff_bin_set *s = &b->set[b->filling];
+    s->count++;
     const int tx0 = tri->x0 / FF_TILE, tx1 = (tri->x1 - 1) / FF_TILE;
     const int ty0 = tri->y0 / FF_TILE, ty1 = (tri->y1 - 1) / FF_TILE;
     for (int ty = ty0; ty <= ty1; ty++)
         for (int tx = tx0; tx <= tx1; tx++)
-            if (push_tri(&b->tiles[ty * b->tiles_x + tx], tri) != 0) {
+            if (push_tri(&s->tiles[ty * b->tiles_x + tx], tri) != 0) {
                 /* Out of memory for a list: draw what waits, this one
                 ** included, now, in order; nothing is lost. */
                 const ff_tri copy = *tri;   /* its slot may be reused by the flush */
-                b->count--;
+                s->count--;
                 for (int y = ty0; y <= ty1; y++)
                     for (int x = tx0; x <= tx1; x++) {
-                        ff_tile_list *l = &b->tiles[y * b->tiles_x + x];
+                        ff_tile_list *l = &s->tiles[y * b->tiles_x + x];
                         if (l->count && l->tri[l->count - 1] == tri) l->count--;
                     }
                 ff_bins_settle(ctx);
@@ -270,12 +309,12 @@ static void queue(ff_context *ctx, const ff_tri *tri)
 
 void ff_bins_queue(ff_context *ctx)
 {
-    ff_bins *b = &ctx->bins;
-    queue(ctx, &b->tris[b->own++]);
+    ff_bin_set *s = &ctx->bins.set[ctx->bins.filling];
+    queue(ctx, &s->tris[s->own++]);
 }
 
 void ff_bins_queue_ref(ff_context *ctx, const ff_tri *tri)
 {
-    if (ctx->bins.count == FF_BIN_CAPACITY) ff_bins_flush(ctx);
+    if (ctx->bins.set[ctx->bins.filling].count == FF_BIN_CAPACITY) ff_bins_flush(ctx);
     queue(ctx, tri);
 }

@@ -72,7 +72,7 @@ int ff_context_create(ff_context **out, int width, int height, ff_error *err)
     }
     ctx->width = width;
     ctx->height = height;
-    ctx->threads = 1;
+    ctx->threads = 0;
 #if FF_WIDE
     /* Two quads at a time where the processor has AVX2 (the same bytes
     ** either way); FF_SIMD=sse2 asks for one at a time, for testing. */
@@ -88,9 +88,9 @@ int ff_context_create(ff_context **out, int width, int height, ff_error *err)
 void ff_context_destroy(ff_context *ctx)
 {
     if (!ctx) return;
+    ff_workers_destroy(ctx->workers);   /* after the flush being drawn, if any */
     ff_draws_free(ctx);
     ff_bins_free(&ctx->bins);
-    ff_workers_destroy(ctx->workers);
     for (unsigned i = 0; i < ctx->texture_count; i++) {
         ff_texture_release(ctx->textures[i]);
         free(ctx->textures[i]);
@@ -105,12 +105,12 @@ int ff_context_width(const ff_context *ctx) { return ctx->width; }
 
 void ff_set_threads(ff_context *ctx, int threads)
 {
-    if (threads < 1) threads = 1;
+    if (threads < 0) threads = 0;
     if (threads == ctx->threads) return;
-    ff_bins_flush(ctx);
+    ff_bins_finish(ctx);
     ff_workers_destroy(ctx->workers);
     ctx->workers = ff_workers_create(threads);
-    ctx->threads = ctx->workers ? threads : 1;
+    ctx->threads = ctx->workers ? threads : 0;
 }
 int ff_context_height(const ff_context *ctx) { return ctx->height; }
 
@@ -188,7 +188,7 @@ static void read_band(void *arg, int item)
 
 void ff_read_rgb(ff_context *ctx, uint8_t *rgb)
 {
-    ff_bins_flush(ctx);
+    ff_bins_finish(ctx);
     read_job job = { ctx, rgb };
     const int bands = (ctx->height + READ_BAND_ROWS - 1) / READ_BAND_ROWS;
     ff_workers_run(ctx->workers, read_band, &job, bands);
@@ -370,16 +370,25 @@ static ff_texture *bound(ff_context *ctx)
     return ctx->bound_texture ? ctx->textures[ctx->bound_texture - 1] : NULL;
 }
 
+/* A texture's parameters are read when its triangles are drawn, after the
+** call that queued them: those are drawn first, with the old ones, as GL
+** would have drawn them. */
 void ff_tex_wrap(ff_context *ctx, ff_wrap s, ff_wrap t)
 {
     ff_texture *tex = bound(ctx);
-    if (tex) { tex->wrap_s = s; tex->wrap_t = t; }
+    if (!tex || (tex->wrap_s == s && tex->wrap_t == t)) return;
+    ff_bins_finish(ctx);
+    tex->wrap_s = s;
+    tex->wrap_t = t;
 }
 
 void ff_tex_filter(ff_context *ctx, ff_filter min, ff_filter mag)
 {
     ff_texture *tex = bound(ctx);
-    if (tex && mag <= FF_LINEAR) { tex->min_filter = min; tex->mag_filter = mag; }
+    if (!tex || mag > FF_LINEAR || (tex->min_filter == min && tex->mag_filter == mag)) return;
+    ff_bins_finish(ctx);
+    tex->min_filter = min;
+    tex->mag_filter = mag;
 }
 
 void ff_tex_env_mode(ff_context *ctx, ff_tex_env mode) { ctx->tex_env = mode; }
@@ -693,24 +702,39 @@ enum { GROUP_TRIANGLES = 16384, GROUP_CHUNKS_MAX = 256 };
 
 static void free_sinks(ff_context *ctx)
 {
-    if (!ctx->sinks) return;
-    for (size_t i = 0; i < GROUP_CHUNKS_MAX; i++) free(ctx->sinks[i].tris);
-    free(ctx->sinks);
-    ctx->sinks = NULL;
+    for (int s = 0; s < 2; s++) {
+        if (!ctx->sinks[s]) continue;
+        for (size_t i = 0; i < GROUP_CHUNKS_MAX; i++) free(ctx->sinks[s][i].tris);
+        free(ctx->sinks[s]);
+        ctx->sinks[s] = NULL;
+    }
+}
+
+/* The next of the two sets of chunk buffers, once nothing queued refers to
+** it. The last flush that took its triangles may still be being drawn,
+** unless another flush has started since (a flush starts only once the one
+** before it is done). Made when first used. */
+static tri_sink *next_sinks(ff_context *ctx)
+{
+    const int s = ctx->sinks_next;
+    ctx->sinks_next = !s;
+    if (ctx->bins.started == ctx->sinks_flush[s]) ff_workers_wait(ctx->workers);
+    if (!ctx->sinks[s] && (ctx->sinks[s] = aligned_alloc(64, GROUP_CHUNKS_MAX * sizeof(tri_sink))))
+        memset(ctx->sinks[s], 0, GROUP_CHUNKS_MAX * sizeof(tri_sink));
+    return ctx->sinks[s];
 }
 
 static void run_chunks(ff_context *ctx, const chunk *chunks, size_t n)
 {
     const size_t group = GROUP_CHUNKS_MAX;
-    /* The buffers are kept for the next group and draw call: allocating
-    ** and first touching them again each time cost page faults. */
-    if (!ctx->sinks && (ctx->sinks = aligned_alloc(64, group * sizeof *ctx->sinks)))
-        memset(ctx->sinks, 0, group * sizeof *ctx->sinks);
-    tri_sink *sinks = ctx->sinks;
     for (size_t c = 0, m; c < n; c += m) {
         size_t triangles = 0;
         for (m = 0; c + m < n && m < group && triangles < GROUP_TRIANGLES; m++)
             triangles += chunks[c + m].last - chunks[c + m].first;
+        /* The buffers are kept for the next group and draw call: allocating
+        ** and first touching them again each time cost page faults. */
+        const int set = ctx->sinks_next;
+        tri_sink *sinks = next_sinks(ctx);
         if (sinks) {
             chunk_job job = { chunks + c, sinks };
             ff_workers_run(ctx->workers, run_chunk, &job, (int)m);
@@ -726,17 +750,21 @@ static void run_chunks(ff_context *ctx, const chunk *chunks, size_t n)
             }
             for (size_t k = 0; k < sinks[i].count; k++) ff_bins_queue_ref(ctx, &sinks[i].tris[k]);
         }
-        /* The bins hold the group's triangles by reference: drawn before
-        ** the buffers are used again. */
+        /* Drawn in the background while the next group is made. */
         ff_bins_flush(ctx);
+        ctx->sinks_flush[set] = ctx->bins.started;
     }
     /* But not without bound: a group holds about GROUP_TRIANGLES set-up
     ** triangles; buffers grown far past that (chunks of different sizes
-    ** over time) are given back. */
+    ** over time) are given back, once drawn. */
     size_t held = 0;
-    if (sinks)
-        for (size_t i = 0; i < group; i++) held += sinks[i].cap;
-    if (held > 4 * GROUP_TRIANGLES) free_sinks(ctx);
+    for (int s = 0; s < 2; s++)
+        if (ctx->sinks[s])
+            for (size_t i = 0; i < group; i++) held += ctx->sinks[s][i].cap;
+    if (held > 8 * GROUP_TRIANGLES) {
+        ff_bins_finish(ctx);
+        free_sinks(ctx);
+    }
 }
 
 /* Small draw calls wait here with everything they need (GL reads a draw
@@ -891,10 +919,10 @@ void ff_draw_triangles(ff_context *ctx, size_t count, const float *pos, const fl
     ** (draw_index.c); with threads, the entry is held until the batch is run. */
     const int small = triangles < 2 * CHUNK;
     const ff_indexed_draw *indexed =
-        small ? ff_draw_index_find(&ctx->draw_index, 3 * triangles, pos, nrm, uv, ctx->threads > 1)
+        small ? ff_draw_index_find(&ctx->draw_index, 3 * triangles, pos, nrm, uv, ctx->workers != NULL)
               : NULL;
     const vertex_input in = indexed ? indexed_input(indexed) : (vertex_input){ pos, nrm, uv, NULL };
-    if (ctx->threads == 1) {
+    if (!ctx->workers) {
         tri_sink direct = { ctx, NULL, 0, 0, 0 };
         process_triangles(&vs, 0, triangles, in, &direct);
         return;

@@ -8,12 +8,14 @@
 **     -> clip.c:     ff_clip_triangle   ff_clipvert[3] -> polygon of <= 9
 **     -> setup.c:    ff_setup_triangle  window space -> ff_tri (self-contained)
 **     -> bin.c:      ff_bins_queue      ff_tri -> the 64x64 tiles it touches
-**   at a flush (ff_bins_flush), each tile on one thread (workers.c):
+**   at a flush (ff_bins_flush), in the background while the caller bins the
+**   next triangles into a second set of bins, each tile on one thread (workers.c):
 **     (depth_bound.c: a triangle wholly behind what the tile holds is skipped)
 **     -> raster.c:   ff_raster_triangle ff_tri x tile rectangle -> 8x8 blocks of 2x2 quads
 **     -> fragment.c: ff_fragment_block  quads -> depth test, texels, pixels
 ** The vertex stage, clipping and set-up of chunks of triangles also run on
-** the threads; results are queued in submission order either way.
+** the threads when they are free; results are queued in submission order
+** either way.
 */
 #ifndef FF_PIPELINE_INTERNAL_H
 #define FF_PIPELINE_INTERNAL_H
@@ -70,13 +72,24 @@ typedef struct ff_tile_list {
 } ff_tile_list;
 
 struct ff_tri;
-typedef struct ff_bins {
-    struct ff_tri *tris;        /* the queue's own records (ff_bins_next) */
+/* One flush's triangles, sorted into tiles. There are two: while one is
+** drawn in the background, the caller fills the other (bin.c). */
+typedef struct ff_bin_set {
+    struct ff_tri *tris;        /* the set's own records (ff_bins_next) */
     size_t own;                 /* of them in use */
     size_t count;               /* triangles queued, own and referenced */
-    int tiles_x, tiles_y;
     ff_tile_list *tiles;
-    uint64_t *used;             /* scratch: the tiles a flush works on, (~count << 32) | tile */
+    uint64_t *used;             /* the tiles its flush draws, (~count << 32) | tile */
+    int used_count;
+} ff_bin_set;
+
+struct ff_flush_job;
+typedef struct ff_bins {
+    ff_bin_set set[2];
+    int filling;                /* set[filling] takes new triangles */
+    struct ff_flush_job *job;   /* per set: what drawing it works from (bin.c) */
+    unsigned long started;      /* flushes started in the background so far */
+    int tiles_x, tiles_y;
     /* A clear is not done at once: every tile is marked stale, holding the
     ** clear colour and depth 1 in effect but not in the buffers. A flush
     ** clears only the stale tiles it draws in (each by the thread that
@@ -151,10 +164,16 @@ struct ff_draw_batch;
 
 struct ff_context {
     int width, height;
-    int threads;
-    struct ff_workers *workers; /* NULL with one thread */
+    int threads;                /* besides the caller's (ff_set_threads) */
+    struct ff_workers *workers; /* NULL with none */
     struct ff_draw_batch *batch;/* small draw calls waiting for their vertex stage */
-    struct tri_sink *sinks;     /* the chunks' set-up buffers, kept between groups */
+    /* The chunks' set-up buffers, kept between groups: two, used in turn,
+    ** as the bins may still refer to the last group's while it is drawn;
+    ** sinks_flush[i] is the value of bins.started after the last group
+    ** queued from sinks[i] (context.c, run_chunks). */
+    struct tri_sink *sinks[2];
+    unsigned long sinks_flush[2];
+    int sinks_next;
     ff_draw_index draw_index;   /* small draw calls seen lately, as distinct vertices */
     ff_bins bins;
     uint32_t *color;            /* RGBA8 (R in the low byte), rows top to bottom */
@@ -354,16 +373,21 @@ void ff_bins_free(ff_bins *b);
 ff_tri *ff_bins_next(ff_context *ctx);
 void ff_bins_queue(ff_context *ctx);
 /* Queues a triangle by reference, not copied: the caller keeps it
-** unchanged until the next ff_bins_flush (the vertex stage's chunk buffers,
-** which it flushes before reusing them). */
+** unchanged until it is drawn: until the flush after the one that took it
+** has started (bins.started grows), or ff_workers_wait (the vertex stage's
+** chunk buffers, context.c). */
 void ff_bins_queue_ref(ff_context *ctx, const ff_tri *tri);
 /* Rasterises everything queued (a stale tile cleared just before it is
-** drawn in), tiles on the context's threads. */
+** drawn in), tiles on the context's threads, in the background: returns
+** once the flush before it is done and this one has started. */
 void ff_bins_flush(ff_context *ctx);
+/* ff_bins_flush, and waits until everything queued is drawn: before the
+** pixels are read, or anything a queued triangle refers to changes. */
+void ff_bins_finish(ff_context *ctx);
 /* Clears every pixel to rgba and depth 1 after what is queued is drawn:
 ** lazily, by marking every tile stale (ff_bins). */
 void ff_bins_clear(ff_context *ctx, uint32_t rgba);
-/* ff_bins_flush, and the buffers made to hold every pixel's colour and depth
+/* ff_bins_finish, and the buffers made to hold every pixel's colour and depth
 ** (stale tiles cleared): before drawing into them directly (lines). */
 void ff_bins_settle(ff_context *ctx);
 

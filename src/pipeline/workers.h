@@ -1,10 +1,15 @@
 /*
-** workers.h: a small pool of threads that run numbered items of one job.
+** workers.h: a small pool of threads that run numbered items of a job.
 **
-** ff_workers_run(w, job, ctx, n) calls job(ctx, i) once for every i in
-** [0, n), on the pool's threads and the caller's, and returns when all are
-** done. Which thread runs which item is not fixed, so a job must give the
-** same result whoever runs it: the rasteriser's items are disjoint tiles.
+** A job is a function called once for every item i in [0, n). Which thread
+** runs which item is not fixed, so a job must give the same result whoever
+** runs it: the rasteriser's items are disjoint tiles, the vertex stage's
+** chunks have buffers of their own.
+**
+** Two jobs can be under way at once, as in llvmpipe: one in the background
+** (the tiles of a flush, drawn while the caller goes on transforming and
+** setting up the next triangles) and one the caller waits for. The pool's
+** threads take the background job's items first, then the caller's.
 */
 #ifndef FF_WORKERS_H
 #define FF_WORKERS_H
@@ -12,11 +17,20 @@
 typedef struct ff_workers ff_workers;
 typedef void (*ff_job_fn)(void *ctx, int item);
 
-/* A pool of `threads` - 1 threads (the caller is the last one); NULL if
-** threads <= 1 or the threads cannot be started, and then ff_workers_run
-** runs everything on the caller. */
+/* A pool of `threads` threads besides the caller's; NULL if threads < 1 or
+** none can be started, and then every job runs on the caller, at once. */
 ff_workers *ff_workers_create(int threads);
-void ff_workers_run(ff_workers *w, ff_job_fn job, void *ctx, int items);
 void ff_workers_destroy(ff_workers *w);
+
+/* Runs the job on the pool and the caller; returns when every item is done. */
+void ff_workers_run(ff_workers *w, ff_job_fn job, void *ctx, int items);
+
+/* Starts the job in the background, on the pool only, and returns. One
+** background job at a time: the previous one is waited for first. ctx must
+** stay valid, and what the job reads unchanged, until ff_workers_wait. */
+void ff_workers_start(ff_workers *w, ff_job_fn job, void *ctx, int items);
+/* Returns when the background job (if any) is done; the caller takes its
+** items that no thread has begun, rather than sit idle. */
+void ff_workers_wait(ff_workers *w);
 
 #endif

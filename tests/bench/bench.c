@@ -8,7 +8,9 @@
 ** Every workload issues the same ff_gl calls to each renderer. Mesa runs in
 ** child processes of this program (`bench --serve`, one for llvmpipe and one
 ** for softpipe), since Mesa reads GALLIUM_DRIVER and LP_NUM_THREADS once,
-** when it starts; llvmpipe gets the same thread count as we do. A frame is
+** when it starts; llvmpipe gets the same thread count as we do: both count
+** the threads that draw tiles, besides the one that makes the calls (which
+** transforms and bins meanwhile; 0: all on that one). A frame is
 ** timed from the first call to the pixels read back (glFinish for Mesa). The
 ** renderers take turns frame by frame, the order swapped every round, so a
 ** neighbour that loads the machine for a while slows them alike. A turn is
@@ -374,7 +376,7 @@ int main(int argc, char **argv)
     }
     if (runs < 1) runs = 1;
     if (runs > 64) runs = 64;
-    if (threads < 1) threads = 1;
+    if (threads < 0) threads = 0;
 
     char self[4096];
     const ssize_t n = readlink("/proc/self/exe", self, sizeof self - 1);
@@ -452,10 +454,11 @@ int main(int argc, char **argv)
     }
     if (pf) fclose(pf);
 
-    printf("threads: %d (ours and llvmpipe: LP_NUM_THREADS=%d); softpipe is single-threaded\n"
-           "(cpu: processor ms per frame, all the process's threads; llvmpipe draws on\n"
-           " LP_NUM_THREADS threads of its own besides the one that makes the calls)\n",
-           threads, threads);
+    printf("threads: %d (ours: --threads %d, llvmpipe: LP_NUM_THREADS=%d); softpipe is "
+           "single-threaded\n"
+           "(cpu: processor ms per frame, all the process's threads; ours and llvmpipe draw on\n"
+           " that many threads besides the one that makes the calls, which bins meanwhile)\n",
+           threads, threads, threads);
     printf("%-10s %8s %7s %9s %7s %9s %9s %9s %9s %8s %10s\n", "workload", "ours ms", "cpu",
            "llvmpipe", "cpu", "softpipe", "/llvmpipe", "/softpipe", "Mtri/s", "Mpix/s", "last ours");
     /* A run without Mesa (profiling, often under valgrind) is not kept. */

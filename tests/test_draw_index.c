@@ -114,11 +114,19 @@ static void test_not_indexed(void **state)
     (void)state;
     ff_draw_index *di = calloc(1, sizeof *di);
     assert_non_null(di);
-    enum { N = 3 * 100 };           /* 300 distinct vertices */
-    float pos[3 * N];
+    /* One distinct vertex more than the cache has slots (3 of them the
+    ** same, to make whole triangles): not indexed. */
+    enum { N = 3 * (FF_VERTEX_CACHE_SIZE / 3 + 1) };
+    static float pos[3 * N];
     for (int i = 0; i < 3 * N; i++) pos[i] = (float)i;
+    for (int i = FF_VERTEX_CACHE_SIZE + 1; i < N; i++) memcpy(pos + 3 * i, pos, 3 * sizeof *pos);
     assert_null(ff_draw_index_find(di, N, pos, NULL, NULL, 0));
     assert_null(ff_draw_index_find(di, N, pos, NULL, NULL, 0));    /* known now, still not */
+    /* One fewer distinct (the last made like the first): indexed, all slots used. */
+    memcpy(pos + 3 * FF_VERTEX_CACHE_SIZE, pos, 3 * sizeof *pos);
+    const ff_indexed_draw *e = ff_draw_index_find(di, N, pos, NULL, NULL, 0);
+    assert_non_null(e);
+    assert_int_equal(e->distinct, FF_VERTEX_CACHE_SIZE);
     const size_t big = FF_DRAW_INDEX_MAX_VERTICES + 3;
     float *many = calloc(3 * big, sizeof *many);                   /* all one vertex */
     assert_non_null(many);

@@ -472,13 +472,15 @@ typedef struct vertex_cache {
 ** for an indexed draw call, element index[j] of its distinct vertices. */
 typedef struct vertex_input {
     const float *pos, *nrm, *uv;
-    const uint8_t *index;
+    const ff_vertex_index *index;
+    unsigned distinct;          /* indexed: how many distinct vertices (slots) */
 } vertex_input;
 
 /* An indexed draw call's inputs: its distinct vertices. */
 static vertex_input indexed_input(const ff_indexed_draw *d)
 {
-    return (vertex_input){ d->pos, d->has_nrm ? d->nrm : NULL, d->has_uv ? d->uv : NULL, d->index };
+    return (vertex_input){ d->pos, d->has_nrm ? d->nrm : NULL, d->has_uv ? d->uv : NULL, d->index,
+                           d->distinct };
 }
 
 static inline size_t input_element(const vertex_input *in, size_t j)
@@ -527,7 +529,7 @@ static unsigned vertex_position_cached(vertex_cache *cache, const ff_vertex_stat
     ** alone are rare (a hard edge's corner), and hashing it costs on every
     ** vertex of a large draw call (-1.6 % instructions on dense). */
     const uint32_t h = k0 * 0x9E3779B1u ^ k1 * 0x85EBCA77u ^ k2 * 0xC2B2AE3Du ^ k6 ^ k7;
-    const unsigned s = (h ^ h >> 15 ^ h >> 23) & (VERTEX_CACHE_SIZE - 1);
+    const unsigned s = (h ^ h >> 15 ^ h >> 23) & (FF_VERTEX_HASH_SLOTS - 1);
     uint32_t *key = cache->key[s];
     if (cache->valid[s] && ((key[0] ^ k0) | (key[1] ^ k1) | (key[2] ^ k2) | (key[3] ^ k3) |
                             (key[4] ^ k4) | (key[5] ^ k5) | (key[6] ^ k6) | (key[7] ^ k7)) == 0)
@@ -557,19 +559,21 @@ static inline void tri_vertex_at(vertex_cache *cache, unsigned s, tri_vertices *
     tv->code[k] = cache->code[s];
 }
 
-static void positions3(vertex_cache *cache, const ff_vertex_state *vs, const vertex_input *in,
-                       size_t t, tri_vertices *tv)
+/* Indexed: each distinct vertex has its own slot, so vertices that share
+** one are equal, and nothing needs making again. */
+static inline void positions3_indexed(vertex_cache *cache, const ff_vertex_state *vs,
+                                      const vertex_input *in, size_t t, tri_vertices *tv)
 {
-    if (in->index) {
-        /* Indexed: each distinct vertex has its own slot, so vertices that
-        ** share one are equal, and nothing needs making again. */
-        for (int k = 0; k < 3; k++) {
-            const unsigned s = in->index[3 * t + (size_t)k];
-            if (!cache->valid[s]) fill_slot(cache, vs, in->pos + 3 * (size_t)s, s);
-            tri_vertex_at(cache, s, tv, k);
-        }
-        return;
+    for (int k = 0; k < 3; k++) {
+        const unsigned s = in->index[3 * t + (size_t)k];
+        if (!cache->valid[s]) fill_slot(cache, vs, in->pos + 3 * (size_t)s, s);
+        tri_vertex_at(cache, s, tv, k);
     }
+}
+
+static void positions3_hashed(vertex_cache *cache, const ff_vertex_state *vs,
+                              const vertex_input *in, size_t t, tri_vertices *tv)
+{
     for (int k = 0; k < 3; k++)
         tri_vertex_at(cache, vertex_position_cached(cache, vs, in, 3 * t + (size_t)k), tv, k);
     /* A vertex whose slot a later one of this triangle took is made again
@@ -582,6 +586,13 @@ static void positions3(vertex_cache *cache, const ff_vertex_state *vs, const ver
             tv->cv[k] = &tv->own[k];
             tv->win[k] = &tv->own_win[k];
         }
+}
+
+static inline void positions3(vertex_cache *cache, const ff_vertex_state *vs, const vertex_input *in,
+                              size_t t, tri_vertices *tv)
+{
+    if (in->index) positions3_indexed(cache, vs, in, t, tv);
+    else positions3_hashed(cache, vs, in, t, tv);
 }
 
 /* Colour and texture coordinates for the three vertices, computed unless
@@ -606,7 +617,8 @@ static void process_triangles(const ff_vertex_state *vs, size_t first, size_t la
                               const vertex_input in, tri_sink *sink)
 {
     vertex_cache cache;
-    memset(cache.valid, 0, sizeof cache.valid);
+    /* Only the slots this draw call can use are marked empty. */
+    memset(cache.valid, 0, in.index ? in.distinct : FF_VERTEX_HASH_SLOTS);
     for (size_t t = first; t < last; t++) {
         tri_vertices tv;
         positions3(&cache, vs, &in, t, &tv);
@@ -823,7 +835,7 @@ void ff_draws_flush(ff_context *ctx)
             d->indexed ? indexed_input(d->indexed)
                        : (vertex_input){ d->pos == NONE ? NULL : arena + d->pos,
                                          d->nrm == NONE ? NULL : arena + d->nrm,
-                                         d->uv == NONE ? NULL : arena + d->uv, NULL };
+                                         d->uv == NONE ? NULL : arena + d->uv, NULL, 0 };
         if (!chunks) {
             tri_sink direct = { ctx, NULL, 0, 0, 0 };
             process_triangles(&d->vs, 0, d->triangles, in, &direct);
@@ -905,7 +917,7 @@ void ff_draw_triangles(ff_context *ctx, size_t count, const float *pos, const fl
         ff_bins_settle(ctx);        /* lines are drawn at once: keep the order */
         vertex_cache cache;
         memset(cache.valid, 0, sizeof cache.valid);
-        const vertex_input in = { pos, nrm, uv, NULL };
+        const vertex_input in = { pos, nrm, uv, NULL, 0 };
         for (size_t t = 0; t < triangles; t++) {
             tri_vertices tv;
             positions3(&cache, &vs, &in, t, &tv);
@@ -921,7 +933,7 @@ void ff_draw_triangles(ff_context *ctx, size_t count, const float *pos, const fl
     const ff_indexed_draw *indexed =
         small ? ff_draw_index_find(&ctx->draw_index, 3 * triangles, pos, nrm, uv, ctx->workers != NULL)
               : NULL;
-    const vertex_input in = indexed ? indexed_input(indexed) : (vertex_input){ pos, nrm, uv, NULL };
+    const vertex_input in = indexed ? indexed_input(indexed) : (vertex_input){ pos, nrm, uv, NULL, 0 };
     if (!ctx->workers) {
         tri_sink direct = { ctx, NULL, 0, 0, 0 };
         process_triangles(&vs, 0, triangles, in, &direct);

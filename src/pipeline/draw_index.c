@@ -24,8 +24,8 @@
 #include <stdlib.h>
 #include <string.h>
 
-/* A distinct vertex's number is a byte of the index and a cache slot. */
-_Static_assert(FF_VERTEX_CACHE_SIZE <= 256, "the index holds slot numbers in a byte");
+/* A distinct vertex's number is an element of the index and a cache slot. */
+_Static_assert(FF_VERTEX_CACHE_SIZE <= 65536, "the index holds slot numbers in 16 bits");
 
 /* How many floats the content of a draw call of `count` vertices has. */
 static size_t content_floats(size_t count, int has_nrm, int has_uv)
@@ -76,7 +76,7 @@ static void build(ff_indexed_draw *e, const float *pos, const float *nrm, const 
     /* Open addressing in a table twice the largest number of distinct
     ** vertices; an entry is a distinct vertex's number plus one. */
     enum { TABLE = 2 * FF_VERTEX_CACHE_SIZE < 16 ? 16 : 2 * FF_VERTEX_CACHE_SIZE };
-    uint16_t table[TABLE] = { 0 };
+    uint32_t table[TABLE] = { 0 };
     unsigned distinct = 0;
     for (size_t j = 0; j < e->count; j++) {
         unsigned at = vertex_hash(pos, nrm, uv, j) & (TABLE - 1);
@@ -90,9 +90,9 @@ static void build(ff_indexed_draw *e, const float *pos, const float *nrm, const 
             memcpy(e->pos + 3 * distinct, pos + 3 * j, 3 * sizeof *pos);
             if (nrm) memcpy(e->nrm + 3 * distinct, nrm + 3 * j, 3 * sizeof *nrm);
             if (uv) memcpy(e->uv + 2 * distinct, uv + 2 * j, 2 * sizeof *uv);
-            table[at] = (uint16_t)(++distinct);
+            table[at] = ++distinct;
         }
-        e->index[j] = (uint8_t)(table[at] - 1);
+        e->index[j] = (ff_vertex_index)(table[at] - 1);
     }
     e->distinct = distinct;
 }
@@ -126,7 +126,7 @@ const ff_indexed_draw *ff_draw_index_find(ff_draw_index *di, size_t count, const
         victim->content_cap = n;
     }
     if (count > victim->index_cap) {
-        uint8_t *grown = realloc(victim->index, count);
+        ff_vertex_index *grown = realloc(victim->index, count * sizeof *grown);
         if (!grown) return NULL;
         victim->index = grown;
         victim->index_cap = count;

@@ -106,13 +106,20 @@ typedef struct ff_bins {
     uint32_t *blocks_written;
 } ff_bins;
 
-/* The vertex cache's slots (context.c): a power of two; 256 entries are
-** 31 KB on the stack. make test also builds the renderer with 2
+/* The vertex cache's slots (context.c): a power of two. An indexed draw
+** call (draw_index.c) gives each of its distinct vertices a slot of its
+** own, so it may have this many; the hashed path keys vertices into the
+** first FF_VERTEX_HASH_SLOTS only, which keeps the slots it touches (31 KB)
+** in the first-level cache. make test also builds the renderer with 2
 ** (-DFF_VERTEX_CACHE_SIZE=2), where vertices of one triangle keep meeting in
 ** a slot and no draw call is indexed, and checks the golden frames again. */
 #ifndef FF_VERTEX_CACHE_SIZE
-#define FF_VERTEX_CACHE_SIZE 256
+#define FF_VERTEX_CACHE_SIZE 1024
 #endif
+#define FF_VERTEX_HASH_SLOTS (FF_VERTEX_CACHE_SIZE < 256 ? FF_VERTEX_CACHE_SIZE : 256)
+
+/* A distinct vertex's number in an indexed draw call: its cache slot. */
+typedef uint16_t ff_vertex_index;
 
 /* A float's bits: what the vertex cache and the draw index key a vertex by
 ** (so that -0 and +0, or two NaNs, are different vertices). */
@@ -139,7 +146,7 @@ typedef struct ff_indexed_draw {
     unsigned distinct;
     float pos[3 * FF_VERTEX_CACHE_SIZE], nrm[3 * FF_VERTEX_CACHE_SIZE];
     float uv[2 * FF_VERTEX_CACHE_SIZE];
-    uint8_t *index;                     /* each vertex's distinct one */
+    ff_vertex_index *index;             /* each vertex's distinct one */
     size_t index_cap;
     int held;                           /* a waiting draw call refers to it */
     uint64_t used;                      /* when last found, for replacing the oldest */

@@ -694,6 +694,41 @@ static void test_texture_change_waits(void **state)
     assert_memory_not_equal(expected, all_linear, sizeof expected);
 }
 
+/* The read-back gives the same bytes wherever the caller's buffer starts
+** (whole tile rows at a 16-byte boundary take the streaming path, the
+** others the plain one): drawn and never-drawn tiles, a partial last tile. */
+static void test_read_back_alignment(void **state)
+{
+    (void)state;
+    enum { RW = 200, RH = 70 };
+    static uint8_t base[RW * RH * 3 + 64];
+    uint8_t reference[RW * RH * 3];
+    for (int threads = 0; threads <= 3; threads += 3) {
+        ff_context *c;
+        ff_error err;
+        assert_int_equal(ff_context_create(&c, RW, RH, &err), 0);
+        ff_set_threads(c, threads);
+        ff_clear_color(c, 0.2f, 0.4f, 0.6f, 1);
+        ff_clear(c);
+        const float tri[] = { -0.9f, -0.9f, 0, 0.2f, -0.8f, 0, -0.5f, 0.9f, 0 };
+        ff_color(c, 1, 0.5f, 0.25f, 1);
+        ff_draw_triangles(c, 3, tri, NULL, NULL);
+        for (int offset = 0; offset < 17; offset++) {
+            uint8_t *out = base + ((16 - (uintptr_t)base % 16) % 16) + offset;
+            ff_read_rgb(c, out);
+            if (threads == 0 && offset == 0) memcpy(reference, out, sizeof reference);
+            assert_memory_equal(out, reference, sizeof reference);
+        }
+        ff_context_destroy(c);
+    }
+    /* Both colours are there: the clear colour where nothing was drawn
+    ** (the top right), the triangle's at its centre. */
+    const uint8_t *corner = reference + 3 * (RW - 1);
+    assert_true(corner[0] == 51 && corner[1] == 102 && corner[2] == 153);
+    const uint8_t *inside = reference + 3 * ((RH * 3 / 5) * RW + RW * 3 / 10);
+    assert_true(inside[0] == 255 && inside[1] == 128 && inside[2] == 64);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -713,6 +748,7 @@ int main(void)
         cmocka_unit_test(test_unorm8_rounding),
         cmocka_unit_test(test_flush_order),
         cmocka_unit_test(test_texture_change_waits),
+        cmocka_unit_test(test_read_back_alignment),
     };
     return cmocka_run_group_tests_name("raster", tests, setup, teardown);
 }

@@ -129,10 +129,13 @@ static void clear_tile(const flush_job *job, int tile, const ff_rect *r)
 {
     const size_t w = (size_t)job->target.width;
     const uint32_t rgba = job->ctx->bins.clear_rgba;
+    /* The bounds in locals: read through r, they might alias the pixels,
+    ** and the loops would not be vectorised (8 times the stores). */
+    const int x0 = r->x0, x1 = r->x1;
     for (int y = r->y0; y < r->y1; y++) {
         uint32_t *color = job->target.color + (size_t)y * w, *depth = job->target.depth + (size_t)y * w;
-        for (int x = r->x0; x < r->x1; x++) color[x] = rgba;
-        for (int x = r->x0; x < r->x1; x++) depth[x] = 0xFFFFFFu;    /* depth 1.0 */
+        for (int x = x0; x < x1; x++) color[x] = rgba;
+        for (int x = x0; x < x1; x++) depth[x] = 0xFFFFFFu;    /* depth 1.0 */
     }
     job->depth_max[tile] = 0xFFFFFFu;
     job->blocks_written[tile] = 0;

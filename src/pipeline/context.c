@@ -139,14 +139,20 @@ typedef struct read_job {
 /* Pixels [x0, x1) of a row of RGBA8 (R in the low byte) as RGB bytes. On a
 ** little-endian machine four pixels at a time, as three 4-byte stores
 ** (bytes R0 G0 B0 R1 | G1 B1 R2 G2 | B2 R3 G3 B3) in place of twelve. */
+static inline void pack_rgb4(const uint32_t p[4], uint32_t words[3])
+{
+    words[0] = (p[0] & 0xFFFFFFu) | p[1] << 24;
+    words[1] = (p[1] >> 8 & 0xFFFFu) | p[2] << 16;
+    words[2] = (p[2] >> 16 & 0xFFu) | p[3] << 8;
+}
+
 static void rgba_to_rgb(const uint32_t *row, uint8_t *out, size_t x0, size_t x1)
 {
     size_t x = x0;
 #if defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__
     for (; x + 4 <= x1; x += 4) {
-        const uint32_t p0 = row[x], p1 = row[x + 1], p2 = row[x + 2], p3 = row[x + 3];
-        const uint32_t words[3] = { (p0 & 0xFFFFFFu) | p1 << 24, (p1 >> 8 & 0xFFFFu) | p2 << 16,
-                                    (p2 >> 16 & 0xFFu) | p3 << 8 };
+        uint32_t words[3];
+        pack_rgb4(row + x, words);
         memcpy(out + 3 * x, words, sizeof words);
     }
 #endif
@@ -157,6 +163,30 @@ static void rgba_to_rgb(const uint32_t *row, uint8_t *out, size_t x0, size_t x1)
         out[3 * x + 2] = (uint8_t)(p >> 16);
     }
 }
+
+#if defined(__SSE2__) && defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__
+#include <emmintrin.h>
+#define STREAM_TILES 1
+/* A whole tile row (64 pixels, 192 bytes at a 16-byte boundary) written
+** with streaming stores: the frame is larger than the caches, and a store
+** that bypasses them does not read the line first. From the buffer, or
+** (row NULL) the clear colour's three 16-byte words repeated. */
+static void stream_tile_row(const uint32_t *row, const __m128i clear[3], uint8_t *out)
+{
+    __m128i *dst = (__m128i *)(void *)out;
+    for (int g = 0; g < FF_TILE / 16; g++) {
+        if (!row) {
+            for (int k = 0; k < 3; k++) _mm_stream_si128(dst + 3 * g + k, clear[k]);
+            continue;
+        }
+        uint32_t w[12];
+        for (int q = 0; q < 4; q++) pack_rgb4(row + 16 * g + 4 * q, w + 3 * q);
+        for (int k = 0; k < 3; k++)
+            _mm_stream_si128(dst + 3 * g + k, _mm_set_epi32((int)w[4 * k + 3], (int)w[4 * k + 2],
+                                                            (int)w[4 * k + 1], (int)w[4 * k]));
+    }
+}
+#endif
 
 static void read_band(void *arg, int item)
 {
@@ -174,16 +204,29 @@ static void read_band(void *arg, int item)
         clear[3 * x + 1] = (uint8_t)(b->clear_rgba >> 8);
         clear[3 * x + 2] = (uint8_t)(b->clear_rgba >> 16);
     }
+#ifdef STREAM_TILES
+    __m128i clear16[3];
+    memcpy(clear16, clear, sizeof clear16);
+#endif
     for (int y = y0; y < y1; y++) {
         const unsigned char *stale = b->stale + (size_t)(y / FF_TILE) * (size_t)b->tiles_x;
         const uint32_t *row = ctx->color + (size_t)y * w;
         uint8_t *out = job->rgb + 3 * (size_t)y * w;
         for (int tx = 0; tx < b->tiles_x; tx++) {
             const size_t x0 = (size_t)tx * FF_TILE, x1 = x0 + FF_TILE < w ? x0 + FF_TILE : w;
+#ifdef STREAM_TILES
+            if (x1 - x0 == FF_TILE && ((uintptr_t)(out + 3 * x0) & 15) == 0) {
+                stream_tile_row(stale[tx] ? NULL : row + x0, clear16, out + 3 * x0);
+                continue;
+            }
+#endif
             if (stale[tx]) memcpy(out + 3 * x0, clear, 3 * (x1 - x0));
             else rgba_to_rgb(row, out, x0, x1);
         }
     }
+#ifdef STREAM_TILES
+    _mm_sfence();       /* the streaming stores seen before the job is done */
+#endif
 }
 
 void ff_read_rgb(ff_context *ctx, uint8_t *rgb)

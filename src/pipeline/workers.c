@@ -8,11 +8,17 @@
 ** function and argument under the lock when it joins, so the record can be
 ** reused as soon as the job is done.
 */
+#define _POSIX_C_SOURCE 200809L
 #include "workers.h"
 
 #include <pthread.h>
 #include <stdatomic.h>
 #include <stdlib.h>
+#include <time.h>
+#include <unistd.h>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 typedef struct pool_job {
     ff_job_fn fn;
@@ -31,7 +37,50 @@ struct ff_workers {
     pthread_cond_t finished;    /* a thread left a job */
     int quit;
     pool_job background, caller;
+    atomic_uint begun;          /* jobs begun so far */
+    int spin;                   /* wait for work awake a while before sleeping */
 };
+
+/* How long a thread out of work stays awake for the next job, when the
+** pool and the caller have a processor each. A thread woken from sleep is
+** often put on the processor of the thread that woke it, beside it, and
+** kept there while it is warm in that processor's caches, even with another
+** processor idle: then a frame is drawn on one processor (seen in make
+** bench for rounds on end after another renderer's turn). Awake, it keeps
+** its own. Not done when threads outnumber processors: there the wait
+** would take time from a thread with work. */
+#define SPIN_MICROSECONDS 300
+
+static double now_us(void)
+{
+    struct timespec t;
+    clock_gettime(CLOCK_MONOTONIC, &t);
+    return (double)t.tv_sec * 1e6 + (double)t.tv_nsec * 1e-3;
+}
+
+static inline void cpu_relax(void)
+{
+#if defined(__SSE2__)
+    _mm_pause();
+#endif
+}
+
+/* Waits for a job to be begun, awake for a while, then asleep; with the
+** lock held. */
+static void wait_for_work(ff_workers *w)
+{
+    const unsigned seen = atomic_load(&w->begun);
+    if (w->spin) {
+        pthread_mutex_unlock(&w->lock);
+        const double until = now_us() + SPIN_MICROSECONDS;
+        for (unsigned i = 1; atomic_load(&w->begun) == seen; i++) {
+            cpu_relax();
+            if ((i & 63) == 0 && now_us() > until) break;
+        }
+        pthread_mutex_lock(&w->lock);
+    }
+    if (atomic_load(&w->begun) == seen && !w->quit) pthread_cond_wait(&w->wake, &w->lock);
+}
 
 static int claimable(pool_job *j)
 {
@@ -78,7 +127,7 @@ static void *thread_main(void *arg)
         /* The background job first: the next flush waits for it. */
         if (claimable(&w->background)) take_part(w, &w->background);
         else if (claimable(&w->caller)) take_part(w, &w->caller);
-        else pthread_cond_wait(&w->wake, &w->lock);
+        else wait_for_work(w);
     }
     pthread_mutex_unlock(&w->lock);
     return NULL;
@@ -99,6 +148,9 @@ ff_workers *ff_workers_create(int threads)
     pthread_cond_init(&w->finished, NULL);
     atomic_init(&w->background.next, 0);
     atomic_init(&w->caller.next, 0);
+    atomic_init(&w->begun, 0);
+    const long cores = sysconf(_SC_NPROCESSORS_ONLN);
+    w->spin = cores > threads;      /* the caller too has a processor */
     for (int i = 0; i < threads; i++) {
         if (pthread_create(&w->threads[i], NULL, thread_main, w) != 0) break;
         w->count++;
@@ -118,6 +170,7 @@ static void begin(ff_workers *w, pool_job *j, ff_job_fn fn, void *ctx, int items
     j->items = items;
     atomic_store(&j->next, 0);
     j->active = 1;
+    atomic_fetch_add(&w->begun, 1);
     pthread_cond_broadcast(&w->wake);
 }
 

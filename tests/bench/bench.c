@@ -12,11 +12,13 @@
 ** the threads that draw tiles, besides the one that makes the calls (which
 ** transforms and bins meanwhile; 0: all on that one). A frame is
 ** timed from the first call to the pixels read back (glFinish for Mesa). The
-** renderers take turns frame by frame, the order swapped every round, so a
-** neighbour that loads the machine for a while slows them alike. A turn is
-** two frames, the second one timed; the median of R turns is reported
-** (softpipe: 2 turns of one frame). Results are kept in build/bench-results/last-tN.txt (N
-** threads) and the previous run's figures for ours are shown beside the new.
+** renderers take turns, the order swapped every round, so a neighbour that
+** loads the machine for a while slows them alike. A turn is three frames,
+** the third one timed; the median of R turns is reported (softpipe: 2 turns
+** of two frames, the second timed). Results are kept in
+** build/bench-results/last-tN.txt (N threads) and the previous run's
+** figures for ours are shown beside the new. BENCH_ROUNDS=1 in the
+** environment prints ours' time and processor time of every round.
 */
 #define _POSIX_C_SOURCE 200809L
 #include <math.h>
@@ -28,6 +30,9 @@
 #include <sys/wait.h>
 #include <time.h>
 #include <unistd.h>
+
+/* Frames a turn of ours and of llvmpipe, the last one timed. */
+#define TURN_FRAMES 3
 
 #ifndef FILL_LAYERS
 #define FILL_LAYERS 8
@@ -408,18 +413,23 @@ int main(int argc, char **argv)
         double cpu;
         time_frame(w, &gl, &p, rgb, &cpu);          /* warm-up */
         /* The renderers take turns, the order swapped every round, so that
-        ** a machine busier for a while slows them alike. A turn is two
-        ** frames, the second timed: a frame sequence's frames find the
-        ** buffers in the caches, which the other renderer's turn has
-        ** taken. (softpipe: one frame a turn; it takes seconds.) */
+        ** a machine busier for a while slows them alike. A turn is
+        ** TURN_FRAMES frames, the last timed: a frame sequence's frames find
+        ** the buffers in the caches and the threads awake, which the other
+        ** renderer's turn has taken (a short frame here reaches its steady
+        ** time at the third, ours and llvmpipe's alike). softpipe: two
+        ** frames a turn (it takes seconds). */
         double t_ours[64], c_ours[64], t_lp[64], c_lp[64], t_sp[64];
         int n_lp = 0, n_sp = 0;
         for (int r = 0; r < runs; r++) {
             double ms;
-            if (r & 1) t_ours[r] = time_frames(w, &gl, &p, rgb, 2, &c_ours[r]);
-            if ((ms = mesa_frames(&lp_child, w, 2, &c_lp[n_lp])) >= 0) t_lp[n_lp++] = ms;
-            if (!(r & 1)) t_ours[r] = time_frames(w, &gl, &p, rgb, 2, &c_ours[r]);
-            if (r < sp_runs && (ms = mesa_frames(&sp_child, w, 1, &cpu)) >= 0) t_sp[n_sp++] = ms;
+            if (r & 1) t_ours[r] = time_frames(w, &gl, &p, rgb, TURN_FRAMES, &c_ours[r]);
+            if ((ms = mesa_frames(&lp_child, w, TURN_FRAMES, &c_lp[n_lp])) >= 0) t_lp[n_lp++] = ms;
+            if (!(r & 1)) t_ours[r] = time_frames(w, &gl, &p, rgb, TURN_FRAMES, &c_ours[r]);
+            if (r < sp_runs && (ms = mesa_frames(&sp_child, w, 2, &cpu)) >= 0) t_sp[n_sp++] = ms;
+            if (getenv("BENCH_ROUNDS"))     /* each round's figures of ours, for diagnosis */
+                fprintf(stderr, "%s round %d: ours %.2f ms, cpu %.2f\n", w->name, r, t_ours[r],
+                        c_ours[r]);
         }
         ours[i] = median(t_ours, runs);
         ours_cpu[i] = median(c_ours, runs);

@@ -212,6 +212,7 @@ void ff_workers_destroy(ff_workers *w)
     pthread_mutex_lock(&w->lock);
     if (w->background.active) finish(w, &w->background);
     w->quit = 1;
+    atomic_fetch_add(&w->begun, 1);     /* a thread awake sees it at once */
     pthread_cond_broadcast(&w->wake);
     pthread_mutex_unlock(&w->lock);
     for (int i = 0; i < w->count; i++) pthread_join(w->threads[i], NULL);

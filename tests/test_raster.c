@@ -657,6 +657,23 @@ static void test_flush_order(void **state)
     }
 }
 
+/* A w x h context on `threads` threads with the tw x th texture `texels`
+** bound, GL_REPLACE, texturing on. */
+static ff_context *textured_context(int w, int h, int threads, const uint8_t *texels, int tw,
+                                    int th)
+{
+    ff_context *c;
+    ff_error err;
+    assert_int_equal(ff_context_create(&c, w, h, &err), 0);
+    ff_set_threads(c, threads);
+    unsigned id;
+    assert_int_equal(ff_texture_create(c, tw, th, texels, &id, &err), 0);
+    ff_bind_texture(c, id);
+    ff_tex_env_mode(c, FF_REPLACE);
+    ff_enable(c, FF_TEXTURE_2D, 1);
+    return c;
+}
+
 /* Triangles queued before a texture's filter changes are drawn with the
 ** filter they were queued with: as if each draw call were drawn at once. */
 static void test_texture_change_waits(void **state)
@@ -672,15 +689,7 @@ static void test_texture_change_waits(void **state)
     const float uv[] = { 0, 0, 1, 0, 1, 1, 0, 0, 1, 1, 0, 1 };
     for (int threads = 0; threads <= 3; threads += 3)
         for (int pass = 0; pass < 3; pass++) {
-            ff_context *c;
-            ff_error err;
-            assert_int_equal(ff_context_create(&c, TW, TH, &err), 0);
-            ff_set_threads(c, threads);
-            unsigned id;
-            assert_int_equal(ff_texture_create(c, 2, 2, checker, &id, &err), 0);
-            ff_bind_texture(c, id);
-            ff_tex_env_mode(c, FF_REPLACE);
-            ff_enable(c, FF_TEXTURE_2D, 1);
+            ff_context *c = textured_context(TW, TH, threads, checker, 2, 2);
             ff_tex_filter(c, pass == 2 ? FF_LINEAR : FF_NEAREST, pass == 2 ? FF_LINEAR : FF_NEAREST);
             ff_draw_triangles(c, 6, left, NULL, uv);
             /* pass 1: the left half drawn before the change, for certain. */
@@ -729,6 +738,147 @@ static void test_read_back_alignment(void **state)
     assert_true(inside[0] == 255 && inside[1] == 128 && inside[2] == 64);
 }
 
+/* A random sequence of calls (draw calls large and small, clears, lines,
+** wireframe, the depth test and texturing switched, a texture's filter
+** changed, pixels read back midway) gives the same bytes on 0 to 3
+** threads: whatever is drawn in the background keeps its place among the
+** calls that must wait for it. */
+static uint32_t next_random(uint32_t *r)
+{
+    *r = *r * 1664525u + 1013904223u;
+    return *r >> 8;
+}
+
+static void random_calls(ff_context *c, const float *pos, const float *uv, int triangles,
+                         uint8_t *rgb)
+{
+    enum { RW = 150, RH = 70 };
+    static uint8_t midway[RW * RH * 3];
+    uint8_t checker[4 * 4 * 4];
+    for (int i = 0; i < 16; i++) {
+        const uint8_t v = (uint8_t)(((i ^ i >> 2) & 1) ? 230 : 30);
+        checker[4 * i] = v, checker[4 * i + 1] = (uint8_t)(16 * i), checker[4 * i + 2] = 90;
+        checker[4 * i + 3] = 255;
+    }
+    unsigned id;
+    ff_error err;
+    assert_int_equal(ff_texture_create(c, 4, 4, checker, &id, &err), 0);
+    ff_bind_texture(c, id);
+    uint32_t r = 2024;
+    for (int op = 0; op < 400; op++) {
+        const uint32_t what = next_random(&r) % 100;
+        if (what < 70) {                        /* a draw call, mostly small */
+            const int n = what < 60 ? 1 + (int)(next_random(&r) % 40)
+                                    : 1000 + (int)(next_random(&r) % 1500);
+            const int first = (int)(next_random(&r) % (uint32_t)(triangles - n));
+            ff_color(c, (float)(next_random(&r) % 256) / 255, (float)(op % 7) / 6, 0.5f, 1);
+            ff_draw_triangles(c, 3 * (size_t)n, pos + 9 * (size_t)first, NULL, uv + 6 * (size_t)first);
+        } else if (what < 74) {
+            ff_clear_color(c, (float)(op % 5) / 4, 0.25f, (float)(op % 3) / 2, 1);
+            ff_clear(c);
+        } else if (what < 78) {
+            const float line[6] = { -1, (float)(op % 9) / 4 - 1, 0, 1, 0.3f, 0 };
+            ff_draw_lines(c, 2, line, 0);
+        } else if (what < 82) {
+            ff_polygon_mode_set(c, what & 1 ? FF_LINE : FF_FILL);
+        } else if (what < 88) {
+            ff_enable(c, FF_DEPTH_TEST, (int)(what & 1));
+        } else if (what < 93) {
+            ff_enable(c, FF_TEXTURE_2D, (int)(what & 1));
+        } else if (what < 97) {
+            ff_tex_filter(c, what & 1 ? FF_LINEAR : FF_NEAREST, what & 1 ? FF_LINEAR : FF_NEAREST);
+        } else {
+            ff_read_rgb(c, midway);
+        }
+    }
+    ff_read_rgb(c, rgb);
+}
+
+static void test_random_calls(void **state)
+{
+    (void)state;
+    enum { RW = 150, RH = 70, TRIANGLES = 8000 };
+    static float pos[9 * TRIANGLES], uv[6 * TRIANGLES];
+    static uint8_t rgb[RW * RH * 3], expected[RW * RH * 3];
+    uint32_t r = 77;
+    for (int i = 0; i < TRIANGLES; i++) {
+        const float cx = (float)(next_random(&r) % 2000) / 1000 - 1;
+        const float cy = (float)(next_random(&r) % 2000) / 1000 - 1;
+        const float z = (float)(next_random(&r) % 2000) / 1000 - 1;
+        const float size = 0.01f + (float)(next_random(&r) % 60) / 1000;
+        const float corner[3][2] = { { -1, -1 }, { 1, -0.5f }, { -0.2f, 1 } };
+        for (int k = 0; k < 3; k++) {
+            /* Some wound backwards; z differs per corner so depth matters. */
+            const int kk = i % 5 == 0 ? 2 - k : k;
+            pos[9 * i + 3 * kk] = cx + size * corner[k][0];
+            pos[9 * i + 3 * kk + 1] = cy + size * corner[k][1];
+            pos[9 * i + 3 * kk + 2] = z + 0.1f * (float)k;
+            uv[6 * i + 2 * kk] = corner[k][0] * 2, uv[6 * i + 2 * kk + 1] = corner[k][1] * 2;
+        }
+    }
+    for (int threads = 0; threads <= 3; threads++) {
+        ff_context *c;
+        ff_error err;
+        assert_int_equal(ff_context_create(&c, RW, RH, &err), 0);
+        ff_set_threads(c, threads);
+        random_calls(c, pos, uv, TRIANGLES, threads == 0 ? expected : rgb);
+        ff_context_destroy(c);
+        if (threads > 0) assert_memory_equal(rgb, expected, sizeof rgb);
+    }
+    /* Something was drawn in more than one colour (the test can fail). */
+    int changes = 0;
+    for (int i = 3; i < RW * RH * 3; i += 3) changes += memcmp(expected + i, expected + i - 3, 3) != 0;
+    assert_true(changes > RW * RH / 20);
+}
+
+/* The vertex stage's chunk buffers are used in turn, two sets, and a set
+** is reused only once the flush that refers to it is drawn (context.c,
+** next_sinks): here a group of triangles slow to draw (large ones last), then a
+** group wholly culled (no flush, so nothing waits), then a group that
+** reuses the first group's buffers while that group may still be drawing.
+** One draw call; each triangle one texel's colour, so which triangles were
+** drawn shows. Without the wait the pixels rarely differ (the flush is
+** mostly done by then), but make check-tsan, which runs this test, reports
+** the chunk job's writes as a race with the drawing's reads. */
+static void test_chunk_buffers_reused(void **state)
+{
+    (void)state;
+    enum { CW = 150, CH = 70, GROUP = 16384, TRIS = 3 * GROUP };
+    static float pos[9 * TRIS], uv[6 * TRIS];
+    static uint8_t rgb[CW * CH * 3], expected[CW * CH * 3];
+    uint8_t texels[16 * 4];
+    for (int i = 0; i < 16; i++) {
+        texels[4 * i] = (uint8_t)(17 * i), texels[4 * i + 1] = (uint8_t)(255 - 13 * i);
+        texels[4 * i + 2] = (uint8_t)(40 + 9 * i), texels[4 * i + 3] = 255;
+    }
+    uint32_t r = 5;
+    for (int i = 0; i < TRIS; i++) {
+        /* The large ones last in the group: the last drawn in each tile. */
+        const int big = i >= GROUP - 3000 && i < GROUP, culled = i >= GROUP && i < 2 * GROUP;
+        const float size = big ? 1.0f : 0.03f;
+        const float cx = (float)(next_random(&r) % 2000) / 1000 - 1;
+        const float cy = (float)(next_random(&r) % 2000) / 1000 - 1;
+        const float corner[3][2] = { { -1, -1 }, { 1, -1 }, { 0, 1 } };
+        for (int k = 0; k < 3; k++) {
+            const int kk = culled ? 2 - k : k;      /* clockwise: a back face */
+            pos[9 * i + 3 * kk] = cx + size * corner[k][0];
+            pos[9 * i + 3 * kk + 1] = cy + size * corner[k][1];
+            pos[9 * i + 3 * kk + 2] = 0;
+            uv[6 * i + 2 * kk] = ((float)(i % 4) + 0.5f) / 4;
+            uv[6 * i + 2 * kk + 1] = ((float)(i / 4 % 4) + 0.5f) / 4;
+        }
+    }
+    for (int threads = 0; threads <= 3; threads++) {
+        ff_context *c = textured_context(CW, CH, threads, texels, 4, 4);
+        ff_tex_filter(c, FF_NEAREST, FF_NEAREST);
+        ff_enable(c, FF_CULL_FACE, 1);
+        ff_draw_triangles(c, 3 * (size_t)TRIS, pos, NULL, uv);
+        ff_read_rgb(c, threads == 0 ? expected : rgb);
+        ff_context_destroy(c);
+        if (threads > 0) assert_memory_equal(rgb, expected, sizeof rgb);
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -749,6 +899,8 @@ int main(void)
         cmocka_unit_test(test_flush_order),
         cmocka_unit_test(test_texture_change_waits),
         cmocka_unit_test(test_read_back_alignment),
+        cmocka_unit_test(test_random_calls),
+        cmocka_unit_test(test_chunk_buffers_reused),
     };
     return cmocka_run_group_tests_name("raster", tests, setup, teardown);
 }

@@ -4,7 +4,9 @@
 ** it was found. A folder of stand-in assets (m.3d, a small sphere; t.png, a
 ** 4x4 texture; any other name is a missing file), and one input loaded from
 ** a buffer and, if it loads, drawn at three times (axes at the second,
-** wireframe at the third) on a 24x16 framebuffer, then read back.
+** wireframe at the third) on a 24x16 framebuffer, then read back: on the
+** calling thread alone and (one input in four) also with a thread drawing
+** behind it, which must give the same bytes.
 */
 #ifndef FF_SCENE_HARNESS_H
 #define FF_SCENE_HARNESS_H
@@ -43,26 +45,20 @@ static int harness_make_assets(char *dir, char *scene_path, size_t n)
     return 0;
 }
 
-/* Returns 1 if the input loaded (and was drawn), 0 if it was refused with
-** a message, -1 if it was refused without one (a bug) or no context could
-** be made. */
-static int harness_scene(const char *data, size_t size, const char *scene_path, int lenient)
+/* Draws the loaded scene s at three times (axes at the second, wireframe
+** at the third) on a 24x16 framebuffer with `threads` drawing threads
+** besides this one, and reads it back into rgb. Returns 0, or -1 if no
+** context could be made. */
+static int harness_draw(const ff_scene *s, int threads, uint8_t rgb[24 * 16 * 3])
 {
-    ff_load_options opt = { lenient, NULL };
-    ff_scene s;
-    ff_error err;
-    err.msg[0] = '\0';
-    if (ff_scene_load_buffer(&s, data, size, scene_path, &opt, &err) != 0)
-        return err.msg[0] ? 0 : -1;
     ff_context *ctx;
-    if (ff_context_create(&ctx, 24, 16, &err) != 0) {
-        ff_scene_free(&s);
-        return -1;
-    }
+    ff_error err;
+    if (ff_context_create(&ctx, 24, 16, &err) != 0) return -1;
+    ff_set_threads(ctx, threads);
     ff_gl gl;
     ff_gl_ours(&gl, ctx);
     ff_scene_textures tex;
-    if (ff_scene_upload(&s, &gl, &tex, &err) == 0) {
+    if (ff_scene_upload(s, &gl, &tex, &err) == 0) {
         static const double times[3] = { 0, 1.7, 1234.5 };
         for (int i = 0; i < 3; i++) {
             ff_frame f;
@@ -72,16 +68,38 @@ static int harness_scene(const char *data, size_t size, const char *scene_path, 
             f.height = 16;
             f.axes = i == 1;
             f.wireframe = i == 2;
-            ff_scene_default_camera(&s, f.time, 1.5, &f.camera);
-            ff_scene_draw(&s, &gl, &tex, &f);
+            ff_scene_default_camera(s, f.time, 1.5, &f.camera);
+            ff_scene_draw(s, &gl, &tex, &f);
         }
         ff_scene_textures_free(&tex);
     }
-    uint8_t rgb[24 * 16 * 3];
     ff_read_rgb(ctx, rgb);
     ff_context_destroy(ctx);
+    return 0;
+}
+
+/* Returns 1 if the input loaded (and was drawn), 0 if it was refused with
+** a message, -1 if it was refused without one (a bug), no context could
+** be made, or the frame drawn on the calling thread alone and the one
+** drawn with a thread behind it differ (a bug: the bytes never depend on
+** the threads). */
+static int harness_scene(const char *data, size_t size, const char *scene_path, int lenient)
+{
+    ff_load_options opt = { lenient, NULL };
+    ff_scene s;
+    ff_error err;
+    err.msg[0] = '\0';
+    if (ff_scene_load_buffer(&s, data, size, scene_path, &opt, &err) != 0)
+        return err.msg[0] ? 0 : -1;
+    /* The second drawing (a thread per input, five times the cost) for
+    ** one input in four, chosen by its size so a replay does the same. */
+    uint8_t alone[24 * 16 * 3], behind[24 * 16 * 3];
+    const int twice = size % 4 == 0;
+    const int ok = harness_draw(&s, 0, alone) == 0 &&
+                   (!twice || (harness_draw(&s, 1, behind) == 0 &&
+                               memcmp(alone, behind, sizeof alone) == 0));
     ff_scene_free(&s);
-    return 1;
+    return ok ? 1 : -1;
 }
 
 #endif

@@ -331,7 +331,7 @@ help:
 	@echo "make bench      time per frame, ours against Mesa llvmpipe and softpipe"
 	@echo "make test       run every test (unit tests, conformance against Mesa)"
 	@echo "make check-asan the test suite under ASan and UBSan"
-	@echo "make check-tsan rendering on 3 threads under ThreadSanitizer"
+	@echo "make check-tsan rendering on 1 and 3 threads, and the threaded unit tests, under ThreadSanitizer"
 	@echo "make check-valgrind  unit tests and render-frame under valgrind memcheck"
 	@echo "make check-vertex-cache  golden frames from a build with a 2-slot vertex cache (in test)"
 	@echo "make check-portable      golden frames from a build with __SSE2__ undefined (in test)"

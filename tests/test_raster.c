@@ -322,17 +322,24 @@ static void test_depth_ordering(void **state)
     ff_context_destroy(c);
 }
 
+/* A w x h context drawing on `threads` threads besides the caller's. */
+static ff_context *threads_context(int w, int h, int threads)
+{
+    ff_context *c;
+    ff_error err;
+    assert_int_equal(ff_context_create(&c, w, h, &err), 0);
+    ff_set_threads(c, threads);
+    return c;
+}
+
 /* A clear waits with the queued triangles (bin.c) and must keep its place
 ** in the order of calls, on any number of threads and tiles. */
 static void test_clear_order(void **state)
 {
     (void)state;
     for (int threads = 0; threads <= 3; threads += 3) {
-        ff_context *c;
-        ff_error err;
         enum { CW = 150, CH = 70 };         /* 3 x 2 tiles, the last ones partial */
-        assert_int_equal(ff_context_create(&c, CW, CH, &err), 0);
-        ff_set_threads(c, threads);
+        ff_context *c = threads_context(CW, CH, threads);
         static uint8_t rgb[CW * CH * 3];
         const float whole[] = { -1, -1, 0, 3, -1, 0, -1, 3, 0 };
         /* Drawn, then cleared before anything is read: the clear wins. */
@@ -373,10 +380,7 @@ static void test_clear_order(void **state)
 /* A w x h context drawing on `threads` threads with the depth test on. */
 static ff_context *depth_context(int w, int h, int threads)
 {
-    ff_context *c;
-    ff_error err;
-    assert_int_equal(ff_context_create(&c, w, h, &err), 0);
-    ff_set_threads(c, threads);
+    ff_context *c = threads_context(w, h, threads);
     ff_enable(c, FF_DEPTH_TEST, 1);
     return c;
 }
@@ -453,10 +457,7 @@ static void test_flat_colour(void **state)
     const float c[4] = { 0.3f, 0.6f, 0.9f, 0.5f };
     for (int threads = 0; threads <= 3; threads += 3)
         for (int w = 1; w <= 4; w += 3) {
-            ff_context *ctx;
-            ff_error err;
-            assert_int_equal(ff_context_create(&ctx, CW, CH, &err), 0);
-            ff_set_threads(ctx, threads);
+            ff_context *ctx = threads_context(CW, CH, threads);
             ff_color(ctx, c[0], c[1], c[2], c[3]);
             const float W = (float)w;     /* the same w at every vertex: q = 1/w */
             const float m[16] = { 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, W };
@@ -620,14 +621,14 @@ static void test_flush_order(void **state)
     for (int i = 0; i < ORDER_TRIANGLES; i++) {
         float cx = 0, cy = 0;
         for (int k = 0; k < 3; k++) {
-            r = r * 1664525u + 1013904223u;
+            uint32_t v = lcg(&r);
             if (k == 0) {
-                cx = (float)(r >> 8) / 16777216.0f * 2.2f - 1.1f;
-                r = r * 1664525u + 1013904223u;
-                cy = (float)(r >> 8) / 16777216.0f * 2.2f - 1.1f;
+                cx = (float)v / 16777216.0f * 2.2f - 1.1f;
+                v = lcg(&r);
+                cy = (float)v / 16777216.0f * 2.2f - 1.1f;
             }
             /* Corners counter-clockwise around (cx, cy), a few pixels out. */
-            const float a = 2.0944f * (float)k + (float)(r >> 24) / 256.0f;
+            const float a = 2.0944f * (float)k + (float)(v >> 16) / 256.0f;
             pos[9 * i + 3 * k] = cx + 0.08f * cosf(a);
             pos[9 * i + 3 * k + 1] = cy + 0.16f * sinf(a);
             pos[9 * i + 3 * k + 2] = 0;
@@ -637,10 +638,7 @@ static void test_flush_order(void **state)
     }
     for (int small = 0; small <= 1; small++) {
         for (int threads = 0; threads <= 3; threads++) {
-            ff_context *c;
-            ff_error err;
-            assert_int_equal(ff_context_create(&c, OW, OH, &err), 0);
-            ff_set_threads(c, threads);
+            ff_context *c = threads_context(OW, OH, threads);
             ff_color(c, 0.2f, 0.9f, 0.4f, 1);
             draw_scattered(c, pos, colour, 0, small);
             ff_read_rgb(c, threads == 0 ? expected : rgb);
@@ -662,11 +660,9 @@ static void test_flush_order(void **state)
 static ff_context *textured_context(int w, int h, int threads, const uint8_t *texels, int tw,
                                     int th)
 {
-    ff_context *c;
-    ff_error err;
-    assert_int_equal(ff_context_create(&c, w, h, &err), 0);
-    ff_set_threads(c, threads);
+    ff_context *c = threads_context(w, h, threads);
     unsigned id;
+    ff_error err;
     assert_int_equal(ff_texture_create(c, tw, th, texels, &id, &err), 0);
     ff_bind_texture(c, id);
     ff_tex_env_mode(c, FF_REPLACE);
@@ -713,10 +709,7 @@ static void test_read_back_alignment(void **state)
     static uint8_t base[RW * RH * 3 + 64];
     uint8_t reference[RW * RH * 3];
     for (int threads = 0; threads <= 3; threads += 3) {
-        ff_context *c;
-        ff_error err;
-        assert_int_equal(ff_context_create(&c, RW, RH, &err), 0);
-        ff_set_threads(c, threads);
+        ff_context *c = threads_context(RW, RH, threads);
         ff_clear_color(c, 0.2f, 0.4f, 0.6f, 1);
         ff_clear(c);
         const float tri[] = { -0.9f, -0.9f, 0, 0.2f, -0.8f, 0, -0.5f, 0.9f, 0 };
@@ -743,12 +736,6 @@ static void test_read_back_alignment(void **state)
 ** changed, pixels read back midway) gives the same bytes on 0 to 3
 ** threads: whatever is drawn in the background keeps its place among the
 ** calls that must wait for it. */
-static uint32_t next_random(uint32_t *r)
-{
-    *r = *r * 1664525u + 1013904223u;
-    return *r >> 8;
-}
-
 static void random_calls(ff_context *c, const float *pos, const float *uv, int triangles,
                          uint8_t *rgb)
 {
@@ -766,12 +753,12 @@ static void random_calls(ff_context *c, const float *pos, const float *uv, int t
     ff_bind_texture(c, id);
     uint32_t r = 2024;
     for (int op = 0; op < 400; op++) {
-        const uint32_t what = next_random(&r) % 100;
+        const uint32_t what = lcg(&r) % 100;
         if (what < 70) {                        /* a draw call, mostly small */
-            const int n = what < 60 ? 1 + (int)(next_random(&r) % 40)
-                                    : 1000 + (int)(next_random(&r) % 1500);
-            const int first = (int)(next_random(&r) % (uint32_t)(triangles - n));
-            ff_color(c, (float)(next_random(&r) % 256) / 255, (float)(op % 7) / 6, 0.5f, 1);
+            const int n = what < 60 ? 1 + (int)(lcg(&r) % 40)
+                                    : 1000 + (int)(lcg(&r) % 1500);
+            const int first = (int)(lcg(&r) % (uint32_t)(triangles - n));
+            ff_color(c, (float)(lcg(&r) % 256) / 255, (float)(op % 7) / 6, 0.5f, 1);
             ff_draw_triangles(c, 3 * (size_t)n, pos + 9 * (size_t)first, NULL, uv + 6 * (size_t)first);
         } else if (what < 74) {
             ff_clear_color(c, (float)(op % 5) / 4, 0.25f, (float)(op % 3) / 2, 1);
@@ -802,10 +789,10 @@ static void test_random_calls(void **state)
     static uint8_t rgb[RW * RH * 3], expected[RW * RH * 3];
     uint32_t r = 77;
     for (int i = 0; i < TRIANGLES; i++) {
-        const float cx = (float)(next_random(&r) % 2000) / 1000 - 1;
-        const float cy = (float)(next_random(&r) % 2000) / 1000 - 1;
-        const float z = (float)(next_random(&r) % 2000) / 1000 - 1;
-        const float size = 0.01f + (float)(next_random(&r) % 60) / 1000;
+        const float cx = (float)(lcg(&r) % 2000) / 1000 - 1;
+        const float cy = (float)(lcg(&r) % 2000) / 1000 - 1;
+        const float z = (float)(lcg(&r) % 2000) / 1000 - 1;
+        const float size = 0.01f + (float)(lcg(&r) % 60) / 1000;
         const float corner[3][2] = { { -1, -1 }, { 1, -0.5f }, { -0.2f, 1 } };
         for (int k = 0; k < 3; k++) {
             /* Some wound backwards; z differs per corner so depth matters. */
@@ -817,10 +804,7 @@ static void test_random_calls(void **state)
         }
     }
     for (int threads = 0; threads <= 3; threads++) {
-        ff_context *c;
-        ff_error err;
-        assert_int_equal(ff_context_create(&c, RW, RH, &err), 0);
-        ff_set_threads(c, threads);
+        ff_context *c = threads_context(RW, RH, threads);
         random_calls(c, pos, uv, TRIANGLES, threads == 0 ? expected : rgb);
         ff_context_destroy(c);
         if (threads > 0) assert_memory_equal(rgb, expected, sizeof rgb);
@@ -856,8 +840,8 @@ static void test_chunk_buffers_reused(void **state)
         /* The large ones last in the group: the last drawn in each tile. */
         const int big = i >= GROUP - 3000 && i < GROUP, culled = i >= GROUP && i < 2 * GROUP;
         const float size = big ? 1.0f : 0.03f;
-        const float cx = (float)(next_random(&r) % 2000) / 1000 - 1;
-        const float cy = (float)(next_random(&r) % 2000) / 1000 - 1;
+        const float cx = (float)(lcg(&r) % 2000) / 1000 - 1;
+        const float cy = (float)(lcg(&r) % 2000) / 1000 - 1;
         const float corner[3][2] = { { -1, -1 }, { 1, -1 }, { 0, 1 } };
         for (int k = 0; k < 3; k++) {
             const int kk = culled ? 2 - k : k;      /* clockwise: a back face */

@@ -182,6 +182,12 @@ static float unit_random(uint32_t *seed)
     return (float)(*seed >> 8) / 16777216.0f;
 }
 
+/* n of them, one after another. */
+static void unit_randoms(float *r, int n, uint32_t *seed)
+{
+    for (int i = 0; i < n; i++) r[i] = unit_random(seed);
+}
+
 /* A w x h texture of random texels (and its mipmap chain). */
 static void random_texture(ff_texture *t, int w, int h, uint32_t *seed)
 {
@@ -214,9 +220,7 @@ static void test_quad_filter_matches_pixel_filter(void **state)
             t.wrap_s = t.wrap_t = wrap ? FF_CLAMP_TO_EDGE : FF_REPEAT;
             for (int n = 0; n < 20000; n++) {
                 float r[6];
-                for (int i = 0; i < 6; i++) {
-                    r[i] = unit_random(&seed);
-                }
+                unit_randoms(r, 6, &seed);
                 const float scale = n % 100 == 0 ? 1e6f : 8.0f;
                 const float s0 = (r[0] - 0.5f) * scale, t0 = (r[1] - 0.5f) * scale;
                 /* Footprints from 1/64 texel to 64 texels a pixel. */
@@ -265,9 +269,7 @@ static void test_two_quads_match_one_by_one(void **state)
                 float S[8], T[8];
                 unsigned mask[2];
                 float r[7];
-                for (int i = 0; i < 7; i++) {
-                    r[i] = unit_random(&seed);
-                }
+                unit_randoms(r, 7, &seed);
                 /* Footprints from 1/64 texel to 64 texels a pixel; the second
                 ** quad two pixels on, often with the same footprint. */
                 const float s0 = (r[0] - 0.5f) * 8.0f, t0 = (r[1] - 0.5f) * 8.0f;

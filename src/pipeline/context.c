@@ -174,11 +174,12 @@ static void rgba_to_rgb(const uint32_t *row, uint8_t *out, size_t x0, size_t x1)
 static void stream_tile_row(const uint32_t *row, const __m128i clear[3], uint8_t *out)
 {
     __m128i *dst = (__m128i *)(void *)out;
-    for (int g = 0; g < FF_TILE / 16; g++) {
-        if (!row) {
+    if (!row) {
+        for (int g = 0; g < FF_TILE / 16; g++)
             for (int k = 0; k < 3; k++) _mm_stream_si128(dst + 3 * g + k, clear[k]);
-            continue;
-        }
+        return;
+    }
+    for (int g = 0; g < FF_TILE / 16; g++) {
         uint32_t w[12];
         for (int q = 0; q < 4; q++) pack_rgb4(row + 16 * g + 4 * q, w + 3 * q);
         for (int k = 0; k < 3; k++)
@@ -519,6 +520,13 @@ typedef struct vertex_input {
     unsigned distinct;          /* indexed: how many distinct vertices (slots) */
 } vertex_input;
 
+/* Marks empty the cache slots the draw call can use: an indexed one's
+** distinct vertices, or the slots the hashed path keys into. */
+static void vertex_cache_reset(vertex_cache *cache, const vertex_input *in)
+{
+    memset(cache->valid, 0, in->index ? in->distinct : FF_VERTEX_HASH_SLOTS);
+}
+
 /* An indexed draw call's inputs: its distinct vertices. */
 static vertex_input indexed_input(const ff_indexed_draw *d)
 {
@@ -660,8 +668,7 @@ static void process_triangles(const ff_vertex_state *vs, size_t first, size_t la
                               const vertex_input in, tri_sink *sink)
 {
     vertex_cache cache;
-    /* Only the slots this draw call can use are marked empty. */
-    memset(cache.valid, 0, in.index ? in.distinct : FF_VERTEX_HASH_SLOTS);
+    vertex_cache_reset(&cache, &in);
     for (size_t t = first; t < last; t++) {
         tri_vertices tv;
         positions3(&cache, vs, &in, t, &tv);
@@ -959,8 +966,8 @@ void ff_draw_triangles(ff_context *ctx, size_t count, const float *pos, const fl
     if (ctx->polygon_mode == FF_LINE) {
         ff_bins_settle(ctx);        /* lines are drawn at once: keep the order */
         vertex_cache cache;
-        memset(cache.valid, 0, sizeof cache.valid);
         const vertex_input in = { pos, nrm, uv, NULL, 0 };
+        vertex_cache_reset(&cache, &in);
         for (size_t t = 0; t < triangles; t++) {
             tri_vertices tv;
             positions3(&cache, &vs, &in, t, &tv);

@@ -372,7 +372,8 @@ int main(int argc, char **argv)
             fprintf(help ? stdout : stderr,
                     "usage: bench [--threads N] [--runs R] [--only NAME] [--quick] [--no-mesa]\n"
                     "  frames of fixed workloads, ours and Mesa's taken in turn; medians in ms\n"
-                    "  --threads N  ours and llvmpipe (LP_NUM_THREADS); default: the cores\n"
+                    "  --threads N  ours and llvmpipe (LP_NUM_THREADS): threads that draw besides\n"
+                    "               the calling one (0: none); default: the cores\n"
                     "  --runs R     frames per renderer and workload (default 5; softpipe 2)\n"
                     "  --only NAME  one workload: solar_t0 solar_t12 solar_t31 dense fill many\n"
                     "  --quick      no softpipe; --no-mesa: ours only (profiling; not kept)\n");

@@ -4,7 +4,8 @@
 ** next item instead of waiting.
 **
 ** A job is done when all its items are claimed and no thread is inside it
-** any more (`busy`, counted under the lock). A thread copies the job's
+** any more (`busy`, changed under the lock; atomic, so that a caller
+** waiting awake can read it without the lock). A thread copies the job's
 ** function and argument under the lock when it joins, so the record can be
 ** reused as soon as the job is done.
 */
@@ -25,7 +26,7 @@ typedef struct pool_job {
     void *ctx;
     int items;
     atomic_int next;            /* the next item to claim */
-    int busy;                   /* threads inside the job (the lock guards it) */
+    atomic_int busy;            /* threads inside the job (changed under the lock) */
     int active;                 /* started and not yet waited for */
 } pool_job;
 
@@ -41,8 +42,9 @@ struct ff_workers {
     int spin;                   /* wait for work awake a while before sleeping */
 };
 
-/* How long a thread out of work stays awake for the next job, when the
-** pool and the caller have a processor each. A thread woken from sleep is
+/* How long a thread out of work stays awake for the next job, and a
+** caller for the end of the job it waits for (finish), when the pool and
+** the caller have a processor each. A thread woken from sleep is
 ** often put on the processor of the thread that woke it, beside it, and
 ** kept there while it is warm in that processor's caches, even with another
 ** processor idle: then a frame is drawn on one processor (seen in make
@@ -65,6 +67,14 @@ static inline void cpu_relax(void)
 #endif
 }
 
+/* One turn of a wait awake (cpu_relax); false once `until` has passed
+** (the clock read every 64 turns: it costs more than a turn). */
+static inline int spinning(unsigned turn, double until)
+{
+    cpu_relax();
+    return (turn & 63) != 0 || now_us() <= until;
+}
+
 /* Waits for a job to be begun, awake for a while, then asleep; with the
 ** lock held. */
 static void wait_for_work(ff_workers *w)
@@ -73,9 +83,7 @@ static void wait_for_work(ff_workers *w)
     if (w->spin) {
         pthread_mutex_unlock(&w->lock);
         const double until = now_us() + SPIN_MICROSECONDS;
-        for (unsigned i = 1; atomic_load(&w->begun) == seen; i++) {
-            cpu_relax();
-            if ((i & 63) == 0 && now_us() > until) break;
+        for (unsigned turn = 1; atomic_load(&w->begun) == seen && spinning(turn, until); turn++) {
         }
         pthread_mutex_lock(&w->lock);
     }
@@ -111,10 +119,21 @@ static void take_part(ff_workers *w, pool_job *j)
     if (--j->busy == 0) pthread_cond_broadcast(&w->finished);
 }
 
-/* Takes part in j and returns once it is done; with the lock held. */
+/* Takes part in j and returns once it is done; with the lock held. The
+** threads still inside it are waited for awake a while first, when the
+** caller has a processor of its own: woken from sleep, it would lose tens
+** of microseconds a wait (60 to 200 seen here, on a virtual machine), and
+** a frame waits so two or three times. */
 static void finish(ff_workers *w, pool_job *j)
 {
     take_part(w, j);
+    if (w->spin && atomic_load(&j->busy) > 0) {
+        pthread_mutex_unlock(&w->lock);
+        const double until = now_us() + SPIN_MICROSECONDS;
+        for (unsigned turn = 1; atomic_load(&j->busy) > 0 && spinning(turn, until); turn++) {
+        }
+        pthread_mutex_lock(&w->lock);
+    }
     while (j->busy > 0) pthread_cond_wait(&w->finished, &w->lock);
     j->active = 0;
 }
@@ -148,6 +167,8 @@ ff_workers *ff_workers_create(int threads)
     pthread_cond_init(&w->finished, NULL);
     atomic_init(&w->background.next, 0);
     atomic_init(&w->caller.next, 0);
+    atomic_init(&w->background.busy, 0);
+    atomic_init(&w->caller.busy, 0);
     atomic_init(&w->begun, 0);
     const long cores = sysconf(_SC_NPROCESSORS_ONLN);
     w->spin = cores > threads;      /* the caller too has a processor */

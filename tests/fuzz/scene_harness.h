@@ -4,9 +4,12 @@
 ** it was found. A folder of stand-in assets (m.3d, a small sphere; t.png, a
 ** 4x4 texture; any other name is a missing file), and one input loaded from
 ** a buffer and, if it loads, drawn at three times (axes at the second,
-** wireframe at the third) on a 24x16 framebuffer, then read back: on the
-** calling thread alone and (one input in four) also with a thread drawing
-** behind it, which must give the same bytes.
+** wireframe at the third) on a 24x16 framebuffer, then read back on the
+** calling thread alone. One input in four is also drawn on a 160x96
+** framebuffer (3 x 2 tiles, the right column and the bottom row partly
+** outside it) twice: on the calling thread alone and with two threads
+** drawing behind it, so tiles are drawn in different orders on different
+** threads; the two must give the same bytes.
 */
 #ifndef FF_SCENE_HARNESS_H
 #define FF_SCENE_HARNESS_H
@@ -45,15 +48,19 @@ static int harness_make_assets(char *dir, char *scene_path, size_t n)
     return 0;
 }
 
+/* The two framebuffer sizes: the small one every input is drawn on, and
+** one of several tiles for the second drawing. */
+enum { HARNESS_W = 24, HARNESS_H = 16, HARNESS_TILED_W = 160, HARNESS_TILED_H = 96 };
+
 /* Draws the loaded scene s at three times (axes at the second, wireframe
-** at the third) on a 24x16 framebuffer with `threads` drawing threads
-** besides this one, and reads it back into rgb. Returns 0, or -1 if no
-** context could be made. */
-static int harness_draw(const ff_scene *s, int threads, uint8_t rgb[24 * 16 * 3])
+** at the third) on a width x height framebuffer with `threads` drawing
+** threads besides this one, and reads it back into rgb. Returns 0, or -1
+** if no context could be made. */
+static int harness_draw(const ff_scene *s, int width, int height, int threads, uint8_t *rgb)
 {
     ff_context *ctx;
     ff_error err;
-    if (ff_context_create(&ctx, 24, 16, &err) != 0) return -1;
+    if (ff_context_create(&ctx, width, height, &err) != 0) return -1;
     ff_set_threads(ctx, threads);
     ff_gl gl;
     ff_gl_ours(&gl, ctx);
@@ -64,11 +71,11 @@ static int harness_draw(const ff_scene *s, int threads, uint8_t rgb[24 * 16 * 3]
             ff_frame f;
             memset(&f, 0, sizeof f);
             f.time = times[i];
-            f.width = 24;
-            f.height = 16;
+            f.width = width;
+            f.height = height;
             f.axes = i == 1;
             f.wireframe = i == 2;
-            ff_scene_default_camera(s, f.time, 1.5, &f.camera);
+            ff_scene_default_camera(s, f.time, (double)width / height, &f.camera);
             ff_scene_draw(s, &gl, &tex, &f);
         }
         ff_scene_textures_free(&tex);
@@ -91,13 +98,16 @@ static int harness_scene(const char *data, size_t size, const char *scene_path, 
     err.msg[0] = '\0';
     if (ff_scene_load_buffer(&s, data, size, scene_path, &opt, &err) != 0)
         return err.msg[0] ? 0 : -1;
-    /* The second drawing (a thread per input, five times the cost) for
+    uint8_t small[HARNESS_W * HARNESS_H * 3];
+    uint8_t alone[HARNESS_TILED_W * HARNESS_TILED_H * 3];
+    uint8_t behind[HARNESS_TILED_W * HARNESS_TILED_H * 3];
+    int ok = harness_draw(&s, HARNESS_W, HARNESS_H, 0, small) == 0;
+    /* The tiled drawings (threads per input, several times the cost) for
     ** one input in four, chosen by its size so a replay does the same. */
-    uint8_t alone[24 * 16 * 3], behind[24 * 16 * 3];
-    const int twice = size % 4 == 0;
-    const int ok = harness_draw(&s, 0, alone) == 0 &&
-                   (!twice || (harness_draw(&s, 1, behind) == 0 &&
-                               memcmp(alone, behind, sizeof alone) == 0));
+    if (ok && size % 4 == 0)
+        ok = harness_draw(&s, HARNESS_TILED_W, HARNESS_TILED_H, 0, alone) == 0 &&
+             harness_draw(&s, HARNESS_TILED_W, HARNESS_TILED_H, 2, behind) == 0 &&
+             memcmp(alone, behind, sizeof alone) == 0;
     ff_scene_free(&s);
     return ok ? 1 : -1;
 }

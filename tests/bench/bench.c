@@ -14,8 +14,9 @@
 ** timed from the first call to the pixels read back (glFinish for Mesa). The
 ** renderers take turns, the order swapped every round, so a neighbour that
 ** loads the machine for a while slows them alike. A turn is three frames,
-** the third one timed; the median of R turns is reported (softpipe: 2 turns
-** of two frames, the second timed). Results are kept in
+** the third one timed; the median of R turns is reported (softpipe: turns
+** of two frames, the second timed; 3 turns when its frame takes under a
+** second, else 2). Results are kept in
 ** build/bench-results/last-tN.txt (N threads) and the previous run's
 ** figures for ours are shown beside the new. BENCH_ROUNDS=1 in the
 ** environment prints ours' time and processor time of every round.
@@ -238,10 +239,13 @@ static double time_frames(const workload *w, const ff_gl *gl, const prepared *p,
     return ms;
 }
 
+/* The median of t[0..n-1] (sorted in place); of an even count, the mean of
+** the middle two (not the upper one, which for softpipe's two turns would
+** be the slower, in our favour). */
 static double median(double *t, int n)
 {
     qsort(t, (size_t)n, sizeof t[0], cmp_double);
-    return t[n / 2];
+    return n % 2 ? t[n / 2] : 0.5 * (t[n / 2 - 1] + t[n / 2]);
 }
 
 /* ---- the Mesa side, in a child process --------------------------------------- */
@@ -358,7 +362,7 @@ static void mesa_stop(mesa_child *c)
 
 int main(int argc, char **argv)
 {
-    int threads = (int)sysconf(_SC_NPROCESSORS_ONLN), runs = 5, quick = 0, no_mesa = 0;
+    int threads = (int)sysconf(_SC_NPROCESSORS_ONLN), runs = 9, quick = 0, no_mesa = 0;
     const char *only = NULL;
     for (int i = 1; i < argc; i++) {
         if (!strcmp(argv[i], "--threads") && i + 1 < argc) threads = atoi(argv[++i]);
@@ -374,7 +378,8 @@ int main(int argc, char **argv)
                     "  frames of fixed workloads, ours and Mesa's taken in turn; medians in ms\n"
                     "  --threads N  ours and llvmpipe (LP_NUM_THREADS): threads that draw besides\n"
                     "               the calling one (0: none); default: the cores\n"
-                    "  --runs R     frames per renderer and workload (default 5; softpipe 2)\n"
+                    "  --runs R     turns per renderer and workload (default 9; softpipe 3 when\n"
+                    "               its frame takes under a second, else 2)\n"
                     "  --only NAME  one workload: solar_t0 solar_t12 solar_t31 dense fill many\n"
                     "  --quick      no softpipe; --no-mesa: ours only (profiling; not kept)\n");
             return help ? 0 : 2;
@@ -393,7 +398,6 @@ int main(int argc, char **argv)
         fprintf(stderr, "bench: cannot start llvmpipe\n");
     if (!quick && !no_mesa && mesa_start(&sp_child, self, "softpipe", 1) != 0)
         fprintf(stderr, "bench: cannot start softpipe\n");
-    const int sp_runs = runs > 2 ? 2 : runs;    /* softpipe takes seconds a frame */
 
     prepare();
     double ours[N_WORKLOADS] = { 0 }, lp[N_WORKLOADS] = { 0 }, sp[N_WORKLOADS] = { 0 };
@@ -427,7 +431,10 @@ int main(int argc, char **argv)
             if (r & 1) t_ours[r] = time_frames(w, &gl, &p, rgb, TURN_FRAMES, &c_ours[r]);
             if ((ms = mesa_frames(&lp_child, w, TURN_FRAMES, &c_lp[n_lp])) >= 0) t_lp[n_lp++] = ms;
             if (!(r & 1)) t_ours[r] = time_frames(w, &gl, &p, rgb, TURN_FRAMES, &c_ours[r]);
-            if (r < sp_runs && (ms = mesa_frames(&sp_child, w, 2, &cpu)) >= 0) t_sp[n_sp++] = ms;
+            /* softpipe takes up to seconds a frame: fewer turns. */
+            const int sp_turns = n_sp > 0 && t_sp[0] < 1000 ? 3 : 2;
+            if (r < sp_turns && (ms = mesa_frames(&sp_child, w, 2, &cpu)) >= 0)
+                t_sp[n_sp++] = ms;
             if (getenv("BENCH_ROUNDS"))     /* each round's figures of ours, for diagnosis */
                 fprintf(stderr, "%s round %d: ours %.2f ms, cpu %.2f\n", w->name, r, t_ours[r],
                         c_ours[r]);

@@ -141,11 +141,18 @@ static void finish(ff_workers *w, pool_job *j)
 static void *thread_main(void *arg)
 {
     ff_workers *w = arg;
+    /* Which job first. When the pool and the caller have a processor each,
+    ** the background one: the next flush waits for it, and the caller does
+    ** its own job meanwhile. When threads outnumber processors, the
+    ** caller's: the caller waits for it, and it is the thread that feeds
+    ** the others (it transforms, sets up and bins), so processor time it
+    ** loses to drawing threads is lost by the whole frame. */
+    pool_job *first = w->spin ? &w->background : &w->caller;
+    pool_job *second = w->spin ? &w->caller : &w->background;
     pthread_mutex_lock(&w->lock);
     while (!w->quit) {
-        /* The background job first: the next flush waits for it. */
-        if (claimable(&w->background)) take_part(w, &w->background);
-        else if (claimable(&w->caller)) take_part(w, &w->caller);
+        if (claimable(first)) take_part(w, first);
+        else if (claimable(second)) take_part(w, second);
         else wait_for_work(w);
     }
     pthread_mutex_unlock(&w->lock);

@@ -9,7 +9,9 @@
 ** Two jobs can be under way at once, as in llvmpipe: one in the background
 ** (the tiles of a flush, drawn while the caller goes on transforming and
 ** setting up the next triangles) and one the caller waits for. The pool's
-** threads take the background job's items first, then the caller's.
+** threads take the background job's items first, then the caller's, when
+** the pool and the caller have a processor each; when threads outnumber
+** processors, the caller's first (workers.c says why).
 */
 #ifndef FF_WORKERS_H
 #define FF_WORKERS_H

@@ -772,18 +772,19 @@ static void free_sinks(ff_context *ctx)
     }
 }
 
-/* The next of the two sets of chunk buffers, once nothing queued refers to
-** it. The last flush that took its triangles may still be being drawn,
-** unless another flush has started since (a flush starts only once the one
-** before it is done). Made when first used. */
-static tri_sink *next_sinks(ff_context *ctx)
+/* Which of the two sets of chunk buffers comes next, once nothing queued
+** refers to it: ctx->sinks[that], or NULL if it cannot be made. The last
+** flush that took its triangles may still be being drawn, unless another
+** flush has started since (a flush starts only once the one before it is
+** done). Made when first used. */
+static int next_sinks(ff_context *ctx)
 {
     const int s = ctx->sinks_next;
     ctx->sinks_next = !s;
     if (ctx->bins.started == ctx->sinks_flush[s]) ff_workers_wait(ctx->workers);
     if (!ctx->sinks[s] && (ctx->sinks[s] = aligned_alloc(64, GROUP_CHUNKS_MAX * sizeof(tri_sink))))
         memset(ctx->sinks[s], 0, GROUP_CHUNKS_MAX * sizeof(tri_sink));
-    return ctx->sinks[s];
+    return s;
 }
 
 static void run_chunks(ff_context *ctx, const chunk *chunks, size_t n)
@@ -795,8 +796,8 @@ static void run_chunks(ff_context *ctx, const chunk *chunks, size_t n)
             triangles += chunks[c + m].last - chunks[c + m].first;
         /* The buffers are kept for the next group and draw call: allocating
         ** and first touching them again each time cost page faults. */
-        const int set = ctx->sinks_next;
-        tri_sink *sinks = next_sinks(ctx);
+        const int set = next_sinks(ctx);
+        tri_sink *sinks = ctx->sinks[set];
         if (sinks) {
             chunk_job job = { chunks + c, sinks };
             ff_workers_run(ctx->workers, run_chunk, &job, (int)m);

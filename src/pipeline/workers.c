@@ -39,7 +39,10 @@ struct ff_workers {
     int quit;
     pool_job background, caller;
     atomic_uint begun;          /* jobs begun so far */
-    int spin;                   /* wait for work awake a while before sleeping */
+    /* The pool and the caller have a processor each (cores > threads): then
+    ** a thread waits awake a while before it sleeps, and the pool takes the
+    ** background job first (thread_main). */
+    int processor_each;
 };
 
 /* How long a thread out of work stays awake for the next job, and a
@@ -80,7 +83,7 @@ static inline int spinning(unsigned turn, double until)
 static void wait_for_work(ff_workers *w)
 {
     const unsigned seen = atomic_load(&w->begun);
-    if (w->spin) {
+    if (w->processor_each) {
         pthread_mutex_unlock(&w->lock);
         const double until = now_us() + SPIN_MICROSECONDS;
         for (unsigned turn = 1; atomic_load(&w->begun) == seen && spinning(turn, until); turn++) {
@@ -127,7 +130,7 @@ static void take_part(ff_workers *w, pool_job *j)
 static void finish(ff_workers *w, pool_job *j)
 {
     take_part(w, j);
-    if (w->spin && atomic_load(&j->busy) > 0) {
+    if (w->processor_each && atomic_load(&j->busy) > 0) {
         pthread_mutex_unlock(&w->lock);
         const double until = now_us() + SPIN_MICROSECONDS;
         for (unsigned turn = 1; atomic_load(&j->busy) > 0 && spinning(turn, until); turn++) {
@@ -147,8 +150,8 @@ static void *thread_main(void *arg)
     ** caller's: the caller waits for it, and it is the thread that feeds
     ** the others (it transforms, sets up and bins), so processor time it
     ** loses to drawing threads is lost by the whole frame. */
-    pool_job *first = w->spin ? &w->background : &w->caller;
-    pool_job *second = w->spin ? &w->caller : &w->background;
+    pool_job *first = w->processor_each ? &w->background : &w->caller;
+    pool_job *second = w->processor_each ? &w->caller : &w->background;
     pthread_mutex_lock(&w->lock);
     while (!w->quit) {
         if (claimable(first)) take_part(w, first);
@@ -178,7 +181,7 @@ ff_workers *ff_workers_create(int threads)
     atomic_init(&w->caller.busy, 0);
     atomic_init(&w->begun, 0);
     const long cores = sysconf(_SC_NPROCESSORS_ONLN);
-    w->spin = cores > threads;      /* the caller too has a processor */
+    w->processor_each = cores > threads;
     for (int i = 0; i < threads; i++) {
         if (pthread_create(&w->threads[i], NULL, thread_main, w) != 0) break;
         w->count++;

@@ -87,9 +87,9 @@ static int harness_draw(const ff_scene *s, int width, int height, int threads, u
 
 /* Returns 1 if the input loaded (and was drawn), 0 if it was refused with
 ** a message, -1 if it was refused without one (a bug), no context could
-** be made, or the frame drawn on the calling thread alone and the one
-** drawn with a thread behind it differ (a bug: the bytes never depend on
-** the threads). */
+** be made, or the tiled frame drawn on the calling thread alone and the
+** one drawn with two threads behind it differ (a bug: the bytes never
+** depend on the threads). */
 static int harness_scene(const char *data, size_t size, const char *scene_path, int lenient)
 {
     ff_load_options opt = { lenient, NULL };

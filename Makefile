@@ -201,7 +201,7 @@ golden: $(BUILD)/render-frame $(BUILD)/imgcmp models
 # The threaded paths under ThreadSanitizer: scenes rendered on 1 and 3
 # threads (drawing behind the caller), and the unit tests that draw on
 # several threads (flushes drawn while the next is binned, in order).
-TSAN_TESTS := test_raster test_draw_index
+TSAN_TESTS := test_raster test_draw_index test_workers
 check-tsan: models
 	$(MAKE) BUILD=$(BUILD)/tsan SAN="-fsanitize=thread" CFLAGS="-O1 -g" $(BUILD)/tsan/render-frame \
 	    $(TSAN_TESTS:%=$(BUILD)/tsan/tests/%)

@@ -109,7 +109,7 @@ void ff_set_threads(ff_context *ctx, int threads)
     if (threads == ctx->threads) return;
     ff_bins_finish(ctx);
     ff_workers_destroy(ctx->workers);
-    ctx->workers = ff_workers_create(threads);
+    ctx->workers = ff_workers_create(threads, 0);
     ctx->threads = ctx->workers ? threads : 0;
 }
 int ff_context_height(const ff_context *ctx) { return ctx->height; }

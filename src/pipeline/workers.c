@@ -8,6 +8,19 @@
 ** waiting awake can read it without the lock). A thread copies the job's
 ** function and argument under the lock when it joins, so the record can be
 ** reused as soon as the job is done.
+**
+** At most `processors` of the pool's threads and the caller are awake at
+** once (`awake`): working in a job, or waiting awake for one. The caller
+** counts whenever it is not asleep, since it is then doing its own work
+** (transforming, binning) or drawing. A pool thread takes a place before it
+** joins a job and gives it up when it leaves, or between two items when the
+** caller has woken and the count is over. Why: with more threads than
+** processors, the system shares them out in slices of milliseconds, longer
+** than a whole frame here, so a thread put off a processor in the middle of
+** a tile, or the caller put off in the middle of binning, holds up every
+** other thread for its slice (on 2 processors, a Solar System frame took
+** 2.9 ms with 3 threads, against 2.5 with 2: medians of eleven make bench
+** runs).
 */
 #define _POSIX_C_SOURCE 200809L
 #include "workers.h"
@@ -34,26 +47,26 @@ struct ff_workers {
     int count;                  /* threads in the pool (the caller not counted) */
     pthread_t *threads;
     pthread_mutex_t lock;
-    pthread_cond_t wake;        /* a job has items to claim, or quit */
+    pthread_cond_t wake;        /* a job has items to claim, a place is free, or quit */
     pthread_cond_t finished;    /* a thread left a job */
     int quit;
     pool_job background, caller;
     atomic_uint begun;          /* jobs begun so far */
-    /* The pool and the caller have a processor each (cores > threads): then
-    ** a thread waits awake a while before it sleeps, and the pool takes the
-    ** background job first (thread_main). */
-    int processor_each;
+    int processors;             /* threads that may be awake at once, the caller included */
+    atomic_int awake;           /* threads awake now, the caller included (see above) */
 };
 
 /* How long a thread out of work stays awake for the next job, and a
-** caller for the end of the job it waits for (finish), when the pool and
-** the caller have a processor each. A thread woken from sleep is
-** often put on the processor of the thread that woke it, beside it, and
-** kept there while it is warm in that processor's caches, even with another
-** processor idle: then a frame is drawn on one processor (seen in make
-** bench for rounds on end after another renderer's turn). Awake, it keeps
-** its own. Not done when threads outnumber processors: there the wait
-** would take time from a thread with work. */
+** caller for the end of the job it waits for (finish). A thread woken from
+** sleep is often put on the processor of the thread that woke it, beside
+** it, and kept there while it is warm in that processor's caches, even
+** with another processor idle: then a frame is drawn on one processor
+** (seen in make bench for rounds on end after another renderer's turn).
+** Awake, it keeps its own. Woken from sleep, a waiting caller also loses
+** tens of microseconds (60 to 200 seen here, on a virtual machine), and a
+** frame waits so two or three times. Only a thread that holds a place
+** waits awake, so the wait never takes a processor from a thread with
+** work. */
 #define SPIN_MICROSECONDS 300
 
 static double now_us(void)
@@ -78,19 +91,23 @@ static inline int spinning(unsigned turn, double until)
     return (turn & 63) != 0 || now_us() <= until;
 }
 
-/* Waits for a job to be begun, awake for a while, then asleep; with the
-** lock held. */
-static void wait_for_work(ff_workers *w)
+/* Takes a place among the awake threads, if one is free. */
+static int take_place(ff_workers *w)
 {
-    const unsigned seen = atomic_load(&w->begun);
-    if (w->processor_each) {
-        pthread_mutex_unlock(&w->lock);
-        const double until = now_us() + SPIN_MICROSECONDS;
-        for (unsigned turn = 1; atomic_load(&w->begun) == seen && spinning(turn, until); turn++) {
-        }
-        pthread_mutex_lock(&w->lock);
-    }
-    if (atomic_load(&w->begun) == seen && !w->quit) pthread_cond_wait(&w->wake, &w->lock);
+    int n = atomic_load(&w->awake);
+    while (n < w->processors)
+        if (atomic_compare_exchange_weak(&w->awake, &n, n + 1)) return 1;
+    return 0;
+}
+
+/* Gives up a place if more threads are awake than processors (the caller
+** has woken); true if it did. */
+static int yield_place(ff_workers *w)
+{
+    int n = atomic_load(&w->awake);
+    while (n > w->processors)
+        if (atomic_compare_exchange_weak(&w->awake, &n, n - 1)) return 1;
+    return 0;
 }
 
 static int claimable(pool_job *j)
@@ -98,71 +115,95 @@ static int claimable(pool_job *j)
     return j->active && atomic_load(&j->next) < j->items;
 }
 
-/* Runs items of j until none is left to claim. Called with the lock not held,
-** after joining (busy counted). */
-static void drain(pool_job *j, ff_job_fn fn, void *ctx, int items)
+/* Waits for a job to be begun or a place to be freed, with the lock held:
+** awake for a while if there is no work and a place is free, then asleep. */
+static void wait_for_work(ff_workers *w, int work_waiting)
+{
+    const unsigned seen = atomic_load(&w->begun);
+    if (!work_waiting && take_place(w)) {
+        pthread_mutex_unlock(&w->lock);
+        const double until = now_us() + SPIN_MICROSECONDS;
+        for (unsigned turn = 1; atomic_load(&w->begun) == seen &&
+                                atomic_load(&w->awake) <= w->processors && spinning(turn, until);
+             turn++) {
+        }
+        atomic_fetch_sub(&w->awake, 1);
+        pthread_mutex_lock(&w->lock);
+    }
+    if (atomic_load(&w->begun) == seen && !w->quit) pthread_cond_wait(&w->wake, &w->lock);
+}
+
+/* Runs items of j until none is left to claim, or until the pool thread
+** running it gives up its place (pool: it holds one). Called with the lock
+** not held, after joining (busy counted). True if the thread still holds
+** its place. */
+static int drain(ff_workers *w, pool_job *j, ff_job_fn fn, void *ctx, int items, int pool)
 {
     for (;;) {
+        if (pool && yield_place(w)) return 0;
         const int i = atomic_fetch_add(&j->next, 1);
-        if (i >= items) return;
+        if (i >= items) return 1;
         fn(ctx, i);
     }
 }
 
-/* Joins j, runs what is left of it and leaves; with the lock held. */
-static void take_part(ff_workers *w, pool_job *j)
+/* Joins j, runs what is left of it (or as much as its place allows) and
+** leaves; with the lock held. A pool thread holds a place on entry and
+** has given it up on return. */
+static void take_part(ff_workers *w, pool_job *j, int pool)
 {
     j->busy++;
     const ff_job_fn fn = j->fn;
     void *ctx = j->ctx;
     const int items = j->items;
     pthread_mutex_unlock(&w->lock);
-    drain(j, fn, ctx, items);
+    const int placed = drain(w, j, fn, ctx, items, pool);
     pthread_mutex_lock(&w->lock);
+    if (pool && placed) atomic_fetch_sub(&w->awake, 1);
     if (--j->busy == 0) pthread_cond_broadcast(&w->finished);
 }
 
-/* Takes part in j and returns once it is done; with the lock held. The
-** threads still inside it are waited for awake a while first, when the
-** caller has a processor of its own: woken from sleep, it would lose tens
-** of microseconds a wait (60 to 200 seen here, on a virtual machine), and
-** a frame waits so two or three times. */
+/* The caller takes part in j and returns once it is done; with the lock
+** held. The threads still inside it are waited for awake a while first
+** (unless more threads are awake than processors), then asleep, and asleep
+** the caller's place is free for a pool thread to take the other job. */
 static void finish(ff_workers *w, pool_job *j)
 {
-    take_part(w, j);
-    if (w->processor_each && atomic_load(&j->busy) > 0) {
+    take_part(w, j, 0);
+    if (atomic_load(&j->busy) > 0 && atomic_load(&w->awake) <= w->processors) {
         pthread_mutex_unlock(&w->lock);
         const double until = now_us() + SPIN_MICROSECONDS;
         for (unsigned turn = 1; atomic_load(&j->busy) > 0 && spinning(turn, until); turn++) {
         }
         pthread_mutex_lock(&w->lock);
     }
-    while (j->busy > 0) pthread_cond_wait(&w->finished, &w->lock);
+    while (j->busy > 0) {
+        atomic_fetch_sub(&w->awake, 1);
+        pthread_cond_signal(&w->wake);        /* a thread for the other job, if any */
+        pthread_cond_wait(&w->finished, &w->lock);
+        atomic_fetch_add(&w->awake, 1);
+    }
     j->active = 0;
 }
 
 static void *thread_main(void *arg)
 {
     ff_workers *w = arg;
-    /* Which job first. When the pool and the caller have a processor each,
-    ** the background one: the next flush waits for it, and the caller does
-    ** its own job meanwhile. When threads outnumber processors, the
-    ** caller's: the caller waits for it, and it is the thread that feeds
-    ** the others (it transforms, sets up and bins), so processor time it
-    ** loses to drawing threads is lost by the whole frame. */
-    pool_job *first = w->processor_each ? &w->background : &w->caller;
-    pool_job *second = w->processor_each ? &w->caller : &w->background;
+    /* The background job first: the next flush waits for it, and the
+    ** caller does its own job meanwhile. */
     pthread_mutex_lock(&w->lock);
     while (!w->quit) {
-        if (claimable(first)) take_part(w, first);
-        else if (claimable(second)) take_part(w, second);
-        else wait_for_work(w);
+        pool_job *j = claimable(&w->background) ? &w->background
+                      : claimable(&w->caller)   ? &w->caller
+                                                : NULL;
+        if (j && take_place(w)) take_part(w, j, 1);
+        else wait_for_work(w, j != NULL);
     }
     pthread_mutex_unlock(&w->lock);
     return NULL;
 }
 
-ff_workers *ff_workers_create(int threads)
+ff_workers *ff_workers_create(int threads, int processors)
 {
     if (threads < 1) return NULL;
     ff_workers *w = calloc(1, sizeof *w);
@@ -180,8 +221,9 @@ ff_workers *ff_workers_create(int threads)
     atomic_init(&w->background.busy, 0);
     atomic_init(&w->caller.busy, 0);
     atomic_init(&w->begun, 0);
-    const long cores = sysconf(_SC_NPROCESSORS_ONLN);
-    w->processor_each = cores > threads;
+    if (processors < 1) processors = (int)sysconf(_SC_NPROCESSORS_ONLN);
+    w->processors = processors < 1 ? 1 : processors;
+    atomic_init(&w->awake, 1);          /* the caller */
     for (int i = 0; i < threads; i++) {
         if (pthread_create(&w->threads[i], NULL, thread_main, w) != 0) break;
         w->count++;
@@ -202,7 +244,11 @@ static void begin(ff_workers *w, pool_job *j, ff_job_fn fn, void *ctx, int items
     atomic_store(&j->next, 0);
     j->active = 1;
     atomic_fetch_add(&w->begun, 1);
-    pthread_cond_broadcast(&w->wake);
+    /* Threads waiting awake see `begun` change; of those asleep, as many
+    ** are woken as there are free places (waking more would only have them
+    ** take a processor from a thread at work, to find no place and sleep). */
+    for (int free = w->processors - atomic_load(&w->awake); free > 0; free--)
+        pthread_cond_signal(&w->wake);
 }
 
 void ff_workers_run(ff_workers *w, ff_job_fn job, void *ctx, int items)

@@ -9,9 +9,12 @@
 ** Two jobs can be under way at once, as in llvmpipe: one in the background
 ** (the tiles of a flush, drawn while the caller goes on transforming and
 ** setting up the next triangles) and one the caller waits for. The pool's
-** threads take the background job's items first, then the caller's, when
-** the pool and the caller have a processor each; when threads outnumber
-** processors, the caller's first (workers.c says why).
+** threads take the background job's items first, then the caller's.
+**
+** However many threads the pool has, no more of them and the caller are
+** awake at once than there are processors (workers.c says why): a pool
+** larger than the processors less one takes turns, and the caller's
+** own work comes first.
 */
 #ifndef FF_WORKERS_H
 #define FF_WORKERS_H
@@ -19,9 +22,11 @@
 typedef struct ff_workers ff_workers;
 typedef void (*ff_job_fn)(void *ctx, int item);
 
-/* A pool of `threads` threads besides the caller's; NULL if threads < 1 or
-** none can be started, and then every job runs on the caller, at once. */
-ff_workers *ff_workers_create(int threads);
+/* A pool of `threads` threads besides the caller's, of which `processors`,
+** the caller included, may be awake at once (< 1: the processors online);
+** NULL if threads < 1 or none can be started, and then every job runs on
+** the caller, at once. */
+ff_workers *ff_workers_create(int threads, int processors);
 void ff_workers_destroy(ff_workers *w);
 
 /* Runs the job on the pool and the caller; returns when every item is done. */

@@ -12,8 +12,8 @@
 ** centres of the quad, covered or not, for its level of detail. The colour is
 ** rounded to 8 bits as Mesa does.
 **
-** Where the processor has AVX2, two neighbouring quads of a textured
-** triangle are shaded at once (shade2, texture.c's ff_texture_sample_quads2),
+** Where the processor has AVX2, the quads of a textured triangle's block are
+** shaded two at a time (shade2, texture.c's ff_texture_sample_quads2),
 ** each in one half of 256-bit registers, by the same operations lane for
 ** lane: a frame is the same bytes on any x86-64 (make check-narrow).
 */
@@ -127,6 +127,14 @@ static inline void store_quad(const ff_fragment_target *t, size_t row0, v4u pack
     if (mask & 8) p1[1] = packed[3];
 }
 
+/* A quad to shade: its top-left pixel (qx, qy), that pixel's buffer
+** element, and the pixels to write. */
+typedef struct quad_at {
+    float qx, qy;
+    size_t row0;
+    unsigned mask;
+} quad_at;
+
 /* Colour (and texture) of the pixels in mask, written to the buffer. The
 ** four channels are written out one by one, not looped over: so they stay
 ** in registers. */
@@ -160,10 +168,9 @@ static void shade(const ff_fragment_target *t, const ff_tri *tri, const quad_pla
 }
 
 #if FF_WIDE
-/* shade for two neighbouring quads, at (qx, qy) and (qx + 2, qy), in the
-** two halves of 256-bit registers (AVX2): the same operations on each
-** lane as shade does, so the same bytes. Textured triangles only: that is
-** where it pays. */
+/* shade for two quads of a block, in the two halves of 256-bit registers
+** (AVX2): the same operations on each lane as shade does, so the same
+** bytes. Textured triangles only: that is where it pays. */
 typedef float v8f __attribute__((vector_size(32)));
 typedef int32_t v8i __attribute__((vector_size(32)));
 typedef uint32_t v8u __attribute__((vector_size(32)));
@@ -190,27 +197,27 @@ static inline v8u unorm8_channel8(v8f c, int ch)
 }
 
 __attribute__((target("avx2")))
-static void shade2(const ff_fragment_target *t, const ff_tri *tri, const quad_planes *qp, float qx,
-                   float qy, size_t row0, unsigned mask_a, unsigned mask_b)
+static void shade2(const ff_fragment_target *t, const ff_tri *tri, const quad_planes *qp,
+                   const quad_at *qa, const quad_at *qb)
 {
-    const float qx_b = qx + 2.0f;
-    const v8f q = join(eval4(&qp->q, qx, qy), eval4(&qp->q, qx_b, qy));
+#define BOTH(p) join(eval4(p, qa->qx, qa->qy), eval4(p, qb->qx, qb->qy))
+    const v8f q = BOTH(&qp->q);
     v8f r, g, b, a;
     if (qp->flat) {
         r = join(qp->rgba[0], qp->rgba[0]), g = join(qp->rgba[1], qp->rgba[1]);
         b = join(qp->rgba[2], qp->rgba[2]), a = join(qp->rgba[3], qp->rgba[3]);
     } else {
-#define CHANNEL(c) (join(eval4(&qp->color[c], qx, qy), eval4(&qp->color[c], qx_b, qy)) / q)
-        r = CHANNEL(0), g = CHANNEL(1), b = CHANNEL(2), a = CHANNEL(3);
-#undef CHANNEL
+        r = BOTH(&qp->color[0]) / q, g = BOTH(&qp->color[1]) / q;
+        b = BOTH(&qp->color[2]) / q, a = BOTH(&qp->color[3]) / q;
     }
-    const v8f s = join(eval4(&qp->s, qx, qy), eval4(&qp->s, qx_b, qy)) / q;
-    const v8f tt = join(eval4(&qp->t, qx, qy), eval4(&qp->t, qx_b, qy)) / q;
+    const v8f s = BOTH(&qp->s) / q;
+    const v8f tt = BOTH(&qp->t) / q;
+#undef BOTH
     float sv[8], tv[8];
     memcpy(sv, &s, sizeof sv);
     memcpy(tv, &tt, sizeof tv);
     v8u texels;
-    ff_texture_sample_quads2(tri->texture, sv, tv, mask_a, mask_b, (uint32_t *)&texels);
+    ff_texture_sample_quads2(tri->texture, sv, tv, qa->mask, qb->mask, (uint32_t *)&texels);
     const v8f tr = texel_channel8(texels, 0), tg = texel_channel8(texels, 1);
     const v8f tb = texel_channel8(texels, 2), ta = texel_channel8(texels, 3);
     if (tri->tex_env == FF_REPLACE) {
@@ -222,8 +229,8 @@ static void shade2(const ff_fragment_target *t, const ff_tri *tri, const quad_pl
                        unorm8_channel8(a, 3);
     v4u quad[2];
     memcpy(quad, &packed, sizeof quad);
-    store_quad(t, row0, quad[0], mask_a);
-    store_quad(t, row0 + 2, quad[1], mask_b);
+    store_quad(t, qa->row0, quad[0], qa->mask);
+    store_quad(t, qb->row0, quad[1], qb->mask);
 }
 #endif
 
@@ -295,33 +302,28 @@ void ff_fragment_block(void *target, const ff_tri *tri, int bx, int by, uint64_t
         const v4f q = eval4(&qp.q, (float)bx, (float)by);
         for (int ch = 0; ch < 4; ch++) qp.rgba[ch] = eval4(&qp.color[ch], (float)bx, (float)by) / q;
     }
+    /* The quads with pixels left to shade, in order. */
+    quad_at todo[16];
+    int n = 0;
     for (int row = 0; row < 4; row++) {
         if (!((covered >> (16 * row)) & 0xFFFFu)) continue;
         const int fy = by + 2 * row;
-        const float qy = (float)fy;
-        unsigned masks[4];
         for (int col = 0; col < 4; col++) {
             unsigned mask = FF_QUAD_MASK(covered, 4 * row + col);
-            if (mask && tri->depth_test && !block_tested) {
-                const int fx = bx + 2 * col;
-                mask = depth_test(t, &qp.z, (float)fx, qy, (size_t)fy * (size_t)t->width + (size_t)fx,
-                                  mask);
-            }
-            masks[col] = mask;
-        }
-        for (int col = 0; col < 4; col++) {
-            if (!masks[col]) continue;
+            if (!mask) continue;
             const int fx = bx + 2 * col;
             const size_t row0 = (size_t)fy * (size_t)t->width + (size_t)fx;
-#if FF_WIDE
-            /* Two neighbouring quads with pixels to shade: at once. */
-            if (t->wide && tri->texture && (col & 1) == 0 && masks[col + 1]) {
-                shade2(t, tri, &qp, (float)fx, qy, row0, masks[col], masks[col + 1]);
-                col++;
-                continue;
-            }
-#endif
-            shade(t, tri, &qp, (float)fx, qy, row0, masks[col]);
+            if (tri->depth_test && !block_tested)
+                mask = depth_test(t, &qp.z, (float)fx, (float)fy, row0, mask);
+            if (mask) todo[n++] = (quad_at){ (float)fx, (float)fy, row0, mask };
         }
     }
+    int k = 0;
+#if FF_WIDE
+    /* Two at a time where that pays, neighbours or not: each quad's values
+    ** come from its own position alone, so the pairing changes no bit. */
+    if (t->wide && tri->texture)
+        for (; k + 1 < n; k += 2) shade2(t, tri, &qp, &todo[k], &todo[k + 1]);
+#endif
+    for (; k < n; k++) shade(t, tri, &qp, todo[k].qx, todo[k].qy, todo[k].row0, todo[k].mask);
 }

@@ -331,9 +331,11 @@ v4u ff_texture_sample_quad(const ff_texture *tex, v4f s, v4f t, unsigned mask)
 ** quad b in the upper: every AVX2 instruction used here works on each
 ** 128-bit half as its SSE2 namesake does on a whole register, so each quad
 ** gets the very bits it would get alone. Taken when both quads choose the
-** same levels, bilinear, power-of-two GL_REPEAT, with two or more pixels
-** covered each and no footprint wrapping at the right edge; otherwise the
-** quads go one by one, at the levels already chosen. */
+** same levels, bilinear, power-of-two GL_REPEAT, and no footprint wraps at
+** the right edge, however few pixels each has to shade (all eight are
+** filtered; a quad alone with one pixel goes pixel by pixel, but the pair
+** costs less than a quad alone); otherwise the quads go one by one, at the
+** levels already chosen. */
 
 /* spread_weights for two quads: each half as the SSE2 version makes it. */
 __attribute__((target("avx2")))
@@ -422,14 +424,12 @@ static inline int linear8_repeat_pow2(const ff_mip_level *l, __m256 s, __m256 t,
 }
 
 /* The two quads at once, when they sample the same levels, bilinear, on
-** power-of-two GL_REPEAT levels, with two or more pixels each (as
-** sample_level4 would take linear4_repeat_pow2 for each); 0 otherwise. */
+** power-of-two GL_REPEAT levels; 0 otherwise. */
 __attribute__((target("avx2")))
 static int sample_both(const ff_texture *tex, const level_choice c[2], const float s[8],
-                       const float t[8], unsigned mask_a, unsigned mask_b, uint32_t out[8])
+                       const float t[8], uint32_t out[8])
 {
     const level_choice ca = c[0], cb = c[1];
-    if (!(mask_a & (mask_a - 1)) || !(mask_b & (mask_b - 1))) return 0;
     if (!ca.linear || !cb.linear || ca.level_a != cb.level_a || ca.level_b != cb.level_b ||
         !repeat_pow2(tex, ca.level_a) || (ca.level_b >= 0 && !repeat_pow2(tex, ca.level_b)))
         return 0;
@@ -486,7 +486,7 @@ void ff_texture_sample_quads2(const ff_texture *tex, const float s[8], const flo
         c[0] = choose_levels(tex, rho2_a);
         c[1] = choose_levels(tex, rho2_b);
     }
-    if (!sample_both(tex, c, s, t, mask_a, mask_b, out)) sample_each(tex, c, s, t, mask_a, mask_b, out);
+    if (!sample_both(tex, c, s, t, out)) sample_each(tex, c, s, t, mask_a, mask_b, out);
 }
 #endif
 

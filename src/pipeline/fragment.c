@@ -139,8 +139,11 @@ typedef struct quad_at {
 ** four channels are written out one by one, not looped over: so they stay
 ** in registers. */
 static void shade(const ff_fragment_target *t, const ff_tri *tri, const quad_planes *qp,
-                  float qx, float qy, size_t row0, unsigned mask)
+                  const quad_at *at)
 {
+    const float qx = at->qx, qy = at->qy;
+    const size_t row0 = at->row0;
+    const unsigned mask = at->mask;
     const v4f q = eval4(&qp->q, qx, qy);
     v4f r, g, b, a;
     if (qp->flat) {
@@ -198,9 +201,11 @@ static inline v8u unorm8_channel8(v8f c, int ch)
 
 __attribute__((target("avx2")))
 static void shade2(const ff_fragment_target *t, const ff_tri *tri, const quad_planes *qp,
-                   const quad_at *qa, const quad_at *qb)
+                   float qx_a, float qy_a, float qx_b, float qy_b, size_t row0_a, size_t row0_b,
+                   unsigned masks)
 {
-#define BOTH(p) join(eval4(p, qa->qx, qa->qy), eval4(p, qb->qx, qb->qy))
+    const unsigned mask_a = masks & 0xFu, mask_b = masks >> 4;
+#define BOTH(p) join(eval4(p, qx_a, qy_a), eval4(p, qx_b, qy_b))
     const v8f q = BOTH(&qp->q);
     v8f r, g, b, a;
     if (qp->flat) {
@@ -217,7 +222,7 @@ static void shade2(const ff_fragment_target *t, const ff_tri *tri, const quad_pl
     memcpy(sv, &s, sizeof sv);
     memcpy(tv, &tt, sizeof tv);
     v8u texels;
-    ff_texture_sample_quads2(tri->texture, sv, tv, qa->mask, qb->mask, (uint32_t *)&texels);
+    ff_texture_sample_quads2(tri->texture, sv, tv, mask_a, mask_b, (uint32_t *)&texels);
     const v8f tr = texel_channel8(texels, 0), tg = texel_channel8(texels, 1);
     const v8f tb = texel_channel8(texels, 2), ta = texel_channel8(texels, 3);
     if (tri->tex_env == FF_REPLACE) {
@@ -229,8 +234,8 @@ static void shade2(const ff_fragment_target *t, const ff_tri *tri, const quad_pl
                        unorm8_channel8(a, 3);
     v4u quad[2];
     memcpy(quad, &packed, sizeof quad);
-    store_quad(t, qa->row0, quad[0], qa->mask);
-    store_quad(t, qb->row0, quad[1], qb->mask);
+    store_quad(t, row0_a, quad[0], mask_a);
+    store_quad(t, row0_b, quad[1], mask_b);
 }
 #endif
 
@@ -302,28 +307,53 @@ void ff_fragment_block(void *target, const ff_tri *tri, int bx, int by, uint64_t
         const v4f q = eval4(&qp.q, (float)bx, (float)by);
         for (int ch = 0; ch < 4; ch++) qp.rgba[ch] = eval4(&qp.color[ch], (float)bx, (float)by) / q;
     }
-    /* The quads with pixels left to shade, in order. */
-    quad_at todo[16];
-    int n = 0;
+#if FF_WIDE
+    /* Textured quads go two at a time: neighbours in a row where both have
+    ** pixels to shade, and the others as they come, each waiting for the
+    ** next. Each quad's values come from its own position alone, so the
+    ** pairing changes no bit. */
+    const int paired = t->wide && tri->texture != NULL;
+    quad_at waiting = { 0, 0, 0, 0 };
+#endif
     for (int row = 0; row < 4; row++) {
         if (!((covered >> (16 * row)) & 0xFFFFu)) continue;
         const int fy = by + 2 * row;
+        const float qy = (float)fy;
+        unsigned masks[4];
         for (int col = 0; col < 4; col++) {
             unsigned mask = FF_QUAD_MASK(covered, 4 * row + col);
-            if (!mask) continue;
+            if (mask && tri->depth_test && !block_tested) {
+                const int fx = bx + 2 * col;
+                mask = depth_test(t, &qp.z, (float)fx, qy, (size_t)fy * (size_t)t->width + (size_t)fx,
+                                  mask);
+            }
+            masks[col] = mask;
+        }
+        for (int col = 0; col < 4; col++) {
+            if (!masks[col]) continue;
             const int fx = bx + 2 * col;
             const size_t row0 = (size_t)fy * (size_t)t->width + (size_t)fx;
-            if (tri->depth_test && !block_tested)
-                mask = depth_test(t, &qp.z, (float)fx, (float)fy, row0, mask);
-            if (mask) todo[n++] = (quad_at){ (float)fx, (float)fy, row0, mask };
+            const quad_at quad = { (float)fx, qy, row0, masks[col] };
+#if FF_WIDE
+            if (paired) {
+                if ((col & 1) == 0 && masks[col + 1]) {
+                    shade2(t, tri, &qp, quad.qx, qy, quad.qx + 2.0f, qy, row0, row0 + 2,
+                           masks[col] | masks[col + 1] << 4);
+                    col++;
+                } else if (waiting.mask) {
+                    shade2(t, tri, &qp, waiting.qx, waiting.qy, quad.qx, qy, waiting.row0, row0,
+                           waiting.mask | quad.mask << 4);
+                    waiting.mask = 0;
+                } else {
+                    waiting = quad;
+                }
+                continue;
+            }
+#endif
+            shade(t, tri, &qp, &quad);
         }
     }
-    int k = 0;
 #if FF_WIDE
-    /* Two at a time where that pays, neighbours or not: each quad's values
-    ** come from its own position alone, so the pairing changes no bit. */
-    if (t->wide && tri->texture)
-        for (; k + 1 < n; k += 2) shade2(t, tri, &qp, &todo[k], &todo[k + 1]);
+    if (waiting.mask) shade(t, tri, &qp, &waiting);
 #endif
-    for (; k < n; k++) shade(t, tri, &qp, todo[k].qx, todo[k].qy, todo[k].row0, todo[k].mask);
 }

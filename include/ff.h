@@ -81,7 +81,9 @@ int ff_context_height(const ff_context *ctx);
 ** caller's). With N >= 1, a flush is drawn on those N in the background,
 ** while the caller goes on with the vertex stage and binning (llvmpipe's
 ** model: its LP_NUM_THREADS counts the same threads); the caller also
-** takes part when it would otherwise wait. Output bytes do not depend on it. */
+** takes part when it would otherwise wait. No more of them and the caller
+** are at work at once than the machine has processors online: a larger pool
+** takes turns. Output bytes do not depend on it. */
 void ff_set_threads(ff_context *ctx, int threads);
 
 void ff_clear_color(ff_context *ctx, float r, float g, float b, float a);

@@ -10,7 +10,10 @@
 ** for softpipe), since Mesa reads GALLIUM_DRIVER and LP_NUM_THREADS once,
 ** when it starts; llvmpipe gets the same thread count as we do: both count
 ** the threads that draw tiles, besides the one that makes the calls (which
-** transforms and bins meanwhile; 0: all on that one). A frame is
+** transforms and bins meanwhile; 0: all on that one). Ours never has more
+** of its threads at work at once than there are processors (workers.c):
+** on 2 cores at 2 threads, two of our three are at work at a time (as
+** llvmpipe has its two drawing while its calling thread waits). A frame is
 ** timed from the first call to the pixels read back (glFinish for Mesa). The
 ** renderers take turns, the order swapped every round, so a neighbour that
 ** loads the machine for a while slows them alike. A turn is three frames,
@@ -475,7 +478,8 @@ int main(int argc, char **argv)
     printf("threads: %d (ours: --threads %d, llvmpipe: LP_NUM_THREADS=%d); softpipe is "
            "single-threaded\n"
            "(cpu: processor ms per frame, all the process's threads; ours and llvmpipe draw on\n"
-           " that many threads besides the one that makes the calls, which bins meanwhile)\n",
+           " that many threads besides the one that makes the calls, which bins meanwhile;\n"
+           " ours has at most as many at work at once as there are cores)\n",
            threads, threads, threads);
     printf("%-10s %8s %7s %9s %7s %9s %9s %9s %9s %8s %10s\n", "workload", "ours ms", "cpu",
            "llvmpipe", "cpu", "softpipe", "/llvmpipe", "/softpipe", "Mtri/s", "Mpix/s", "last ours");

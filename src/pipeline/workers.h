@@ -12,9 +12,9 @@
 ** threads take the background job's items first, then the caller's.
 **
 ** However many threads the pool has, no more of them and the caller are
-** awake at once than there are processors (workers.c says why): a pool
-** larger than the processors less one takes turns, and the caller's
-** own work comes first.
+** awake at once than there are processors (workers.c says why): the
+** caller counts as one whenever it is not asleep, and a pool larger than
+** the processors less one takes turns.
 */
 #ifndef FF_WORKERS_H
 #define FF_WORKERS_H

@@ -446,6 +446,91 @@ static void test_lazy_clear(void **state)
     }
 }
 
+/* Small triangles of random colours and depths, depth-tested, after a
+** clear to `background`: done lazily, or (eager) at once, all the buffers. */
+static void small_triangles(ff_context *c, uint32_t seed, int count, float background, int eager)
+{
+    ff_clear_color(c, background, 0.5f, 1 - background, 1);
+    ff_clear(c);
+    if (eager) ff_bins_settle(c);
+    for (int i = 0; i < count; i++) {
+        const float cx = (float)(lcg(&seed) % 2000) / 1000 - 1;
+        const float cy = (float)(lcg(&seed) % 2000) / 1000 - 1;
+        const float z = (float)(lcg(&seed) % 1800) / 1000 - 0.9f;
+        const float size = 0.02f + (float)(lcg(&seed) % 100) / 1000;
+        const float tri[] = { cx, cy, z, cx + size, cy, z + 0.05f, cx, cy + size, z - 0.05f };
+        ff_color(c, (float)(lcg(&seed) % 256) / 255, (float)(i % 7) / 6, 0.25f, 1);
+        ff_draw_triangles(c, 3, tri, NULL, NULL);
+    }
+}
+
+/* After a clear (lazy, or at once: eager), a band over the left 56 of
+** w pixels at depth 0, whole cells, enough whole blocks for the tile's
+** depth bound to be made again (bin.c), then a triangle behind it, to its
+** right, where the cells are still stale: it must show. */
+static void band_and_behind(ff_context *c, int w, int eager)
+{
+    ff_clear(c);
+    if (eager) ff_bins_settle(c);
+    const float e = -1 + 2 * 56.0f / (float)w;
+    const float band[] = { -1, -1, 0, e, -1, 0, -1, 1, 0, e, -1, 0, e, 1, 0, -1, 1, 0 };
+    ff_color(c, 0, 0, 0, 1);
+    ff_draw_triangles(c, 6, band, NULL, NULL);
+    const float behind[] = { e + 0.02f, 0.9f, 0.5f, e + 0.25f, 0.9f, 0.5f, e + 0.02f, 0.2f, 0.5f };
+    ff_color(c, 1, 1, 0, 1);
+    ff_draw_triangles(c, 3, behind, NULL, NULL);
+}
+
+/* The lazy clear goes cell by cell (8 x 8 pixels, bin.c): a frame drawn
+** over an earlier one, with a clear between, is the same bytes as that
+** frame drawn on a new context after a clear done at once, and as its own
+** buffers read once every stale cell is cleared (ff_bins_settle). The
+** earlier frame covers the whole frame near the viewer, so any pixel or
+** depth left over shows. The size cuts cells and tiles at the right and
+** bottom edges. */
+static void test_cell_clear(void **state)
+{
+    (void)state;
+    enum { CW = 141, CH = 75 };
+    static uint8_t fresh[CW * CH * 3], over[CW * CH * 3], settled[CW * CH * 3];
+    for (int threads = 0; threads <= 3; threads += 3) {
+        ff_context *a = depth_context(CW, CH, threads), *b = depth_context(CW, CH, threads);
+        small_triangles(a, 5, 300, 0.2f, 1);
+        ff_read_rgb(a, fresh);
+        ff_clear(b);
+        ff_color(b, 1, 1, 1, 1);
+        const float near[] = { -3, -3, -0.99f, 3, -3, -0.99f, 0, 3, -0.99f };
+        ff_draw_triangles(b, 3, near, NULL, NULL);
+        small_triangles(b, 99, 40, 0.7f, 0);    /* a frame of its own, read back */
+        ff_read_rgb(b, over);
+        small_triangles(b, 5, 300, 0.2f, 0);
+        ff_read_rgb(b, over);
+        assert_memory_equal(over, fresh, sizeof fresh);
+        ff_bins_settle(b);
+        ff_read_rgb(b, settled);
+        assert_memory_equal(settled, fresh, sizeof fresh);
+        /* The depth bound of a tile with stale cells: their depth is 1. */
+        band_and_behind(a, CW, 1);
+        ff_read_rgb(a, fresh);
+        ff_draw_triangles(b, 3, near, NULL, NULL);
+        ff_read_rgb(b, over);
+        band_and_behind(b, CW, 0);
+        ff_read_rgb(b, over);
+        assert_memory_equal(over, fresh, sizeof fresh);
+        ff_context_destroy(a);
+        ff_context_destroy(b);
+    }
+    /* The last frame: the band and the triangle behind it are there. */
+    int band = 0, behind = 0;
+    for (int i = 0; i < CW * CH; i++) {
+        const uint8_t *p = fresh + 3 * i;
+        band += p[0] == 0 && p[1] == 0 && p[2] == 0;
+        behind += p[0] == 255 && p[1] == 255 && p[2] == 0;
+    }
+    assert_int_equal(band, 56 * CH);
+    assert_true(behind > 50);
+}
+
 /* A face-on triangle of one colour takes fragment.c's flat path (colour
 ** worked out once a block): every pixel is the colour as ff_unorm8 makes
 ** it, in each channel, with 0 and 3 threads, for q = 1 and q = 1/4. */
@@ -883,6 +968,7 @@ int main(void)
         cmocka_unit_test(test_flush_order),
         cmocka_unit_test(test_texture_change_waits),
         cmocka_unit_test(test_read_back_alignment),
+        cmocka_unit_test(test_cell_clear),
         cmocka_unit_test(test_random_calls),
         cmocka_unit_test(test_chunk_buffers_reused),
     };

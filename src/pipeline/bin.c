@@ -1,9 +1,9 @@
 /*
 ** bin.c: set-up triangles wait here, sorted into screen tiles, until they
 ** are rasterised (at the latest before a clear, a read-back or a line).
-** A clear marks every tile stale; a flush clears a stale tile only when it
-** draws in it, and the read-back makes the pixels of one never drawn in
-** from the clear colour (internal.h, ff_bins).
+** A clear marks every cell (8 x 8 pixels) of every tile stale; a flush
+** clears a stale cell only when it draws in it, and the read-back makes the
+** pixels of one never drawn in from the clear colour (internal.h, ff_bins).
 **
 ** Every tile keeps pointers to the triangles that touch it, in the order
 ** they were drawn: to the queue's own records, or (ff_bins_queue_ref) to
@@ -39,7 +39,7 @@ typedef struct ff_flush_job {
     const ff_bin_set *set;
     ff_fragment_target target;
     uint32_t *depth_max, *blocks_written;   /* ff_bins's, per tile */
-    unsigned char *stale;                   /* likewise */
+    uint64_t *stale;                        /* likewise */
 } flush_job;
 
 static int set_init(ff_bin_set *s, size_t tiles)
@@ -66,7 +66,7 @@ int ff_bins_init(ff_bins *b, int width, int height)
     b->tiles_y = (height + FF_TILE - 1) / FF_TILE;
     const size_t tiles = (size_t)b->tiles_x * (size_t)b->tiles_y;
     b->job = calloc(2, sizeof *b->job);
-    b->stale = calloc(tiles, 1);
+    b->stale = calloc(tiles, sizeof *b->stale);
     b->depth_max = malloc(tiles * sizeof *b->depth_max);
     b->blocks_written = calloc(tiles, sizeof *b->blocks_written);
     if (set_init(&b->set[0], tiles) != 0 || set_init(&b->set[1], tiles) != 0 || !b->job ||
@@ -96,7 +96,8 @@ static int compare_u64(const void *a, const void *b)
 
 static ff_fragment_target target_of(const ff_context *ctx)
 {
-    return (ff_fragment_target){ ctx->width, ctx->height, ctx->color, ctx->depth, 0, ctx->wide };
+    return (ff_fragment_target){ ctx->width, ctx->height, ctx->color, ctx->depth, NULL, 0, 0,
+                                 ctx->bins.clear_rgba, 0, ctx->wide };
 }
 
 static flush_job job_of(const ff_context *ctx, const ff_bin_set *set)
@@ -121,37 +122,68 @@ static ff_rect tile_rect(const ff_context *ctx, int t)
     return r;
 }
 
-/* A stale tile cleared, by the thread about to draw in it: its pixels are
-** then in that processor's cache for the triangles that follow, not
-** written to memory and read back (-10 % on fill at 2 threads against
-** clearing all the tiles drawn in first, in long runs of rows). */
-static void clear_tile(const flush_job *job, int tile, const ff_rect *r)
+/* The cells of tile t inside the framebuffer: all 64 but at its right and
+** bottom edges. */
+static uint64_t cells_in(const ff_context *ctx, int t)
 {
-    const size_t w = (size_t)job->target.width;
-    const uint32_t rgba = job->ctx->bins.clear_rgba;
-    /* The bounds in locals: read through r, they might alias the pixels,
-    ** and the loops would not be vectorised (8 times the stores). */
-    const int x0 = r->x0, x1 = r->x1;
-    for (int y = r->y0; y < r->y1; y++) {
-        uint32_t *color = job->target.color + (size_t)y * w, *depth = job->target.depth + (size_t)y * w;
-        for (int x = x0; x < x1; x++) color[x] = rgba;
-        for (int x = x0; x < x1; x++) depth[x] = 0xFFFFFFu;    /* depth 1.0 */
-    }
-    job->depth_max[tile] = 0xFFFFFFu;
-    job->blocks_written[tile] = 0;
-    job->stale[tile] = 0;
+    const ff_rect r = tile_rect(ctx, t);
+    const int across = (r.x1 - r.x0 + FF_CELL - 1) / FF_CELL, down = (r.y1 - r.y0 + FF_CELL - 1) / FF_CELL;
+    const uint64_t row = (1u << across) - 1;
+    uint64_t cells = 0;
+    for (int cy = 0; cy < down; cy++) cells |= row << (FF_CELLS_X * cy);
+    return cells;
 }
 
-/* The stale tiles of tile row `item` cleared (ff_bins_settle); one tile row
-** per item, on all threads. */
+/* A stale cell is cleared by the thread about to draw in it, only there:
+** its pixels are then in that processor's cache for the triangles that
+** follow, not written to memory and read back (-10 % on fill at 2 threads
+** against clearing all the tiles drawn in first, in long runs of rows), and
+** the cells of a tile no triangle reaches are never written at all (most of
+** those a planet's tiles hold). */
+void ff_bins_clear_cells(ff_fragment_target *t, uint64_t cells)
+{
+    const size_t w = (size_t)t->width;
+    const uint32_t rgba = t->clear_rgba;
+    for (uint64_t left = *t->stale & cells; left; left &= left - 1) {
+        const int cell = __builtin_ctzll(left);
+        const int px0 = t->tile_x0 + FF_CELL * (cell % FF_CELLS_X);
+        const int py0 = t->tile_y0 + FF_CELL * (cell / FF_CELLS_X);
+        const int py1 = py0 + FF_CELL < t->height ? py0 + FF_CELL : t->height;
+        if (px0 + FF_CELL <= t->width) {
+            /* A whole row of the cell: a fixed count, a few vector stores. */
+            for (int y = py0; y < py1; y++) {
+                uint32_t *color = t->color + (size_t)y * w + px0, *depth = t->depth + (size_t)y * w + px0;
+                for (int x = 0; x < FF_CELL; x++) color[x] = rgba;
+                for (int x = 0; x < FF_CELL; x++) depth[x] = 0xFFFFFFu;     /* depth 1.0 */
+            }
+        } else {
+            /* At the framebuffer's right edge; the bound in a local, or the
+            ** stores might alias it. */
+            const int px1 = t->width;
+            for (int y = py0; y < py1; y++) {
+                uint32_t *color = t->color + (size_t)y * w, *depth = t->depth + (size_t)y * w;
+                for (int x = px0; x < px1; x++) color[x] = rgba;
+                for (int x = px0; x < px1; x++) depth[x] = 0xFFFFFFu;
+            }
+        }
+    }
+    *t->stale &= ~cells;
+}
+
+/* The stale cells of the tiles of tile row `item` cleared (ff_bins_settle);
+** one tile row per item, on all threads. */
 static void clear_tile_row(void *arg, int item)
 {
     const flush_job *job = arg;
     const int tiles_x = job->ctx->bins.tiles_x;
-    for (int t = item * tiles_x; t < (item + 1) * tiles_x; t++) {
-        if (!job->stale[t]) continue;
-        const ff_rect r = tile_rect(job->ctx, t);
-        clear_tile(job, t, &r);
+    for (int tile = item * tiles_x; tile < (item + 1) * tiles_x; tile++) {
+        if (!job->stale[tile]) continue;
+        const ff_rect r = tile_rect(job->ctx, tile);
+        ff_fragment_target target = job->target;
+        target.stale = &job->stale[tile];
+        target.tile_x0 = r.x0;
+        target.tile_y0 = r.y0;
+        ff_bins_clear_cells(&target, ~(uint64_t)0);
     }
 }
 
@@ -171,7 +203,8 @@ static int hidden_in_tile(const ff_tri *tri, const ff_rect *r, uint32_t *depth_m
     if (x0 >= x1 || y0 >= y1) return 1;             /* not in the tile at all */
     const uint32_t nearest = ff_depth_lower_bound(&tri->z, x0, y0, x1, y1);
     if (nearest >= *depth_max) return 1;
-    if (t->blocks_written < REBOUND_BLOCKS) return 0;
+    /* A stale cell holds depth 1 in effect: the bound cannot come down. */
+    if (t->blocks_written < REBOUND_BLOCKS || *t->stale) return 0;
     *depth_max = ff_depth_max(t->depth, t->width, r);
     t->blocks_written = 0;
     return nearest >= *depth_max;
@@ -183,10 +216,13 @@ static void raster_tile(const flush_job *job, int item)
     const int tile = used_tile(job->set, item);
     const ff_rect rect = tile_rect(job->ctx, tile);
     const ff_tile_list *list = &job->set->tiles[tile];
-    if (job->stale[tile]) clear_tile(job, tile, &rect);
-    /* This tile's own copy of the target: it counts the blocks written. */
+    /* This tile's own copy of the target: it counts the blocks written and
+    ** clears the stale cells drawn in. */
     ff_fragment_target target = job->target;
     target.blocks_written = job->blocks_written[tile];
+    target.stale = &job->stale[tile];
+    target.tile_x0 = rect.x0;
+    target.tile_y0 = rect.y0;
     for (uint32_t i = 0; i < list->count; i++) {
         const ff_tri *tri = list->tri[i];
         if (tri->depth_test && hidden_in_tile(tri, &rect, &job->depth_max[tile], &target))
@@ -246,7 +282,11 @@ void ff_bins_clear(ff_context *ctx, uint32_t rgba)
 {
     ff_bins_finish(ctx);        /* what was drawn before the clear */
     ff_bins *b = &ctx->bins;
-    memset(b->stale, 1, (size_t)b->tiles_x * (size_t)b->tiles_y);
+    for (int t = 0; t < b->tiles_x * b->tiles_y; t++) {
+        b->stale[t] = cells_in(ctx, t);
+        b->depth_max[t] = 0xFFFFFFu;
+        b->blocks_written[t] = 0;
+    }
     b->any_stale = 1;
     b->clear_rgba = rgba;
 }

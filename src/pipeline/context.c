@@ -197,32 +197,55 @@ static void read_band(void *arg, int item)
     const size_t w = (size_t)ctx->width;
     const int y0 = item * READ_BAND_ROWS;
     const int y1 = y0 + READ_BAND_ROWS < ctx->height ? y0 + READ_BAND_ROWS : ctx->height;
-    /* A tile never drawn in since the last clear is the clear colour
+    /* A cell never drawn in since the last clear is the clear colour
     ** (bin.c): its pixels are copied from a row of it, the buffer not read. */
     uint8_t clear[3 * FF_TILE];
+    uint32_t clear_row[FF_TILE];
     for (int x = 0; x < FF_TILE; x++) {
         clear[3 * x] = (uint8_t)b->clear_rgba;
         clear[3 * x + 1] = (uint8_t)(b->clear_rgba >> 8);
         clear[3 * x + 2] = (uint8_t)(b->clear_rgba >> 16);
+        clear_row[x] = b->clear_rgba;
     }
 #ifdef STREAM_TILES
     __m128i clear16[3];
     memcpy(clear16, clear, sizeof clear16);
 #endif
     for (int y = y0; y < y1; y++) {
-        const unsigned char *stale = b->stale + (size_t)(y / FF_TILE) * (size_t)b->tiles_x;
+        const uint64_t *stale = b->stale + (size_t)(y / FF_TILE) * (size_t)b->tiles_x;
+        const int cell_row = FF_CELLS_X * ((y % FF_TILE) / FF_CELL);
         const uint32_t *row = ctx->color + (size_t)y * w;
         uint8_t *out = job->rgb + 3 * (size_t)y * w;
         for (int tx = 0; tx < b->tiles_x; tx++) {
             const size_t x0 = (size_t)tx * FF_TILE, x1 = x0 + FF_TILE < w ? x0 + FF_TILE : w;
+            const size_t n = x1 - x0;       /* FF_TILE but at the right edge */
+            const unsigned cells = (unsigned)(stale[tx] >> cell_row) & ((1u << FF_CELLS_X) - 1);
+            const unsigned all = (1u << (n + FF_CELL - 1) / FF_CELL) - 1;
+            /* This row's pixels of the tile: the buffer's, or (src NULL) the
+            ** clear colour's, or a mix of the two made here. */
+            const uint32_t *src = row + x0;
+            uint32_t mixed[FF_TILE];
+            if (cells == all) {
+                src = NULL;
+            } else if (cells && n == FF_TILE) {
+                for (size_t x = 0; x < FF_TILE; x += FF_CELL)
+                    memcpy(mixed + x, cells >> (x / FF_CELL) & 1 ? clear_row : src + x,
+                           FF_CELL * sizeof *mixed);
+                src = mixed;
+            } else if (cells) {
+                for (size_t x = 0; x < n; x += FF_CELL)
+                    memcpy(mixed + x, cells >> (x / FF_CELL) & 1 ? clear_row : src + x,
+                           (n - x < FF_CELL ? n - x : FF_CELL) * sizeof *mixed);
+                src = mixed;
+            }
 #ifdef STREAM_TILES
             if (x1 - x0 == FF_TILE && ((uintptr_t)(out + 3 * x0) & 15) == 0) {
-                stream_tile_row(stale[tx] ? NULL : row + x0, clear16, out + 3 * x0);
+                stream_tile_row(src, clear16, out + 3 * x0);
                 continue;
             }
 #endif
-            if (stale[tx]) memcpy(out + 3 * x0, clear, 3 * (x1 - x0));
-            else rgba_to_rgb(row, out, x0, x1);
+            if (!src) memcpy(out + 3 * x0, clear, 3 * n);
+            else rgba_to_rgb(src, out + 3 * x0, 0, n);
         }
     }
 #ifdef STREAM_TILES

@@ -72,22 +72,51 @@ static inline v4i depth24(v4f z)
     return v4_rint_to_int(v4_clamp(z, 1.0f) * V4F(16777215.0f));
 }
 
+/* The lanes of a quad whose bits are set in mask, as a comparison gives them. */
+static inline v4i lanes_of(unsigned mask)
+{
+    return ((v4i){ 1, 2, 4, 8 } & (int32_t)mask) != 0;
+}
+
+/* The four values of the quad whose top-left pixel is p, p + 1 and,
+** a row `width` below, the other two. */
+static inline v4i load_quad(const uint32_t *p, size_t width)
+{
+    v4i v;
+    memcpy(&v, p, 8);
+    memcpy((uint32_t *)&v + 2, p + width, 8);
+    return v;
+}
+
+static inline void store_quad_all(uint32_t *p, size_t width, v4i v)
+{
+    memcpy(p, &v, 8);
+    memcpy(p + width, (uint32_t *)&v + 2, 8);
+}
+
 /* Depth test (GL_LESS) of the covered pixels of the quad at (qx, qy) whose
 ** top-left pixel is buffer element row0; returns the pixels that pass,
-** their new depth already stored. */
+** their new depth already stored. `inside`: all four pixels lie in the
+** buffer, in the tile this thread draws (quads sit at even columns and rows,
+** tiles at multiples of 64), so the uncovered ones may be read and written
+** back unchanged: no branch per pixel. */
 static inline unsigned depth_test(const ff_fragment_target *t, const quad_plane *zp, float qx,
-                                  float qy, size_t row0, unsigned mask)
+                                  float qy, size_t row0, unsigned mask, int inside)
 {
     const v4i z = depth24(eval4(zp, qx, qy));
     uint32_t *d0 = t->depth + row0, *d1 = d0 + t->width;
-    v4i stored;
-    if (mask == 0xF) {
-        stored = (v4i){ (int32_t)d0[0], (int32_t)d0[1], (int32_t)d1[0], (int32_t)d1[1] };
-    } else {
-        /* Uncovered pixels may lie outside the buffer: not read; 0 fails. */
-        stored = (v4i){ mask & 1 ? (int32_t)d0[0] : 0, mask & 2 ? (int32_t)d0[1] : 0,
-                        mask & 4 ? (int32_t)d1[0] : 0, mask & 8 ? (int32_t)d1[1] : 0 };
+    if (inside || mask == 0xF) {
+        const v4i stored = load_quad(d0, (size_t)t->width);
+        mask &= v4_movemask(z < stored);
+        if (mask) {
+            const v4i pass = lanes_of(mask);
+            store_quad_all(d0, (size_t)t->width, (pass & z) | (~pass & stored));
+        }
+        return mask;
     }
+    /* Uncovered pixels may lie outside the buffer: not read; 0 fails. */
+    const v4i stored = { mask & 1 ? (int32_t)d0[0] : 0, mask & 2 ? (int32_t)d0[1] : 0,
+                         mask & 4 ? (int32_t)d1[0] : 0, mask & 8 ? (int32_t)d1[1] : 0 };
     mask &= v4_movemask(z < stored);
     if (mask & 1) d0[0] = (uint32_t)z[0];
     if (mask & 2) d0[1] = (uint32_t)z[1];
@@ -111,14 +140,19 @@ static inline v4u unorm8_channel(v4f c, int ch)
 }
 
 /* The pixels in mask of the quad whose top-left pixel is buffer element
-** row0 set to `packed`; a whole quad as two 8-byte rows. */
-static inline void store_quad(const ff_fragment_target *t, size_t row0, v4u packed, unsigned mask)
+** row0 set to `packed`; a whole quad, or one `inside` (depth_test), as two
+** 8-byte rows. */
+static inline void store_quad(const ff_fragment_target *t, size_t row0, v4u packed, unsigned mask,
+                              int inside)
 {
     uint32_t *p0 = t->color + row0, *p1 = p0 + t->width;
     if (mask == 0xF) {
-        const uint32_t top[2] = { packed[0], packed[1] }, bottom[2] = { packed[2], packed[3] };
-        memcpy(p0, top, sizeof top);
-        memcpy(p1, bottom, sizeof bottom);
+        store_quad_all(p0, (size_t)t->width, (v4i)packed);
+        return;
+    }
+    if (inside) {
+        const v4i keep = lanes_of(mask), old = load_quad(p0, (size_t)t->width);
+        store_quad_all(p0, (size_t)t->width, (keep & (v4i)packed) | (~keep & old));
         return;
     }
     if (mask & 1) p0[0] = packed[0];
@@ -133,6 +167,7 @@ typedef struct quad_at {
     float qx, qy;
     size_t row0;
     unsigned mask;
+    int inside;                 /* as depth_test and store_quad take it */
 } quad_at;
 
 /* Colour (and texture) of the pixels in mask, written to the buffer. The
@@ -167,7 +202,7 @@ static void shade(const ff_fragment_target *t, const ff_tri *tri, const quad_pla
     }
     const v4u packed = unorm8_channel(r, 0) | unorm8_channel(g, 1) | unorm8_channel(b, 2) |
                        unorm8_channel(a, 3);
-    store_quad(t, row0, packed, mask);
+    store_quad(t, row0, packed, mask, at->inside);
 }
 
 #if FF_WIDE
@@ -202,7 +237,7 @@ static inline v8u unorm8_channel8(v8f c, int ch)
 __attribute__((target("avx2")))
 static void shade2(const ff_fragment_target *t, const ff_tri *tri, const quad_planes *qp,
                    float qx_a, float qy_a, float qx_b, float qy_b, size_t row0_a, size_t row0_b,
-                   unsigned masks)
+                   unsigned masks, int inside)
 {
     const unsigned mask_a = masks & 0xFu, mask_b = masks >> 4;
 #define BOTH(p) join(eval4(p, qx_a, qy_a), eval4(p, qx_b, qy_b))
@@ -234,8 +269,8 @@ static void shade2(const ff_fragment_target *t, const ff_tri *tri, const quad_pl
                        unorm8_channel8(a, 3);
     v4u quad[2];
     memcpy(quad, &packed, sizeof quad);
-    store_quad(t, row0_a, quad[0], mask_a);
-    store_quad(t, row0_b, quad[1], mask_b);
+    store_quad(t, row0_a, quad[0], mask_a, inside);
+    store_quad(t, row0_b, quad[1], mask_b, inside);
 }
 #endif
 
@@ -284,9 +319,25 @@ static uint64_t depth_test_block(const ff_fragment_target *t, const quad_plane *
     return passed;
 }
 
+/* The cells of the tile (ff_bins) that the block at (bx, by) reaches: the
+** block starts in the tile, at an even pixel, and may reach into the cells
+** right of and below its own. */
+static inline uint64_t cells_under(const ff_fragment_target *t, int bx, int by)
+{
+    const int ox = bx - t->tile_x0, oy = by - t->tile_y0;
+    const int cx = ox / FF_CELL, cy = oy / FF_CELL;
+    uint64_t cells = (ox % FF_CELL && cx < FF_CELLS_X - 1 ? 3u : 1u) << cx;
+    if (oy % FF_CELL && cy < FF_CELLS_X - 1) cells |= cells << FF_CELLS_X;
+    return cells << (FF_CELLS_X * cy);
+}
+
 void ff_fragment_block(void *target, const ff_tri *tri, int bx, int by, uint64_t covered)
 {
     ff_fragment_target *t = target;
+    if (t->stale && *t->stale) {
+        const uint64_t cells = cells_under(t, bx, by);
+        if (*t->stale & cells) ff_bins_clear_cells(t, cells);
+    }
     quad_planes qp;
     qp.z = quad_plane_of(&tri->z);
     /* Depth first: it needs no division, and it decides which pixels need
@@ -313,8 +364,10 @@ void ff_fragment_block(void *target, const ff_tri *tri, int bx, int by, uint64_t
     ** next. Each quad's values come from its own position alone, so the
     ** pairing changes no bit. */
     const int paired = t->wide && tri->texture != NULL;
-    quad_at waiting = { 0, 0, 0, 0 };
+    quad_at waiting = { 0, 0, 0, 0, 0 };
 #endif
+    /* Every quad of the block in the buffer (so in the tile drawn). */
+    const int inside = bx + 8 <= t->width && by + 8 <= t->height;
     for (int row = 0; row < 4; row++) {
         if (!((covered >> (16 * row)) & 0xFFFFu)) continue;
         const int fy = by + 2 * row;
@@ -325,7 +378,7 @@ void ff_fragment_block(void *target, const ff_tri *tri, int bx, int by, uint64_t
             if (mask && tri->depth_test && !block_tested) {
                 const int fx = bx + 2 * col;
                 mask = depth_test(t, &qp.z, (float)fx, qy, (size_t)fy * (size_t)t->width + (size_t)fx,
-                                  mask);
+                                  mask, inside);
             }
             masks[col] = mask;
         }
@@ -333,16 +386,16 @@ void ff_fragment_block(void *target, const ff_tri *tri, int bx, int by, uint64_t
             if (!masks[col]) continue;
             const int fx = bx + 2 * col;
             const size_t row0 = (size_t)fy * (size_t)t->width + (size_t)fx;
-            const quad_at quad = { (float)fx, qy, row0, masks[col] };
+            const quad_at quad = { (float)fx, qy, row0, masks[col], inside };
 #if FF_WIDE
             if (paired) {
                 if ((col & 1) == 0 && masks[col + 1]) {
                     shade2(t, tri, &qp, quad.qx, qy, quad.qx + 2.0f, qy, row0, row0 + 2,
-                           masks[col] | masks[col + 1] << 4);
+                           masks[col] | masks[col + 1] << 4, inside);
                     col++;
                 } else if (waiting.mask) {
                     shade2(t, tri, &qp, waiting.qx, waiting.qy, quad.qx, qy, waiting.row0, row0,
-                           waiting.mask | quad.mask << 4);
+                           waiting.mask | quad.mask << 4, inside);
                     waiting.mask = 0;
                 } else {
                     waiting = quad;

@@ -65,6 +65,11 @@ typedef struct ff_matrix_stack {
 /* Triangles waiting to be rasterised, sorted into tiles (bin.c). */
 #define FF_TILE 64
 #define FF_BIN_CAPACITY 16384
+/* A tile's cells, the unit of its lazy clear: 8 x 8 of 8 x 8 pixels, one
+** bit each of a uint64_t. */
+#define FF_CELL 8
+#define FF_CELLS_X (FF_TILE / FF_CELL)
+_Static_assert(FF_CELLS_X * FF_CELLS_X == 64, "a tile's cells are the bits of a uint64_t");
 
 typedef struct ff_tile_list {
     const struct ff_tri **tri;  /* in submission order */
@@ -90,13 +95,14 @@ typedef struct ff_bins {
     struct ff_flush_job *job;   /* per set: what drawing it works from (bin.c) */
     unsigned long started;      /* flushes started in the background so far */
     int tiles_x, tiles_y;
-    /* A clear is not done at once: every tile is marked stale, holding the
-    ** clear colour and depth 1 in effect but not in the buffers. A flush
-    ** clears only the stale tiles it draws in (each by the thread that
-    ** draws in it, just before); the read-back makes a stale tile's pixels from
-    ** clear_rgba without reading the buffer. Most of a frame of the Solar
-    ** System is never drawn in. */
-    unsigned char *stale;       /* per tile */
+    /* A clear is not done at once: every cell (8 x 8 pixels, FF_CELL) of
+    ** every tile is marked stale, holding the clear colour and depth 1 in
+    ** effect but not in the buffers. A flush clears only the stale cells it
+    ** draws in (each by the thread that has the tile, just before it draws
+    ** there: ff_bins_clear_cells); the read-back makes a stale cell's pixels
+    ** from clear_rgba without reading the buffer. Most of a frame of the
+    ** Solar System is never drawn in, nor most of the tiles it draws in. */
+    uint64_t *stale;            /* per tile: bit FF_CELLS_X * cy + cx, cell (cx, cy) */
     int any_stale;
     uint32_t clear_rgba;
     /* Per tile: an upper bound of its stored depths, and the whole blocks
@@ -384,7 +390,7 @@ void ff_bins_queue(ff_context *ctx);
 ** has started (bins.started grows), or ff_workers_wait (the vertex stage's
 ** chunk buffers, context.c). */
 void ff_bins_queue_ref(ff_context *ctx, const ff_tri *tri);
-/* Rasterises everything queued (a stale tile cleared just before it is
+/* Rasterises everything queued (a stale cell cleared just before it is
 ** drawn in), tiles on the context's threads, in the background: returns
 ** once the flush before it is done and this one has started. */
 void ff_bins_flush(ff_context *ctx);
@@ -392,11 +398,15 @@ void ff_bins_flush(ff_context *ctx);
 ** pixels are read, or anything a queued triangle refers to changes. */
 void ff_bins_finish(ff_context *ctx);
 /* Clears every pixel to rgba and depth 1 after what is queued is drawn:
-** lazily, by marking every tile stale (ff_bins). */
+** lazily, by marking every cell of every tile stale (ff_bins). */
 void ff_bins_clear(ff_context *ctx, uint32_t rgba);
 /* ff_bins_finish, and the buffers made to hold every pixel's colour and depth
-** (stale tiles cleared): before drawing into them directly (lines). */
+** (stale cells cleared): before drawing into them directly (lines). */
 void ff_bins_settle(ff_context *ctx);
+/* Those of `cells` (bits as in ff_bins's stale) of t's tile that are stale
+** cleared, by the thread drawing the tile, before it draws there. */
+struct ff_fragment_target;
+void ff_bins_clear_cells(struct ff_fragment_target *t, uint64_t cells);
 
 /* ---- rasterisation (raster.c) ----------------------------------------------- */
 
@@ -436,6 +446,11 @@ void ff_raster_triangle(const ff_tri *tri, const ff_rect *rect, ff_block_fn fn, 
 typedef struct ff_fragment_target {
     int width, height;
     uint32_t *color, *depth;
+    /* The tile drawn: its stale cells (ff_bins), NULL when none can be, and
+    ** its top-left pixel. */
+    uint64_t *stale;
+    int tile_x0, tile_y0;
+    uint32_t clear_rgba;
     /* Whole 8x8 blocks depth-tested at once with some pixel written:
     ** counted for the tile's depth bound (depth_bound.c). */
     uint32_t blocks_written;

@@ -69,8 +69,9 @@ int ff_bins_init(ff_bins *b, int width, int height)
     b->stale = calloc(tiles, sizeof *b->stale);
     b->depth_max = malloc(tiles * sizeof *b->depth_max);
     b->blocks_written = calloc(tiles, sizeof *b->blocks_written);
+    b->rows_in_flight = calloc((size_t)b->tiles_y, 1);
     if (set_init(&b->set[0], tiles) != 0 || set_init(&b->set[1], tiles) != 0 || !b->job ||
-        !b->stale || !b->depth_max || !b->blocks_written)
+        !b->stale || !b->depth_max || !b->blocks_written || !b->rows_in_flight)
         return -1;
     for (size_t i = 0; i < tiles; i++) b->depth_max[i] = 0xFFFFFFu;
     return 0;
@@ -85,6 +86,7 @@ void ff_bins_free(ff_bins *b)
     free(b->stale);
     free(b->depth_max);
     free(b->blocks_written);
+    free(b->rows_in_flight);
     memset(b, 0, sizeof *b);
 }
 
@@ -276,6 +278,16 @@ void ff_bins_finish(ff_context *ctx)
 {
     ff_bins_flush(ctx);
     ff_workers_wait(ctx->workers);
+}
+
+void ff_bins_rows_in_flight(const ff_context *ctx, unsigned char *in_flight)
+{
+    /* The set last started is the one not filling; its list of tiles stays
+    ** until the flush after next empties it. */
+    const ff_bins *b = &ctx->bins;
+    const ff_bin_set *s = &b->set[!b->filling];
+    memset(in_flight, 0, (size_t)b->tiles_y);
+    for (int i = 0; i < s->used_count; i++) in_flight[used_tile(s, i) / b->tiles_x] = 1;
 }
 
 void ff_bins_clear(ff_context *ctx, uint32_t rgba)

@@ -128,12 +128,17 @@ void ff_clear(ff_context *ctx)
 }
 
 /* ff_read_rgb converts bands of rows on the threads: the frame is large
-** (8 MB at 1920x1080) and the work is only memory traffic. */
-enum { READ_BAND_ROWS = 64 };
+** (8 MB at 1920x1080) and the work is only memory traffic. A band is a row
+** of tiles. */
+enum { READ_BAND_ROWS = FF_TILE };
 
 typedef struct read_job {
     const ff_context *ctx;
     uint8_t *rgb;
+    /* Per band: 1 if the last flush draws in it, and which of those the job
+    ** converts (`after`: only those, else only the others). */
+    const unsigned char *in_flight;
+    int after;
 } read_job;
 
 /* Pixels [x0, x1) of a row of RGBA8 (R in the low byte) as RGB bytes. On a
@@ -192,6 +197,7 @@ static void stream_tile_row(const uint32_t *row, const __m128i clear[3], uint8_t
 static void read_band(void *arg, int item)
 {
     const read_job *job = arg;
+    if (job->in_flight[item] != job->after) return;
     const ff_context *ctx = job->ctx;
     const ff_bins *b = &ctx->bins;
     const size_t w = (size_t)ctx->width;
@@ -253,11 +259,22 @@ static void read_band(void *arg, int item)
 #endif
 }
 
+/* The last flush is started, and while it is drawn the bands it does not
+** draw in are read: the pool's threads take the flush's tiles first, then
+** bands beside the caller. At the end of a frame that flush is often small
+** (the Solar System's last one is the teapot, one tile), and the rest of
+** the frame is read in its shadow. Then the flush is waited for, and its
+** bands are read. */
 void ff_read_rgb(ff_context *ctx, uint8_t *rgb)
 {
-    ff_bins_finish(ctx);
-    read_job job = { ctx, rgb };
+    ff_bins_flush(ctx);
     const int bands = (ctx->height + READ_BAND_ROWS - 1) / READ_BAND_ROWS;
+    unsigned char *in_flight = ctx->bins.rows_in_flight;
+    ff_bins_rows_in_flight(ctx, in_flight);
+    read_job job = { ctx, rgb, in_flight, 0 };
+    ff_workers_run(ctx->workers, read_band, &job, bands);
+    ff_workers_wait(ctx->workers);
+    job.after = 1;
     ff_workers_run(ctx->workers, read_band, &job, bands);
 }
 

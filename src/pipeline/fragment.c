@@ -237,9 +237,12 @@ static inline v8u unorm8_channel8(v8f c, int ch)
 __attribute__((target("avx2")))
 static void shade2(const ff_fragment_target *t, const ff_tri *tri, const quad_planes *qp,
                    float qx_a, float qy_a, float qx_b, float qy_b, size_t row0_a, size_t row0_b,
-                   unsigned masks, int inside)
+                   unsigned masks)
 {
-    const unsigned mask_a = masks & 0xFu, mask_b = masks >> 4;
+    /* masks: quad a's pixels in bits 0-3, b's in 4-7, and bit 8 if both are
+    ** `inside` (one word, so that every argument is passed in a register). */
+    const unsigned mask_a = masks & 0xFu, mask_b = masks >> 4 & 0xFu;
+    const int inside = (int)(masks >> 8);
 #define BOTH(p) join(eval4(p, qx_a, qy_a), eval4(p, qx_b, qy_b))
     const v8f q = BOTH(&qp->q);
     v8f r, g, b, a;
@@ -368,41 +371,42 @@ void ff_fragment_block(void *target, const ff_tri *tri, int bx, int by, uint64_t
 #endif
     /* Every quad of the block in the buffer (so in the tile drawn). */
     const int inside = bx + 8 <= t->width && by + 8 <= t->height;
+    const int test_quads = tri->depth_test && !block_tested;
     for (int row = 0; row < 4; row++) {
         if (!((covered >> (16 * row)) & 0xFFFFu)) continue;
         const int fy = by + 2 * row;
         const float qy = (float)fy;
+        const size_t row_start = (size_t)fy * (size_t)t->width;
         unsigned masks[4];
-        for (int col = 0; col < 4; col++) {
-            unsigned mask = FF_QUAD_MASK(covered, 4 * row + col);
-            if (mask && tri->depth_test && !block_tested) {
-                const int fx = bx + 2 * col;
-                mask = depth_test(t, &qp.z, (float)fx, qy, (size_t)fy * (size_t)t->width + (size_t)fx,
-                                  mask, inside);
-            }
-            masks[col] = mask;
-        }
+        for (int col = 0; col < 4; col++) masks[col] = FF_QUAD_MASK(covered, 4 * row + col);
+        if (test_quads)
+            for (int col = 0; col < 4; col++)
+                if (masks[col]) {
+                    const int fx = bx + 2 * col;
+                    masks[col] = depth_test(t, &qp.z, (float)fx, qy, row_start + (size_t)fx,
+                                            masks[col], inside);
+                }
         for (int col = 0; col < 4; col++) {
             if (!masks[col]) continue;
             const int fx = bx + 2 * col;
-            const size_t row0 = (size_t)fy * (size_t)t->width + (size_t)fx;
-            const quad_at quad = { (float)fx, qy, row0, masks[col], inside };
+            const size_t row0 = row_start + (size_t)fx;
 #if FF_WIDE
             if (paired) {
                 if ((col & 1) == 0 && masks[col + 1]) {
-                    shade2(t, tri, &qp, quad.qx, qy, quad.qx + 2.0f, qy, row0, row0 + 2,
-                           masks[col] | masks[col + 1] << 4, inside);
+                    shade2(t, tri, &qp, (float)fx, qy, (float)fx + 2.0f, qy, row0, row0 + 2,
+                           masks[col] | masks[col + 1] << 4 | (unsigned)inside << 8);
                     col++;
                 } else if (waiting.mask) {
-                    shade2(t, tri, &qp, waiting.qx, waiting.qy, quad.qx, qy, waiting.row0, row0,
-                           waiting.mask | quad.mask << 4, inside);
+                    shade2(t, tri, &qp, waiting.qx, waiting.qy, (float)fx, qy, waiting.row0, row0,
+                           waiting.mask | masks[col] << 4 | (unsigned)inside << 8);
                     waiting.mask = 0;
                 } else {
-                    waiting = quad;
+                    waiting = (quad_at){ (float)fx, qy, row0, masks[col], inside };
                 }
                 continue;
             }
 #endif
+            const quad_at quad = { (float)fx, qy, row0, masks[col], inside };
             shade(t, tri, &qp, &quad);
         }
     }

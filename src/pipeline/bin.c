@@ -98,7 +98,7 @@ static int compare_u64(const void *a, const void *b)
 
 static ff_fragment_target target_of(const ff_context *ctx)
 {
-    return (ff_fragment_target){ ctx->width, ctx->height, ctx->color, ctx->depth, NULL, 0, 0,
+    return (ff_fragment_target){ ctx->width, ctx->height, ctx->color, ctx->depth, 0, 0, 0,
                                  ctx->bins.clear_rgba, 0, ctx->wide };
 }
 
@@ -146,7 +146,7 @@ void ff_bins_clear_cells(ff_fragment_target *t, uint64_t cells)
 {
     const size_t w = (size_t)t->width;
     const uint32_t rgba = t->clear_rgba;
-    for (uint64_t left = *t->stale & cells; left; left &= left - 1) {
+    for (uint64_t left = t->stale & cells; left; left &= left - 1) {
         const int cell = __builtin_ctzll(left);
         const int px0 = t->tile_x0 + FF_CELL * (cell % FF_CELLS_X);
         const int py0 = t->tile_y0 + FF_CELL * (cell / FF_CELLS_X);
@@ -169,7 +169,7 @@ void ff_bins_clear_cells(ff_fragment_target *t, uint64_t cells)
             }
         }
     }
-    *t->stale &= ~cells;
+    t->stale &= ~cells;
 }
 
 /* The stale cells of the tiles of tile row `item` cleared (ff_bins_settle);
@@ -182,10 +182,11 @@ static void clear_tile_row(void *arg, int item)
         if (!job->stale[tile]) continue;
         const ff_rect r = tile_rect(job->ctx, tile);
         ff_fragment_target target = job->target;
-        target.stale = &job->stale[tile];
+        target.stale = job->stale[tile];
         target.tile_x0 = r.x0;
         target.tile_y0 = r.y0;
         ff_bins_clear_cells(&target, ~(uint64_t)0);
+        job->stale[tile] = 0;
     }
 }
 
@@ -206,7 +207,7 @@ static int hidden_in_tile(const ff_tri *tri, const ff_rect *r, uint32_t *depth_m
     const uint32_t nearest = ff_depth_lower_bound(&tri->z, x0, y0, x1, y1);
     if (nearest >= *depth_max) return 1;
     /* A stale cell holds depth 1 in effect: the bound cannot come down. */
-    if (t->blocks_written < REBOUND_BLOCKS || *t->stale) return 0;
+    if (t->blocks_written < REBOUND_BLOCKS || t->stale) return 0;
     *depth_max = ff_depth_max(t->depth, t->width, r);
     t->blocks_written = 0;
     return nearest >= *depth_max;
@@ -222,7 +223,7 @@ static void raster_tile(const flush_job *job, int item)
     ** clears the stale cells drawn in. */
     ff_fragment_target target = job->target;
     target.blocks_written = job->blocks_written[tile];
-    target.stale = &job->stale[tile];
+    target.stale = job->stale[tile];
     target.tile_x0 = rect.x0;
     target.tile_y0 = rect.y0;
     for (uint32_t i = 0; i < list->count; i++) {
@@ -232,6 +233,7 @@ static void raster_tile(const flush_job *job, int item)
         ff_raster_triangle(tri, &rect, ff_fragment_block, &target);
     }
     job->blocks_written[tile] = target.blocks_written;
+    job->stale[tile] = target.stale;
 }
 
 /* Tiles a thread takes at a time: neighbours in the list (in a row when

@@ -337,9 +337,9 @@ static inline uint64_t cells_under(const ff_fragment_target *t, int bx, int by)
 void ff_fragment_block(void *target, const ff_tri *tri, int bx, int by, uint64_t covered)
 {
     ff_fragment_target *t = target;
-    if (t->stale && *t->stale) {
+    if (t->stale) {
         const uint64_t cells = cells_under(t, bx, by);
-        if (*t->stale & cells) ff_bins_clear_cells(t, cells);
+        if (t->stale & cells) ff_bins_clear_cells(t, cells);
     }
     quad_planes qp;
     qp.z = quad_plane_of(&tri->z);

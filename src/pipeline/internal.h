@@ -451,9 +451,11 @@ void ff_raster_triangle(const ff_tri *tri, const ff_rect *rect, ff_block_fn fn, 
 typedef struct ff_fragment_target {
     int width, height;
     uint32_t *color, *depth;
-    /* The tile drawn: its stale cells (ff_bins), NULL when none can be, and
-    ** its top-left pixel. */
-    uint64_t *stale;
+    /* The tile drawn: its stale cells (ff_bins; 0 when none can be), a copy
+    ** kept here while the tile is drawn and stored back after (the masks
+    ** of neighbouring tiles, drawn by other threads, share a cache line),
+    ** and its top-left pixel. */
+    uint64_t stale;
     int tile_x0, tile_y0;
     uint32_t clear_rgba;
     /* Whole 8x8 blocks depth-tested at once with some pixel written:

@@ -472,11 +472,30 @@ static void sample_each(const ff_texture *tex, const level_choice c[2], const fl
     memcpy(out + 4, &b, sizeof b);
 }
 
+/* quad_rho2 of both quads at once: lanes (a's x, a's y, b's x, b's y),
+** each by the same operations as there, and the greater of x and y as its
+** `rx > ry ? rx : ry`, which is maxps. */
+__attribute__((target("avx2")))
+static inline void quad_rho2_both(const ff_texture *tex, const float s[8], const float t[8],
+                                  float *rho2_a, float *rho2_b)
+{
+    const __m128 w0 = _mm_set1_ps((float)tex->level[0].width);
+    const __m128 h0 = _mm_set1_ps((float)tex->level[0].height);
+    const __m128 s1 = _mm_setr_ps(s[1], s[2], s[5], s[6]), s0 = _mm_setr_ps(s[0], s[0], s[4], s[4]);
+    const __m128 t1 = _mm_setr_ps(t[1], t[2], t[5], t[6]), t0 = _mm_setr_ps(t[0], t[0], t[4], t[4]);
+    const __m128 u = _mm_mul_ps(_mm_sub_ps(s1, s0), w0), v = _mm_mul_ps(_mm_sub_ps(t1, t0), h0);
+    const __m128 r = _mm_add_ps(_mm_mul_ps(u, u), _mm_mul_ps(v, v));    /* rx, ry of a, then b */
+    const __m128 greater = _mm_max_ps(r, _mm_shuffle_ps(r, r, _MM_SHUFFLE(2, 3, 0, 1)));
+    *rho2_a = _mm_cvtss_f32(greater);
+    *rho2_b = _mm_cvtss_f32(_mm_movehl_ps(greater, greater));
+}
+
 __attribute__((target("avx2")))
 void ff_texture_sample_quads2(const ff_texture *tex, const float s[8], const float t[8],
                               unsigned mask_a, unsigned mask_b, uint32_t out[8])
 {
-    const float rho2_a = quad_rho2(tex, s, t), rho2_b = quad_rho2(tex, s + 4, t + 4);
+    float rho2_a, rho2_b;
+    quad_rho2_both(tex, s, t, &rho2_a, &rho2_b);
     level_choice c[2];
     if (!(rho2_a > 1.0f) && !(rho2_b > 1.0f)) {
         /* Both magnified (the common case of a near surface): level 0, as

@@ -21,8 +21,10 @@
 **    of a * q for each attribute; depth is screen-linear.
 */
 #include "internal.h"
+#include "vec4.h"
 
 #include <math.h>
+#include <string.h>
 
 void ff_window_position(int width, int height, const ff_clipvert *v, float out[3])
 {
@@ -63,6 +65,20 @@ static inline void make_plane(const float a[3], const float geo[7], ff_plane *p)
     p->dx = (da01 * dy20 - dy01 * da20) * inv_area;
     p->dy = (da20 * dx01 - dx20 * da01) * inv_area;
     p->v0 = a[0] - (p->dx * x0c + p->dy * y0c);
+}
+
+/* make_plane for up to four attributes at once, one a lane: a0, a1, a2
+** are their values at the three vertices; lane k's plane goes to p[k] for
+** k < n. The same operations in each lane, so the same bits. */
+static inline void make_planes4(v4f a0, v4f a1, v4f a2, const float geo[7], ff_plane *p, int n)
+{
+    const v4f dx01 = V4F(geo[0]), dy01 = V4F(geo[1]), dx20 = V4F(geo[2]), dy20 = V4F(geo[3]);
+    const v4f x0c = V4F(geo[4]), y0c = V4F(geo[5]), inv_area = V4F(geo[6]);
+    const v4f da01 = a0 - a1, da20 = a2 - a0;
+    const v4f dx = (da01 * dy20 - dy01 * da20) * inv_area;
+    const v4f dy = (da20 * dx01 - dx20 * da01) * inv_area;
+    const v4f v0 = a0 - (dx * x0c + dy * y0c);
+    for (int k = 0; k < n; k++) p[k] = (ff_plane){ v0[k], dx[k], dy[k] };
 }
 
 /* Smallest pixel index i with 256 i >= X, and largest with 256 i <= X. */
@@ -176,15 +192,16 @@ void ff_setup_attributes(const ff_setup_geometry *g, const ff_clipvert *v0, cons
 {
     const ff_clipvert *v[3] = { v0, v1, v2 };
     const ff_clipvert *va = v[g->order[0]], *vb = v[g->order[1]], *vc = v[g->order[2]];
-    const float *q = g->q;
-    for (int ch = 0; ch < 4; ch++) {
-        const float val[3] = { va->color[ch] * q[0], vb->color[ch] * q[1], vc->color[ch] * q[2] };
-        make_plane(val, g->geo, &tri->attr[FF_ATTR_R + ch]);
-    }
-    for (int ch = 0; ch < 2; ch++) {
-        const float val[3] = { va->tex[ch] * q[0], vb->tex[ch] * q[1], vc->tex[ch] * q[2] };
-        make_plane(val, g->geo, &tri->attr[FF_ATTR_S + ch]);
-    }
+    const v4f q0 = V4F(g->q[0]), q1 = V4F(g->q[1]), q2 = V4F(g->q[2]);
+    /* The four colour channels, then s and t, each channel a lane. */
+    v4f ca, cb, cc;
+    memcpy(&ca, va->color, sizeof ca);
+    memcpy(&cb, vb->color, sizeof cb);
+    memcpy(&cc, vc->color, sizeof cc);
+    make_planes4(ca * q0, cb * q1, cc * q2, g->geo, &tri->attr[FF_ATTR_R], 4);
+    const v4f ta = { va->tex[0], va->tex[1], 0, 0 }, tb = { vb->tex[0], vb->tex[1], 0, 0 };
+    const v4f tc = { vc->tex[0], vc->tex[1], 0, 0 };
+    make_planes4(ta * q0, tb * q1, tc * q2, g->geo, &tri->attr[FF_ATTR_S], 2);
 }
 
 int ff_setup_triangle(const ff_raster_state *rs, const ff_clipvert *v0, const ff_clipvert *v1,

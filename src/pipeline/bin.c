@@ -124,6 +124,17 @@ static ff_rect tile_rect(const ff_context *ctx, int t)
     return r;
 }
 
+/* The target a thread draws tile t (rectangle r) through: the flush's, with
+** the tile's own stale cells and origin (stored back when it is done). */
+static ff_fragment_target tile_target(const flush_job *job, int t, const ff_rect *r)
+{
+    ff_fragment_target target = job->target;
+    target.stale = job->stale[t];
+    target.tile_x0 = r->x0;
+    target.tile_y0 = r->y0;
+    return target;
+}
+
 /* The cells of tile t inside the framebuffer: all 64 but at its right and
 ** bottom edges. */
 static uint64_t cells_in(const ff_context *ctx, int t)
@@ -181,10 +192,7 @@ static void clear_tile_row(void *arg, int item)
     for (int tile = item * tiles_x; tile < (item + 1) * tiles_x; tile++) {
         if (!job->stale[tile]) continue;
         const ff_rect r = tile_rect(job->ctx, tile);
-        ff_fragment_target target = job->target;
-        target.stale = job->stale[tile];
-        target.tile_x0 = r.x0;
-        target.tile_y0 = r.y0;
+        ff_fragment_target target = tile_target(job, tile, &r);
         ff_bins_clear_cells(&target, ~(uint64_t)0);
         job->stale[tile] = 0;
     }
@@ -221,11 +229,8 @@ static void raster_tile(const flush_job *job, int item)
     const ff_tile_list *list = &job->set->tiles[tile];
     /* This tile's own copy of the target: it counts the blocks written and
     ** clears the stale cells drawn in. */
-    ff_fragment_target target = job->target;
+    ff_fragment_target target = tile_target(job, tile, &rect);
     target.blocks_written = job->blocks_written[tile];
-    target.stale = job->stale[tile];
-    target.tile_x0 = rect.x0;
-    target.tile_y0 = rect.y0;
     for (uint32_t i = 0; i < list->count; i++) {
         const ff_tri *tri = list->tri[i];
         if (tri->depth_test && hidden_in_tile(tri, &rect, &job->depth_max[tile], &target))
@@ -282,14 +287,15 @@ void ff_bins_finish(ff_context *ctx)
     ff_workers_wait(ctx->workers);
 }
 
-void ff_bins_rows_in_flight(const ff_context *ctx, unsigned char *in_flight)
+const unsigned char *ff_bins_rows_in_flight(ff_context *ctx)
 {
     /* The set last started is the one not filling; its list of tiles stays
     ** until the flush after next empties it. */
-    const ff_bins *b = &ctx->bins;
+    ff_bins *b = &ctx->bins;
     const ff_bin_set *s = &b->set[!b->filling];
-    memset(in_flight, 0, (size_t)b->tiles_y);
-    for (int i = 0; i < s->used_count; i++) in_flight[used_tile(s, i) / b->tiles_x] = 1;
+    memset(b->rows_in_flight, 0, (size_t)b->tiles_y);
+    for (int i = 0; i < s->used_count; i++) b->rows_in_flight[used_tile(s, i) / b->tiles_x] = 1;
+    return b->rows_in_flight;
 }
 
 void ff_bins_clear(ff_context *ctx, uint32_t rgba)

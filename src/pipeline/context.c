@@ -233,15 +233,16 @@ static void read_band(void *arg, int item)
             uint32_t mixed[FF_TILE];
             if (cells == all) {
                 src = NULL;
-            } else if (cells && n == FF_TILE) {
-                for (size_t x = 0; x < FF_TILE; x += FF_CELL)
+            } else if (cells) {
+                /* Whole cells a fixed size at a time (inlined copies), then
+                ** the part of one at the framebuffer's right edge. */
+                size_t x = 0;
+                for (; x + FF_CELL <= n; x += FF_CELL)
                     memcpy(mixed + x, cells >> (x / FF_CELL) & 1 ? clear_row : src + x,
                            FF_CELL * sizeof *mixed);
-                src = mixed;
-            } else if (cells) {
-                for (size_t x = 0; x < n; x += FF_CELL)
+                if (x < n)
                     memcpy(mixed + x, cells >> (x / FF_CELL) & 1 ? clear_row : src + x,
-                           (n - x < FF_CELL ? n - x : FF_CELL) * sizeof *mixed);
+                           (n - x) * sizeof *mixed);
                 src = mixed;
             }
 #ifdef STREAM_TILES
@@ -269,9 +270,7 @@ void ff_read_rgb(ff_context *ctx, uint8_t *rgb)
 {
     ff_bins_flush(ctx);
     const int bands = (ctx->height + READ_BAND_ROWS - 1) / READ_BAND_ROWS;
-    unsigned char *in_flight = ctx->bins.rows_in_flight;
-    ff_bins_rows_in_flight(ctx, in_flight);
-    read_job job = { ctx, rgb, in_flight, 0 };
+    read_job job = { ctx, rgb, ff_bins_rows_in_flight(ctx), 0 };
     ff_workers_run(ctx->workers, read_band, &job, bands);
     ff_workers_wait(ctx->workers);
     job.after = 1;

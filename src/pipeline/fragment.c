@@ -58,6 +58,9 @@ typedef struct quad_planes {
     ** shows. */
     int flat;
     v4f rgba[4];
+    /* Every quad of the block lies in the buffer, as depth_test and
+    ** store_quad take it. */
+    int inside;
 } quad_planes;
 
 static inline int no_slope(const ff_plane *p)
@@ -167,7 +170,6 @@ typedef struct quad_at {
     float qx, qy;
     size_t row0;
     unsigned mask;
-    int inside;                 /* as depth_test and store_quad take it */
 } quad_at;
 
 /* Colour (and texture) of the pixels in mask, written to the buffer. The
@@ -202,7 +204,7 @@ static void shade(const ff_fragment_target *t, const ff_tri *tri, const quad_pla
     }
     const v4u packed = unorm8_channel(r, 0) | unorm8_channel(g, 1) | unorm8_channel(b, 2) |
                        unorm8_channel(a, 3);
-    store_quad(t, row0, packed, mask, at->inside);
+    store_quad(t, row0, packed, mask, qp->inside);
 }
 
 #if FF_WIDE
@@ -239,10 +241,7 @@ static void shade2(const ff_fragment_target *t, const ff_tri *tri, const quad_pl
                    float qx_a, float qy_a, float qx_b, float qy_b, size_t row0_a, size_t row0_b,
                    unsigned masks)
 {
-    /* masks: quad a's pixels in bits 0-3, b's in 4-7, and bit 8 if both are
-    ** `inside` (one word, so that every argument is passed in a register). */
-    const unsigned mask_a = masks & 0xFu, mask_b = masks >> 4 & 0xFu;
-    const int inside = (int)(masks >> 8);
+    const unsigned mask_a = masks & 0xFu, mask_b = masks >> 4;
 #define BOTH(p) join(eval4(p, qx_a, qy_a), eval4(p, qx_b, qy_b))
     const v8f q = BOTH(&qp->q);
     v8f r, g, b, a;
@@ -272,8 +271,8 @@ static void shade2(const ff_fragment_target *t, const ff_tri *tri, const quad_pl
                        unorm8_channel8(a, 3);
     v4u quad[2];
     memcpy(quad, &packed, sizeof quad);
-    store_quad(t, row0_a, quad[0], mask_a, inside);
-    store_quad(t, row0_b, quad[1], mask_b, inside);
+    store_quad(t, row0_a, quad[0], mask_a, qp->inside);
+    store_quad(t, row0_b, quad[1], mask_b, qp->inside);
 }
 #endif
 
@@ -367,10 +366,10 @@ void ff_fragment_block(void *target, const ff_tri *tri, int bx, int by, uint64_t
     ** next. Each quad's values come from its own position alone, so the
     ** pairing changes no bit. */
     const int paired = t->wide && tri->texture != NULL;
-    quad_at waiting = { 0, 0, 0, 0, 0 };
+    quad_at waiting = { 0, 0, 0, 0 };
 #endif
     /* Every quad of the block in the buffer (so in the tile drawn). */
-    const int inside = bx + 8 <= t->width && by + 8 <= t->height;
+    qp.inside = bx + 8 <= t->width && by + 8 <= t->height;
     const int test_quads = tri->depth_test && !block_tested;
     for (int row = 0; row < 4; row++) {
         if (!((covered >> (16 * row)) & 0xFFFFu)) continue;
@@ -384,7 +383,7 @@ void ff_fragment_block(void *target, const ff_tri *tri, int bx, int by, uint64_t
                 if (masks[col]) {
                     const int fx = bx + 2 * col;
                     masks[col] = depth_test(t, &qp.z, (float)fx, qy, row_start + (size_t)fx,
-                                            masks[col], inside);
+                                            masks[col], qp.inside);
                 }
         for (int col = 0; col < 4; col++) {
             if (!masks[col]) continue;
@@ -394,19 +393,19 @@ void ff_fragment_block(void *target, const ff_tri *tri, int bx, int by, uint64_t
             if (paired) {
                 if ((col & 1) == 0 && masks[col + 1]) {
                     shade2(t, tri, &qp, (float)fx, qy, (float)fx + 2.0f, qy, row0, row0 + 2,
-                           masks[col] | masks[col + 1] << 4 | (unsigned)inside << 8);
+                           masks[col] | masks[col + 1] << 4);
                     col++;
                 } else if (waiting.mask) {
                     shade2(t, tri, &qp, waiting.qx, waiting.qy, (float)fx, qy, waiting.row0, row0,
-                           waiting.mask | masks[col] << 4 | (unsigned)inside << 8);
+                           waiting.mask | masks[col] << 4);
                     waiting.mask = 0;
                 } else {
-                    waiting = (quad_at){ (float)fx, qy, row0, masks[col], inside };
+                    waiting = (quad_at){ (float)fx, qy, row0, masks[col] };
                 }
                 continue;
             }
 #endif
-            const quad_at quad = { (float)fx, qy, row0, masks[col], inside };
+            const quad_at quad = { (float)fx, qy, row0, masks[col] };
             shade(t, tri, &qp, &quad);
         }
     }

@@ -398,10 +398,10 @@ void ff_bins_flush(ff_context *ctx);
 /* ff_bins_flush, and waits until everything queued is drawn: before the
 ** pixels are read, or anything a queued triangle refers to changes. */
 void ff_bins_finish(ff_context *ctx);
-/* Sets in_flight[ty] for each tile row that the flush last started (which
-** may still be being drawn) draws in, and clears it for the others, whose
-** pixels are final until the next flush starts. */
-void ff_bins_rows_in_flight(const ff_context *ctx, unsigned char *in_flight);
+/* Per tile row, 1 if the flush last started (which may still be being
+** drawn) draws in it, 0 if its pixels are final until the next flush
+** starts; held in ff_bins until the next call. */
+const unsigned char *ff_bins_rows_in_flight(ff_context *ctx);
 /* Clears every pixel to rgba and depth 1 after what is queued is drawn:
 ** lazily, by marking every cell of every tile stale (ff_bins). */
 void ff_bins_clear(ff_context *ctx, uint32_t rgba);

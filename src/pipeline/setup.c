@@ -56,20 +56,11 @@ void ff_framebuffer_position(int width, int height, const ff_clipvert *v, float 
 **   dadx = (da01 dy20 - dy01 da20) / area,  dady = (da20 dx01 - dx20 da01) / area,
 **   a0 = a_v0 - (dadx x0c + dady y0c),
 ** where (x0c, y0c) is vertex 0 minus the pixel-centre offset, so that the
-** plane is evaluated at integer pixel coordinates. */
-static inline void make_plane(const float a[3], const float geo[7], ff_plane *p)
-{
-    const float dx01 = geo[0], dy01 = geo[1], dx20 = geo[2], dy20 = geo[3];
-    const float x0c = geo[4], y0c = geo[5], inv_area = geo[6];
-    const float da01 = a[0] - a[1], da20 = a[2] - a[0];
-    p->dx = (da01 * dy20 - dy01 * da20) * inv_area;
-    p->dy = (da20 * dx01 - dx20 * da01) * inv_area;
-    p->v0 = a[0] - (p->dx * x0c + p->dy * y0c);
-}
-
-/* make_plane for up to four attributes at once, one a lane: a0, a1, a2
-** are their values at the three vertices; lane k's plane goes to p[k] for
-** k < n. The same operations in each lane, so the same bits. */
+** plane is evaluated at integer pixel coordinates. Made here for up to four
+** attributes at once, one a lane: a0, a1, a2 are their values at the three
+** vertices, and lane k's plane goes to p[k] for k < n. Each lane is
+** computed alone, by IEEE operations, so its bits are those of the formula
+** worked in scalars. */
 static inline void make_planes4(v4f a0, v4f a1, v4f a2, const float geo[7], ff_plane *p, int n)
 {
     const v4f dx01 = V4F(geo[0]), dy01 = V4F(geo[1]), dx20 = V4F(geo[2]), dy20 = V4F(geo[3]);
@@ -177,9 +168,12 @@ int ff_setup_coverage(const ff_raster_state *rs, const ff_window_vertex *w0,
     g->q[0] = wv[a]->q;
     g->q[1] = wv[b]->q;
     g->q[2] = wv[c]->q;
-    make_plane(g->q, geo, &tri->attr[FF_ATTR_Q]);
-    const float z[3] = { wv[a]->win[2], wv[b]->win[2], wv[c]->win[2] };
-    make_plane(z, geo, &tri->z);
+    /* The planes of q and of depth, one a lane. */
+    ff_plane qz[2];
+    make_planes4((v4f){ g->q[0], wv[a]->win[2] }, (v4f){ g->q[1], wv[b]->win[2] },
+                 (v4f){ g->q[2], wv[c]->win[2] }, geo, qz, 2);
+    tri->attr[FF_ATTR_Q] = qz[0];
+    tri->z = qz[1];
 
     tri->texture = rs->texture;
     tri->tex_env = rs->tex_env;

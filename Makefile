@@ -16,24 +16,36 @@ ALL_CFLAGS = -std=c11 $(CFLAGS) $(WARN) -ffp-contract=off -Iinclude $(SAN)
 LDLIBS  := -lm -lpthread
 
 # Third-party flags come from the deps step (scripts/deps.sh), which installs
-# what is missing; make builds $(BUILD)/config.mk first and re-reads it.
-NO_DEPS_GOALS := clean help
+# what is missing; make builds $(BUILD)/config.mk first and re-reads it. The
+# programs need libxml2 and stb only; the tests' libraries (cmocka, OSMesa,
+# GLU: $(BUILD)/config-test.mk) are looked for only by the goals that build
+# tests.
+NO_DEPS_GOALS := clean distclean help
 ifneq ($(filter-out $(NO_DEPS_GOALS),$(or $(MAKECMDGOALS),all)),)
 include $(BUILD)/config.mk
+endif
+TEST_GOALS := test check check-% conformance bench $(BUILD)/tests/% $(BUILD)/conformance \
+              $(BUILD)/bench
+ifneq ($(filter $(TEST_GOALS),$(MAKECMDGOALS)),)
+include $(BUILD)/config-test.mk
 endif
 
 $(BUILD)/config.mk: scripts/deps.sh
 	@sh scripts/deps.sh $@
 
-.PHONY: all deps test check check-asan check-tsan check-valgrind check-vertex-cache check-portable check-narrow fuzz fuzz-ci fuzz-deps conformance bench demo clean install help textures models golden
+$(BUILD)/config-test.mk: scripts/deps.sh
+	@sh scripts/deps.sh --test $@
 
-all: $(BUILD)/generator $(BUILD)/render-frame models
+.PHONY: all deps test check check-determinism check-aarch64 check-asan check-tsan check-valgrind check-vertex-cache check-portable check-narrow fuzz fuzz-ci fuzz-deps conformance bench demo clean install help textures models golden
+
+PROGRAMS := $(BUILD)/generator $(BUILD)/render-frame $(BUILD)/ffcompare
+all: $(PROGRAMS) models
 
 deps: $(BUILD)/config.mk
 	@echo "deps: all libraries present (flags in $(BUILD)/config.mk)"
 
 # ---- the library -----------------------------------------------------------
-LIB_SRC := $(wildcard src/math/*.c src/pipeline/*.c src/scene/*.c src/shapes/*.c src/io/*.c)
+LIB_SRC := src/version.c $(wildcard src/math/*.c src/pipeline/*.c src/scene/*.c src/shapes/*.c src/io/*.c)
 LIB_OBJ := $(LIB_SRC:%.c=$(BUILD)/%.o)
 LIB     := $(BUILD)/libffraster.a
 LIB_LIBS = $(XML_LIBS) $(STB_LIBS) $(LDLIBS)
@@ -44,11 +56,15 @@ $(BUILD)/%.o: %.c | $(BUILD)/config.mk
 
 # The stages that run per vertex, triangle and block gain 6 to 9 % on the
 # many and dense benchmarks at -O3 (more inlining and unrolling; the same
-# arithmetic, so the same bytes). Not texture.c: at -O3 its four-pixel filter
-# takes the texel numbers out of the registers again, 2 % slower on fill.
+# arithmetic, so the same bytes: make check-determinism). Not texture.c: at
+# -O3 its four-pixel filter takes the texel numbers out of the registers
+# again, 2 % slower on fill. Only with the default CFLAGS: a level the user
+# chose is never overridden.
 HOT_OBJ := $(addprefix $(BUILD)/src/pipeline/,context.o raster.o fragment.o setup.o light.o \
              vertex.o clip.o bin.o)
+ifeq ($(origin CFLAGS),file)
 $(HOT_OBJ): ALL_CFLAGS += -O3
+endif
 
 $(LIB): $(LIB_OBJ)
 	@rm -f $@
@@ -59,6 +75,9 @@ $(BUILD)/generator: $(BUILD)/src/cli/generator.o $(LIB)
 	$(CC) $(ALL_CFLAGS) $^ $(LIB_LIBS) -o $@
 
 $(BUILD)/render-frame: $(BUILD)/src/cli/render_frame.o $(LIB)
+	$(CC) $(ALL_CFLAGS) $^ $(LIB_LIBS) -o $@
+
+$(BUILD)/ffcompare: $(BUILD)/src/cli/ffcompare.o $(LIB)
 	$(CC) $(ALL_CFLAGS) $^ $(LIB_LIBS) -o $@
 
 $(BUILD)/texgen: $(BUILD)/src/tools/texgen.o $(LIB)
@@ -92,7 +111,7 @@ TEST_SRC  := $(wildcard tests/test_*.c)
 TEST_BIN  := $(TEST_SRC:tests/%.c=$(BUILD)/tests/%)
 TEST_HELP := $(BUILD)/tests/testutil.o
 
-$(BUILD)/tests/%.o: tests/%.c | $(BUILD)/config.mk
+$(BUILD)/tests/%.o: tests/%.c | $(BUILD)/config.mk $(BUILD)/config-test.mk
 	@mkdir -p $(dir $@)
 	$(CC) $(ALL_CFLAGS) -Isrc $(CMOCKA_CFLAGS) $(STB_CFLAGS) -MMD -MP -c $< -o $@
 
@@ -104,7 +123,7 @@ CONF_SRC := $(wildcard tests/conformance/*.c)
 CONF_OBJ := $(CONF_SRC:%.c=$(BUILD)/%.o)
 CONFORMANCE := $(BUILD)/conformance
 
-$(BUILD)/tests/conformance/%.o: tests/conformance/%.c | $(BUILD)/config.mk
+$(BUILD)/tests/conformance/%.o: tests/conformance/%.c | $(BUILD)/config.mk $(BUILD)/config-test.mk
 	@mkdir -p $(dir $@)
 	$(CC) $(ALL_CFLAGS) -Isrc $(OSMESA_CFLAGS) $(STB_CFLAGS) -MMD -MP -c $< -o $@
 
@@ -114,19 +133,9 @@ $(CONFORMANCE): $(CONF_OBJ) $(LIB)
 conformance: $(CONFORMANCE)
 	./$(CONFORMANCE) --out $(BUILD)/conformance-out
 
-$(BUILD)/compare-shot: $(BUILD)/tests/tools/compare_shot.o $(LIB)
-	$(CC) $(ALL_CFLAGS) $^ $(LIB_LIBS) -o $@
-
-$(BUILD)/imgcmp: $(BUILD)/tests/tools/imgcmp.o $(LIB)
-	$(CC) $(ALL_CFLAGS) $^ $(LIB_LIBS) -o $@
-
-$(BUILD)/tests/tools/%.o: tests/tools/%.c | $(BUILD)/config.mk
-	@mkdir -p $(dir $@)
-	$(CC) $(ALL_CFLAGS) -MMD -MP -c $< -o $@
-
 # The benchmark: ours against Mesa llvmpipe and softpipe (not part of test).
 BENCH_OBJ := $(BUILD)/tests/bench/bench.o $(BUILD)/tests/conformance/osmesa_backend.o
-$(BUILD)/tests/bench/%.o: tests/bench/%.c | $(BUILD)/config.mk
+$(BUILD)/tests/bench/%.o: tests/bench/%.c | $(BUILD)/config.mk $(BUILD)/config-test.mk
 	@mkdir -p $(dir $@)
 	$(CC) $(ALL_CFLAGS) -Isrc $(OSMESA_CFLAGS) -MMD -MP -c $< -o $@
 
@@ -139,22 +148,34 @@ bench: $(BUILD)/bench models
 	@echo "bench: $$(nproc) threads"
 	./$(BUILD)/bench --threads $$(nproc)
 
+# A locale whose decimal separator is a comma, for test_locale and
+# tests/environment.sh (localedef from Debian's locales package, which the
+# test deps install); without it those tests say so and skip. The folder
+# has the name glibc looks for under LOCPATH: the codeset normalised, utf8.
+MAKE_LOCALE = [ -d $(BUILD)/locale/de_DE.utf8 ] || { mkdir -p $(BUILD)/locale && \
+    localedef -i de_DE -f UTF-8 $(BUILD)/locale/de_DE.utf8 2>/dev/null || \
+    echo "test: cannot make the de_DE.UTF-8 locale (localedef); the locale tests skip"; }
+
 # Tests find the peers' files through FF_SHARED (default ../shared).
 FF_SHARED ?= $(abspath ../shared)
 export FF_SHARED
 
-test check: $(TEST_BIN) $(BUILD)/generator $(BUILD)/render-frame $(CONFORMANCE) $(BUILD)/imgcmp $(BUILD)/compare-shot models
-	@failed=0; for t in $(TEST_BIN); do \
+test check: $(TEST_BIN) $(BUILD)/generator $(BUILD)/render-frame $(CONFORMANCE) $(BUILD)/ffcompare models
+	@failed=0; $(MAKE_LOCALE); for t in $(TEST_BIN); do \
 	    echo "== $$t"; \
-	    FF_BUILD=$(BUILD) ./$$t || failed=$$((failed + 1)); \
+	    LOCPATH=$(BUILD)/locale FF_BUILD=$(BUILD) ./$$t || failed=$$((failed + 1)); \
 	done; \
+	echo "== the environment (tests/environment.sh)"; \
+	sh tests/environment.sh $(BUILD) || failed=$$((failed + 1)); \
 	echo "== the assignment's files (../shared/peers)"; \
 	sh tests/peers.sh $(BUILD) $(FF_SHARED) > $(BUILD)/peers.log 2>&1 || { cat $(BUILD)/peers.log; failed=$$((failed + 1)); }; \
-	grep -E 'FAIL|passed' $(BUILD)/peers.log; \
+	grep -E 'FAIL|passed|skipped' $(BUILD)/peers.log; \
 	echo "== malformed inputs (tests/malformed)"; \
 	sh tests/malformed.sh $(BUILD) || failed=$$((failed + 1)); \
 	echo "== golden frames"; \
 	sh tests/golden.sh $(BUILD) || failed=$$((failed + 1)); \
+	echo "== grading (scripts/ffgrade, ffcompare)"; \
+	sh tests/grade.sh $(BUILD) || failed=$$((failed + 1)); \
 	$(MAKE) -s check-vertex-cache || failed=$$((failed + 1)); \
 	$(MAKE) -s check-portable || failed=$$((failed + 1)); \
 	$(MAKE) -s check-narrow || failed=$$((failed + 1)); \
@@ -176,7 +197,7 @@ check-asan:
 # change a byte.
 check-vertex-cache: models
 	$(MAKE) -s BUILD=$(BUILD)/cache2 CFLAGS="$(CFLAGS) -DFF_VERTEX_CACHE_SIZE=2" \
-	    $(BUILD)/cache2/render-frame $(BUILD)/cache2/imgcmp
+	    $(BUILD)/cache2/render-frame $(BUILD)/cache2/ffcompare
 	sh tests/golden.sh $(BUILD)/cache2
 
 # The golden frames again from a renderer built with __SSE2__ undefined:
@@ -185,17 +206,64 @@ check-vertex-cache: models
 # and must give the same bytes.
 check-portable: models
 	$(MAKE) -s BUILD=$(BUILD)/portable CFLAGS="$(CFLAGS) -U__SSE2__" \
-	    $(BUILD)/portable/render-frame $(BUILD)/portable/imgcmp
+	    $(BUILD)/portable/render-frame $(BUILD)/portable/ffcompare
 	sh tests/golden.sh $(BUILD)/portable
 
 # The golden frames again with the fragment stage one quad at a time
 # (FF_SIMD=sse2): on a processor with AVX2, test draws two at a time
 # (internal.h, FF_WIDE), and both must give the same bytes.
-check-narrow: $(BUILD)/render-frame $(BUILD)/imgcmp models
+check-narrow: $(BUILD)/render-frame $(BUILD)/ffcompare models
 	FF_SIMD=sse2 sh tests/golden.sh $(BUILD)
 
+# ---- the same bytes everywhere (doc/matching.md) ---------------------------
+# Every program build of the matrix, in a build folder of its own, must give
+# the golden frames' bytes and, run as the generator, the shipped scenes'
+# models byte for byte (scenes/models, made by this build's generator).
+MODEL_NAMES := $(patsubst MODEL_%,%,$(filter MODEL_%,$(.VARIABLES)))
+# same_models DIR RUN: DIR/generator (run through RUN) makes every model
+# again in DIR/models; each must equal scenes/models' copy.
+same_models = mkdir -p $(1)/models && \
+    $(foreach m,$(MODEL_NAMES),$(2) $(1)/generator $(MODEL_$(m)) $(1)/models/$(m).3d && \
+        cmp -s $(1)/models/$(m).3d scenes/models/$(m).3d || { echo "$(1): $(m).3d differs"; exit 1; } &&) \
+    echo "$(1): every model identical"
+
+# gcc and clang, each at -O0, -O2 and -O3 (with -O2 the hot files are built
+# at -O3, as in the default build; the other levels are used throughout).
+DET_BUILDS := gcc-O0 gcc-O2 gcc-O3 clang-O0 clang-O2 clang-O3
+check-determinism: models fuzz-deps
+	@for b in $(DET_BUILDS); do \
+	    cc=$${b%-*}; opt=$${b#*-}; dir=$(BUILD)/det-$$b; \
+	    echo "== $$cc -$$opt ($$dir)"; \
+	    $(MAKE) -s BUILD=$$dir CC=$$cc CFLAGS="-$$opt -g" \
+	        $$dir/render-frame $$dir/ffcompare $$dir/generator > $$dir.log 2>&1 || { cat $$dir.log; exit 1; }; \
+	    sh tests/golden.sh $$dir > $$dir-golden.log 2>&1 || { cat $$dir-golden.log; exit 1; }; \
+	    tail -n 1 $$dir-golden.log; \
+	    $(call same_models,$$dir,) || exit 1; \
+	done; echo "check-determinism: $(words $(DET_BUILDS)) builds, the same bytes"
+
+# The same on aarch64: Debian's cross compiler, the arm64 libraries through
+# multiarch, and the programs run under qemu-user with the arm64 dynamic
+# loader and libraries installed on this machine (-L /). Not with -L
+# /usr/aarch64-linux-gnu: that takes the cross toolchain's loader, of
+# another glibc build than the multiarch libc.so.6 it then loads, and the
+# first pthread_create never returns (doc/matching.md shows it).
+A64_CC  ?= aarch64-linux-gnu-gcc
+A64_AR  ?= aarch64-linux-gnu-ar
+A64_RUN ?= qemu-aarch64 -L /
+A64_PKG := PKG_CONFIG_LIBDIR=/usr/lib/aarch64-linux-gnu/pkgconfig:/usr/share/pkgconfig
+check-aarch64: models
+	@sh scripts/deps.sh --aarch64
+	@dir=$(BUILD)/aarch64; \
+	$(A64_PKG) $(MAKE) -s BUILD=$$dir CC=$(A64_CC) AR=$(A64_AR) \
+	    $$dir/render-frame $$dir/ffcompare $$dir/generator > $$dir.log 2>&1 || { cat $$dir.log; exit 1; }; \
+	echo "== aarch64 under $(A64_RUN)"; \
+	FF_RUN="$(A64_RUN)" sh tests/golden.sh $$dir > $$dir-golden.log 2>&1 || { cat $$dir-golden.log; exit 1; }; \
+	tail -n 1 $$dir-golden.log; \
+	$(call same_models,$$dir,$(A64_RUN)) || exit 1; \
+	echo "check-aarch64: the same bytes as x86-64"
+
 # Writes golden/*.png again from golden/golden.txt (after a deliberate change).
-golden: $(BUILD)/render-frame $(BUILD)/imgcmp models
+golden: $(BUILD)/render-frame $(BUILD)/ffcompare models
 	sh tests/golden.sh $(BUILD) --update
 
 # The threaded paths under ThreadSanitizer: scenes rendered on 1 and 3
@@ -342,4 +410,4 @@ help:
 	@echo "make clean"
 
 -include $(LIB_OBJ:.o=.d) $(TEST_BIN:=.d) $(CONF_OBJ:.o=.d) $(FUZZ_LIB_OBJ:.o=.d) \
-         $(BENCH_OBJ:.o=.d) $(wildcard $(BUILD)/tests/tools/*.d $(BUILD)/src/cli/*.d $(BUILD)/tests/*.d)
+         $(BENCH_OBJ:.o=.d) $(wildcard $(BUILD)/src/cli/*.d $(BUILD)/tests/*.d)

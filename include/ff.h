@@ -37,6 +37,14 @@
 #include "ff_error.h"
 #include "ff_math.h"
 
+/* The one version number of the library and its programs (NEWS). */
+#define FF_VERSION_MAJOR 0
+#define FF_VERSION_MINOR 2
+#define FF_VERSION_PATCH 0
+#define FF_VERSION_STRING "0.2.0"
+/* The version of the library linked, "MAJOR.MINOR.PATCH". */
+const char *ff_version(void);
+
 typedef struct ff_context ff_context;
 
 #define FF_MAX_LIGHTS 8

@@ -1,11 +1,14 @@
 #!/bin/sh
 # golden.sh BUILD [--update]: renders every frame listed in golden/golden.txt
 # with BUILD/render-frame and compares it with golden/NAME.png, pixel for
-# pixel (BUILD/imgcmp). --update writes the golden frames instead.
+# pixel (BUILD/ffcompare --exact). --update writes the golden frames instead.
+# FF_RUN, if set, is put before every program run (an emulator, e.g.
+# "qemu-aarch64 -L /" for a cross build: make check-aarch64).
 # Prints a line per frame and "N passed, N failed".
 set -u
 build=$1
 update=${2:-}
+run=${FF_RUN:-}
 out=$build/golden-out
 mkdir -p "$out"
 pass=0
@@ -18,13 +21,13 @@ while read -r name scene time size opts; do
         target=$out/$name.png
     fi
     # shellcheck disable=SC2086
-    if ! "$build/render-frame" "scenes/$scene" --time "$time" --size "$size" $opts -q -o "$target"; then
+    if ! $run "$build/render-frame" "scenes/$scene" --time "$time" --size "$size" $opts -q -o "$target"; then
         echo "golden: $name: render-frame failed"
         fail=$((fail + 1))
         continue
     fi
     [ "$update" = --update ] && { echo "golden: wrote $target"; continue; }
-    if msg=$("$build/imgcmp" "golden/$name.png" "$target"); then
+    if msg=$($run "$build/ffcompare" --exact "$target" "golden/$name.png"); then
         echo "golden: $name: identical"
         pass=$((pass + 1))
     else
@@ -40,9 +43,9 @@ for threads in 0 1 2 3 8; do
     while read -r name scene time size opts; do
         case $name in ''|'#'*) continue ;; esac
         # shellcheck disable=SC2086
-        "$build/render-frame" "scenes/$scene" --time "$time" --size "$size" $opts -q \
+        $run "$build/render-frame" "scenes/$scene" --time "$time" --size "$size" $opts -q \
             --threads "$threads" -o "$out/$name-t$threads.png" &&
-            "$build/imgcmp" "golden/$name.png" "$out/$name-t$threads.png" > /dev/null || {
+            $run "$build/ffcompare" -q --exact "$out/$name-t$threads.png" "golden/$name.png" || {
                 echo "golden: $name differs with --threads $threads"
                 same=0
             }

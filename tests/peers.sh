@@ -20,9 +20,10 @@ out=$build/peers-out
 rm -rf "$build/peers-assets" "$out"
 mkdir -p "$assets" "$out"
 if [ ! -d "$peers" ]; then
-    echo "peers: $peers not found (set FF_SHARED)"
-    echo "0 passed, 1 failed"
-    exit 1
+    # A clone of the repository has no peers folder: skipped, not failed.
+    echo "peers: skipped: $peers not found (set FF_SHARED to the folder that holds peers/)"
+    echo "0 passed, 0 failed, 1 skipped"
+    exit 0
 fi
 
 # ---- stand-in assets --------------------------------------------------------
@@ -74,6 +75,9 @@ n_listed=$(grep "^file|" "$expected" | cut -d"|" -f2 | sort -u | wc -l)
 if [ "$n_files" -eq "$n_listed" ]; then ok "all $n_files scene files are listed"; else bad "$n_files scene files, $n_listed listed in $expected"; fi
 
 # ---- the official tests against the teachers' screenshots --------------------------
+# Graded as a teacher would, with scripts/ffgrade: the frame laid on the
+# screenshot's client area at (1,31), corners within 3 pixels tried, a pixel
+# within when no channel is off by more than 8/255, no rule on the mean.
 grep '^shot|' "$expected" | while IFS='|' read -r _ rel floor; do
     dir=$(dirname "$peers/$rel")
     name=$(basename "$rel" .xml)
@@ -81,22 +85,16 @@ grep '^shot|' "$expected" | while IFS='|' read -r _ rel floor; do
     [ -f "$shot" ] || shot=$dir/${name#test_}.png
     flags=--axes
     case $name in test_[123]_*) flags="--axes --wireframe" ;; esac
-    # shellcheck disable=SC2086
-    if ! "$build/render-frame" "$peers/$rel" $flags --search "$assets" -q -o "$out/$name.png"; then
-        echo "FAIL $rel: render-frame failed"
-        continue
-    fi
-    line=$("$build/compare-shot" "$out/$name.png" "$shot" 1 31 "$out/${name}_side.png")
-    share=$(echo "$line" | sed 's/within8 \([0-9.]*\)%.*/\1/')
-    if awk -v s="$share" -v f="$floor" 'BEGIN { exit !(s >= f) }'; then
-        echo "ok $name: $line (at least $floor%)"
-    else
-        echo "FAIL $name: $line, below $floor%"
-    fi
-done > "$out/shots.txt"
-while read -r status rest; do
-    if [ "$status" = ok ]; then ok "$rest"; else bad "$rest"; fi
+    echo "$peers/$rel $shot $flags --search $assets -- --tolerance 8 --share $floor --mean 255 --crop 1,31 --offset 3"
+done > "$out/shots.list"
+scripts/ffgrade --render-frame "$build/render-frame" --ffcompare "$build/ffcompare" --out "$out" \
+    --list "$out/shots.list" > "$out/shots.txt" 2>&1
+while read -r status scene rest; do
+    case $status in
+    PASS) ok "$(basename "$scene" .xml): $rest" ;;
+    FAIL|REFUSED|SKIP) bad "$(basename "$scene" .xml): $status $rest" ;;
+    esac
 done < "$out/shots.txt"
-echo "peers: side-by-side images (ours | theirs | difference) in $out"
+echo "peers: side-by-side images of failures (ours | theirs | heat map) in $out"
 echo "$pass passed, $fail failed"
 [ "$fail" -eq 0 ]

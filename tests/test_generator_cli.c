@@ -82,9 +82,7 @@ static void test_good_runs(void **state)
     ff_mesh_free(&a);
     ff_mesh_free(&b);
     /* The teapot, with the older "bezier" spelling too. */
-    char args[1024];
-    snprintf(args, sizeof args, "bezier %s 10", tu_shared("peers/world-2023-2025/teapot.patch"));
-    assert_int_equal(run(args, text, sizeof text), 0);
+    assert_int_equal(run("bezier scenes/teapot.patch 10", text, sizeof text), 0);
 }
 
 static void test_bad_runs(void **state)

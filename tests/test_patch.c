@@ -69,7 +69,7 @@ static void test_teapot(void **state)
     ff_patch_set ps;
     ff_error err;
     ff_mesh m;
-    if (ff_patch_read_file(&ps, tu_shared("peers/world-2023-2025/teapot.patch"), &err) != 0)
+    if (ff_patch_read_file(&ps, "scenes/teapot.patch", &err) != 0)
         fail_msg("%s", err.msg);
     assert_int_equal(ps.patch_count, 32);
     assert_int_equal(ps.point_count, 290);

@@ -12,14 +12,6 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-const char *tu_shared(const char *rel)
-{
-    static char buf[4096];
-    const char *root = getenv("FF_SHARED");
-    snprintf(buf, sizeof buf, "%s/%s", root ? root : "../shared", rel);
-    return buf;
-}
-
 const char *tu_build(const char *rel)
 {
     static char buf[4096];

@@ -7,8 +7,6 @@
 #include <stddef.h>
 #include "ff_mesh.h"
 
-/* Path of a file under ../shared (or $FF_SHARED), in a static buffer. */
-const char *tu_shared(const char *rel);
 /* Path of a file under the build folder ($FF_BUILD, default "build"). */
 const char *tu_build(const char *rel);
 /* A fresh temporary folder for a test (removed by tu_rmdir). */

@@ -15,11 +15,11 @@
 #include <unistd.h>
 
 #include "ff.h"
+#include "ff_compare.h"
 #include "ff_gl.h"
 #include "ff_image.h"
 #include "ff_scene.h"
 
-#define VERSION "0.1"
 #define MAX_FRAMES 1000000L
 
 static const char usage[] =
@@ -53,13 +53,20 @@ static const char usage[] =
     "files:\n"
     "  --search DIR         another folder to look for models and textures in\n"
     "  --lenient            recover from XML that is not well-formed (with a warning)\n"
+    "checking:\n"
+    "  --check REF          compare the frame with the image REF under the project's\n"
+    "                       rule (99.9 %% of pixels within 2/255, mean below 0.5/255;\n"
+    "                       ffcompare(1) has the other rules) and print one line of\n"
+    "                       figures; the size defaults to REF's, and no image is\n"
+    "                       written unless -o is given\n"
     "other:\n"
     "  -q, --quiet          no warnings, no progress\n"
     "  -v, --verbose        a line per frame: what was drawn and how long it took\n"
     "  -h, --help           this text;  --version  the version\n"
     "\n"
-    "Exit status: 0 done, 1 an error in the scene or a file, 2 bad usage. On an\n"
-    "error no output file is written or left half-written.\n";
+    "Exit status: 0 done, 1 an error in the scene or a file, 2 bad usage, 3 the\n"
+    "frame does not match --check's reference, 130 interrupted. On an error no\n"
+    "output file is written or left half-written.\n";
 
 static volatile sig_atomic_t interrupted = 0;
 static void on_signal(int sig) { (void)sig; interrupted = 1; }
@@ -113,7 +120,7 @@ static int check_pattern(const char *p)
 }
 
 typedef struct options {
-    const char *scene, *output, *search;
+    const char *scene, *output, *search, *check;
     int width, height, lenient, quiet, verbose, axes, wireframe, threads, threads_set;
     double time, fps, range[3];
     long frames;
@@ -136,7 +143,7 @@ static int parse_args(int argc, char **argv, options *o)
             fputs(usage, stdout);
             exit(0);
         } else if (!strcmp(a, "--version")) {
-            printf("render-frame %s\n", VERSION);
+            printf("render-frame %s\n", ff_version());
             exit(0);
         } else if (!strcmp(a, "-o")) {
             NEED();
@@ -239,6 +246,9 @@ static int parse_args(int argc, char **argv, options *o)
         } else if (!strcmp(a, "--search")) {
             NEED();
             o->search = v;
+        } else if (!strcmp(a, "--check")) {
+            NEED();
+            o->check = v;
         } else if (!strcmp(a, "--lenient")) {
             o->lenient = 1;
         } else if (!strcmp(a, "-q") || !strcmp(a, "--quiet")) {
@@ -260,6 +270,8 @@ static int parse_args(int argc, char **argv, options *o)
     }
     if (o->have_frames && o->have_range) return usage_error("%s", "--frames and --range together");
     if (!o->have_frames && !o->have_range) o->frames = 1;
+    if (o->check && o->frames > 1)
+        return usage_error("%s", "--check compares one frame, not a sequence");
     return 0;
 }
 
@@ -289,6 +301,25 @@ static void progress(long done, long total, double elapsed)
     if (done == total) fputc('\n', stderr);
 }
 
+/* --check: the frame against the reference, one line on standard output;
+** 0 when the project's rule holds, 3 when not. */
+static int check_frame(const options *o, const uint8_t *rgb, int w, int h, const uint8_t *ref,
+                       int ref_w, int ref_h)
+{
+    const ff_compare_rule rule = FF_COMPARE_RULE_PROJECT;
+    if (w > ref_w || h > ref_h) {
+        printf("differ: sizes %dx%d and %dx%d cannot be compared  %s %s\n", w, h, ref_w, ref_h,
+               o->scene, o->check);
+        return 3;
+    }
+    ff_compare_stats st;
+    ff_compare_rgb(rgb, w, h, ref, ref_w, 0, 0, rule.tolerance, &st);
+    char line[512];
+    ff_compare_describe(&rule, &st, line, sizeof line);
+    printf("%s  %s %s\n", line, o->scene, o->check);
+    return ff_compare_holds(&rule, &st) ? 0 : 3;
+}
+
 int main(int argc, char **argv)
 {
     options o;
@@ -297,26 +328,40 @@ int main(int argc, char **argv)
     const int sequence = o.frames > 1;
     char default_name[1024];
     const char *output = o.output;
-    if (!output) {
+    /* --check: the reference first, so that its size is the frame's. */
+    int ref_w = 0, ref_h = 0;
+    uint8_t *ref = NULL;
+    ff_error err;
+    if (o.check && ff_image_load_rgb(o.check, &ref_w, &ref_h, &ref, &err) != 0) {
+        fprintf(stderr, "render-frame: %s\n", err.msg);
+        return 1;
+    }
+    if (o.check && !o.width) {
+        o.width = ref_w;
+        o.height = ref_h;
+    }
+    if (!output && !o.check) {
         default_output(o.scene, sequence, default_name, sizeof default_name);
         output = default_name;
     }
-    const int to_stdout = !strcmp(output, "-");
+    const int to_stdout = output && !strcmp(output, "-");
     if (sequence && !to_stdout && check_pattern(output) != 0) {
         fprintf(stderr, "render-frame: -o '%s': a sequence of %ld frames needs a file name with "
                         "one %%d in it, e.g. frame-%%04d.png\n", output, o.frames);
+        free(ref);
         return 2;
     }
     if (to_stdout && isatty(STDOUT_FILENO)) {
         fprintf(stderr, "render-frame: -o - would write binary PPM to a terminal; redirect it\n");
+        free(ref);
         return 2;
     }
 
     ff_scene scene;
-    ff_error err;
     ff_load_options lo = { o.lenient, o.search };
     if (ff_scene_load(&scene, o.scene, &lo, &err) != 0) {
         fprintf(stderr, "render-frame: %s\n", err.msg);
+        free(ref);
         return 1;
     }
     if (!o.quiet)
@@ -329,6 +374,7 @@ int main(int argc, char **argv)
     if (ff_context_create(&ctx, W, H, &err) != 0) {
         fprintf(stderr, "render-frame: %s\n", err.msg);
         ff_scene_free(&scene);
+        free(ref);
         return 1;
     }
     long cores = sysconf(_SC_NPROCESSORS_ONLN);
@@ -340,11 +386,16 @@ int main(int argc, char **argv)
         fprintf(stderr, "render-frame: %s\n", err.msg);
         ff_context_destroy(ctx);
         ff_scene_free(&scene);
+        free(ref);
         return 1;
     }
     uint8_t *rgb = malloc((size_t)W * (size_t)H * 3);
     if (!rgb) {
         fprintf(stderr, "render-frame: out of memory for a %dx%d frame\n", W, H);
+        ff_scene_textures_free(&tex);
+        ff_context_destroy(ctx);
+        ff_scene_free(&scene);
+        free(ref);
         return 1;
     }
     signal(SIGINT, on_signal);
@@ -381,7 +432,12 @@ int main(int argc, char **argv)
         ff_scene_draw(&scene, &gl, &tex, &f);
         ff_read_rgb(ctx, rgb);
         const double t1 = now();
-        if (to_stdout) {
+        if (ref) {
+            rc = check_frame(&o, rgb, W, H, ref, ref_w, ref_h);
+        }
+        if (!output) {
+            /* --check without -o: nothing to write. */
+        } else if (to_stdout) {
             if (ff_image_write_ppm_stream(stdout, rgb, W, H) != 0 || fflush(stdout) != 0) {
                 fprintf(stderr, "render-frame: standard output: write error\n");
                 rc = 1;
@@ -409,6 +465,7 @@ int main(int argc, char **argv)
         rc = 130;
     }
     free(rgb);
+    free(ref);
     ff_scene_textures_free(&tex);
     ff_context_destroy(ctx);
     ff_scene_free(&scene);

@@ -6,8 +6,10 @@
 ** model that loads at all loads exactly as written, and anything else is
 ** refused with the line it went wrong on.
 */
+#define _POSIX_C_SOURCE 200809L
 #include "ff_mesh.h"
 #include "ff_file.h"
+#include "c_locale.h"
 
 #include <errno.h>
 #include <math.h>
@@ -116,7 +118,9 @@ static int parse_numbers(line_reader *r, const char *b, const char *e, float *ou
         char *stop;
         errno = 0;
         float v = strtof(tok, &stop);
-        if (stop == tok || *stop != '\0')
+        /* The whole token, up to its length: a NUL byte inside it ends
+        ** strtof's reading early, and must not pass for the end. */
+        if (stop != tok + len)
             return ff_fail_at(err, r->name, r->line, "'%s' is not a number", tok);
         if (!isfinite(v))
             return ff_fail_at(err, r->name, r->line, "'%s' is not a finite number", tok);
@@ -139,7 +143,7 @@ static int count_tokens(const char *b, const char *e)
     return n;
 }
 
-int ff_mesh_read_buffer(ff_mesh *m, const char *data, size_t size,
+static int read_buffer(ff_mesh *m, const char *data, size_t size,
                         const char *name, ff_error *err)
 {
     ff_mesh_init(m, 0);
@@ -219,6 +223,17 @@ fail:
     return -1;
 }
 
+int ff_mesh_read_buffer(ff_mesh *m, const char *data, size_t size,
+                        const char *name, ff_error *err)
+{
+    /* Numbers as the format spells them, whatever the program's locale. */
+    ff__c_locale loc;
+    ff__c_locale_enter(&loc);
+    const int rc = read_buffer(m, data, size, name, err);
+    ff__c_locale_leave(&loc);
+    return rc;
+}
+
 int ff_mesh_read_file(ff_mesh *m, const char *path, ff_error *err)
 {
     char *data;
@@ -234,7 +249,7 @@ int ff_mesh_read_file(ff_mesh *m, const char *path, ff_error *err)
 
 /* ---- writing ---------------------------------------------------------- */
 
-int ff_mesh_write_file(const ff_mesh *m, const char *path, ff_error *err)
+static int write_file(const ff_mesh *m, const char *path, ff_error *err)
 {
     ff_out out;
     if (ff_out_open(&out, path, err) != 0)
@@ -250,4 +265,14 @@ int ff_mesh_write_file(const ff_mesh *m, const char *path, ff_error *err)
         }
     }
     return ff_out_commit(&out, err);
+}
+
+int ff_mesh_write_file(const ff_mesh *m, const char *path, ff_error *err)
+{
+    /* Numbers as the format spells them, whatever the program's locale. */
+    ff__c_locale loc;
+    ff__c_locale_enter(&loc);
+    const int rc = write_file(m, path, err);
+    ff__c_locale_leave(&loc);
+    return rc;
 }

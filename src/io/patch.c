@@ -5,8 +5,10 @@
 ** format puts there, each index must name an existing control point, and
 ** counts must fit in the bytes that follow before anything is allocated.
 */
+#define _POSIX_C_SOURCE 200809L
 #include "ff_patch.h"
 #include "ff_file.h"
+#include "c_locale.h"
 
 #include <errno.h>
 #include <math.h>
@@ -67,7 +69,8 @@ static int parse_line(reader *r, const char *b, const char *e, double *out, int 
         tok[len] = '\0';
         char *stop;
         double v = integers ? (double)strtoul(tok, &stop, 10) : strtod(tok, &stop);
-        if (stop == tok || *stop != '\0' || (integers && (tok[0] < '0' || tok[0] > '9')))
+        /* The whole token (a NUL byte inside it must not pass for its end). */
+        if (stop == tok || stop != tok + len || (integers && (tok[0] < '0' || tok[0] > '9')))
             return ff_fail_at(err, r->name, r->line, "'%s' is not a %s", tok,
                               integers ? "whole number" : "number");
         if (!isfinite(v) || (!integers && !isfinite((float)v)))
@@ -105,7 +108,7 @@ void ff_patch_free(ff_patch_set *ps)
     memset(ps, 0, sizeof *ps);
 }
 
-int ff_patch_read_buffer(ff_patch_set *ps, const char *data, size_t size, const char *name,
+static int read_buffer(ff_patch_set *ps, const char *data, size_t size, const char *name,
                          ff_error *err)
 {
     memset(ps, 0, sizeof *ps);
@@ -163,6 +166,17 @@ oom:
 fail:
     ff_patch_free(ps);
     return -1;
+}
+
+int ff_patch_read_buffer(ff_patch_set *ps, const char *data, size_t size, const char *name,
+                         ff_error *err)
+{
+    /* Numbers as the format spells them, whatever the program's locale. */
+    ff__c_locale loc;
+    ff__c_locale_enter(&loc);
+    const int rc = read_buffer(ps, data, size, name, err);
+    ff__c_locale_leave(&loc);
+    return rc;
 }
 
 int ff_patch_read_file(ff_patch_set *ps, const char *path, ff_error *err)

@@ -21,6 +21,7 @@
 #include "ff.h"
 #include "ff_file.h"
 #include "ff_image.h"
+#include "../io/c_locale.h"
 
 /* ---- messages ----------------------------------------------------------- */
 
@@ -589,7 +590,7 @@ static char *lenient_repair(loader *ld, const char *in, size_t n, size_t *out_n)
     return out;
 }
 
-int ff_scene_load_buffer(ff_scene *s, const char *data, size_t size, const char *path,
+static int load_buffer(ff_scene *s, const char *data, size_t size, const char *path,
                          const ff_load_options *opt, ff_error *err)
 {
     memset(s, 0, sizeof *s);
@@ -694,6 +695,17 @@ done:
     if (ctxt) xmlFreeParserCtxt(ctxt);
     free(ld.dir);
     if (rc != 0) ff_scene_free(s);
+    return rc;
+}
+
+int ff_scene_load_buffer(ff_scene *s, const char *data, size_t size, const char *path,
+                         const ff_load_options *opt, ff_error *err)
+{
+    /* Numbers as the format spells them, whatever the program's locale. */
+    ff__c_locale loc;
+    ff__c_locale_enter(&loc);
+    const int rc = load_buffer(s, data, size, path, opt, err);
+    ff__c_locale_leave(&loc);
     return rc;
 }
 

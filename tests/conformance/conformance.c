@@ -1,8 +1,9 @@
 /*
 ** conformance: renders every case on our pipeline and on Mesa (OSMesa) at
-** several sizes and compares the frames under render-contract §10: a frame
-** matches when at least 99.9 % of its pixels are within 2/255 of Mesa's on
-** every channel and the mean absolute error is below 0.5/255.
+** several sizes and compares the frames under the project's rule
+** (doc/matching.md, ff_compare.h): a frame matches when at least 99.9 % of
+** its pixels are within 2/255 of Mesa's on every channel and the mean
+** absolute error is below 0.5/255.
 **
 ** usage: conformance [--sizes WxH,...] [--case NAME] [--out DIR] [--quiet] [--save-all]
 **                    [--scenes LIST] [--peers DIR] [--search DIR]
@@ -25,6 +26,7 @@
 
 #include "cases.h"
 #include "ff.h"
+#include "ff_compare.h"
 #include "ff_gl.h"
 #include "ff_scene.h"
 #include "osmesa_backend.h"
@@ -65,9 +67,14 @@ static void compare(const uint8_t *a, const uint8_t *b, int w, int h, compare_st
     st->coverage = cov;
 }
 
-static int matches(const compare_stats *st)
+/* The project's rule (ff_compare.h), the one ffcompare and render-frame
+** --check apply. */
+static int matches(const uint8_t *ours, const uint8_t *mesa, int w, int h)
 {
-    return st->within[2] >= 99.9 && st->mean < 0.5;
+    const ff_compare_rule rule = FF_COMPARE_RULE_PROJECT;
+    ff_compare_stats st;
+    ff_compare_rgb(ours, w, h, mesa, w, 0, 0, rule.tolerance, &st);
+    return ff_compare_holds(&rule, &st);
 }
 
 static int render_ours(const conformance_case *c, int w, int h, uint8_t *rgb)
@@ -184,7 +191,7 @@ int main(int argc, char **argv)
 
     printf("%-24s %-8s %8s %8s %8s %4s %6s %5s  %s\n", "case", "size", "=0", "<=1", "<=2",
            "max", "mean", "cov", "result");
-    int failed = 0, passed = 0, deviations = 0;
+    int failed = 0, passed = 0, deviations = 0, skipped = 0;
     char *list = strdup(sizes);
     for (int ci = 0; ci < conformance_case_count; ci++) {
         const conformance_case *c = &conformance_cases[ci];
@@ -201,7 +208,7 @@ int main(int argc, char **argv)
             if (render_ours(c, w, h, ours) || render_mesa(c, w, h, mesa)) return 1;
             compare_stats st;
             compare(ours, mesa, w, h, &st, diff);
-            const int ok = matches(&st);
+            const int ok = matches(ours, mesa, w, h);
             const char *result = ok ? "match" : (c->flags & CASE_KNOWN_DEVIATION) ? "deviation" : "FAIL";
             if (!quiet || !ok)
                 printf("%-24s %-8s %7.3f%% %7.3f%% %7.3f%% %4d %6.3f %5ld  %s\n", c->name, tok,
@@ -239,8 +246,18 @@ int main(int argc, char **argv)
             continue;
         /* "known: why" at the end of a line marks a known difference. */
         const char *known = strstr(line, "known:");
-        if (!strncmp(rel, "$PEERS/", 7)) snprintf(path, sizeof path, "%s/%s", peers, rel + 7);
-        else snprintf(path, sizeof path, "%s", rel);
+        if (!strncmp(rel, "$PEERS/", 7)) {
+            /* The assignment's files are not part of the repository: without
+               them their cases are skipped, not failed. */
+            struct stat pst;
+            if (stat(peers, &pst) != 0 || !S_ISDIR(pst.st_mode)) {
+                skipped++;
+                continue;
+            }
+            snprintf(path, sizeof path, "%s/%s", peers, rel + 7);
+        } else {
+            snprintf(path, sizeof path, "%s", rel);
+        }
         const char *flags[3] = { f1, f2, f3 };
         int axes = 0, wire = 0, lenient = 0;
         for (int k = 0; k < 3; k++) {
@@ -265,7 +282,7 @@ int main(int argc, char **argv)
         if (scene_ours(&job, ours) || scene_mesa(&job, mesa)) return 1;
         compare_stats st;
         compare(ours, mesa, w, h, &st, diff);
-        const int ok = matches(&st);
+        const int ok = matches(ours, mesa, w, h);
         const char *base = strrchr(rel, '/') ? strrchr(rel, '/') + 1 : rel;
         char label[256];
         snprintf(label, sizeof label, "%.200s@%g", base, t);
@@ -288,8 +305,12 @@ int main(int argc, char **argv)
         ff_scene_free(&scene);
     }
     if (sl) fclose(sl);
+    if (skipped)
+        printf("conformance: skipped %d scene(s) of the assignment's files: %s not found "
+               "(pass --peers DIR, or set FF_SHARED for make test)\n", skipped, peers);
     printf("conformance: %d passed, %d failed, %d known deviations (images of failures in %s)\n",
            passed, failed, deviations, out_dir);
-    printf("%d passed, %d failed\n", passed + deviations, failed);
+    if (skipped) printf("%d passed, %d failed, %d skipped\n", passed + deviations, failed, skipped);
+    else printf("%d passed, %d failed\n", passed + deviations, failed);
     return failed ? 1 : 0;
 }

@@ -384,8 +384,8 @@ demo: $(BUILD)/generator $(BUILD)/render-frame models
 # ---- install, clean --------------------------------------------------------
 install: all
 	install -d $(DESTDIR)$(PREFIX)/bin $(DESTDIR)$(PREFIX)/share/man/man1
-	install -m 755 $(BUILD)/generator $(BUILD)/render-frame $(DESTDIR)$(PREFIX)/bin/
-	install -m 644 doc/render-frame.1 $(DESTDIR)$(PREFIX)/share/man/man1/
+	install -m 755 $(PROGRAMS) scripts/ffgrade $(DESTDIR)$(PREFIX)/bin/
+	install -m 644 doc/render-frame.1 doc/ffcompare.1 doc/ffgrade.1 $(DESTDIR)$(PREFIX)/share/man/man1/
 
 clean:
 	rm -rf $(BUILD) scenes/models
@@ -397,7 +397,9 @@ help:
 	@echo "make textures   make textures/*.png again with build/texgen"
 	@echo "make conformance  compare with Mesa, writing images to build/conformance-out"
 	@echo "make bench      time per frame, ours against Mesa llvmpipe and softpipe"
-	@echo "make test       run every test (unit tests, conformance against Mesa)"
+	@echo "make test       run every test (unit tests, conformance against Mesa); make check is the same"
+	@echo "make check-determinism  golden frames and models from gcc and clang at -O0, -O2, -O3"
+	@echo "make check-aarch64       golden frames and models from an aarch64 build under qemu-user"
 	@echo "make check-asan the test suite under ASan and UBSan"
 	@echo "make check-tsan rendering on 1 and 3 threads, and the threaded unit tests, under ThreadSanitizer"
 	@echo "make check-valgrind  unit tests and render-frame under valgrind memcheck"

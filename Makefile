@@ -172,6 +172,9 @@ test check: $(TEST_BIN) $(BUILD)/generator $(BUILD)/render-frame $(CONFORMANCE) 
 	grep -E 'FAIL|passed|skipped' $(BUILD)/peers.log; \
 	echo "== malformed inputs (tests/malformed)"; \
 	sh tests/malformed.sh $(BUILD) || failed=$$((failed + 1)); \
+	echo "== every texture, whole and cut short, twice (tests/texture_bytes.sh)"; \
+	sh tests/texture_bytes.sh $(BUILD) > $(BUILD)/texture-bytes.log 2>&1 || { cat $(BUILD)/texture-bytes.log; failed=$$((failed + 1)); }; \
+	tail -n 2 $(BUILD)/texture-bytes.log; \
 	echo "== golden frames"; \
 	sh tests/golden.sh $(BUILD) || failed=$$((failed + 1)); \
 	echo "== grading (scripts/ffgrade, ffcompare)"; \

@@ -26,8 +26,9 @@ static int run(const char *args, char *err_text, size_t size)
 {
     char cmd[16384], errfile[160];
     snprintf(errfile, sizeof errfile, "%s/stderr.txt", dir);
-    snprintf(cmd, sizeof cmd, "cd '%s' && %s/%s %s 2>%s", cwd, cwd, tu_build("render-frame"), args,
-             errfile);
+    /* timeout: a run that hangs fails (status 124) instead of holding the test. */
+    snprintf(cmd, sizeof cmd, "cd '%s' && timeout 120 %s/%s %s 2>%s", cwd, cwd, tu_build("render-frame"),
+             args, errfile);
     const int st = system(cmd);
     FILE *fp = fopen(errfile, "r");
     size_t n = fp ? fread(err_text, 1, size - 1, fp) : 0;
@@ -297,6 +298,103 @@ static void test_full_disk(void **state)
     assert_int_equal(temps, 0);
 }
 
+/* A FIFO named as the scene, a model or a texture, or as an output that no
+** process reads, is refused at once, never waited on; the same for the
+** generator's patch file. */
+static void test_fifos(void **state)
+{
+    (void)state;
+    char e[4096], args[2048], path[256], expect[1024], d[128];
+    snprintf(d, sizeof d, "%s/fifo", dir);
+    assert_int_equal(mkdir(d, 0777), 0);
+    const char *names[] = { "scene.xml", "m.3d", "t.png", "out.png", "teapot.patch" };
+    for (size_t i = 0; i < sizeof names / sizeof names[0]; i++) {
+        snprintf(path, sizeof path, "%s/%s", d, names[i]);
+        assert_int_equal(mkfifo(path, 0600), 0);
+    }
+    snprintf(args, sizeof args, "%s/ok.xml", d);
+    FILE *fp = fopen(args, "w");
+    fprintf(fp, "<world><group><models><model file='m.3d'/></models></group></world>\n");
+    fclose(fp);
+    snprintf(path, sizeof path, "%s/tex.xml", d);
+    fp = fopen(path, "w");
+    fprintf(fp, "<world><group><models><model file='%s/scenes/models/box.3d'><texture "
+                "file='t.png'/></model></models></group></world>\n", cwd);
+    fclose(fp);
+    snprintf(args, sizeof args, "%s/scene.xml -o %s/x.png", d, d);
+    assert_int_equal(run(args, e, sizeof e), 1);
+    snprintf(expect, sizeof expect, "render-frame: %s/scene.xml: cannot read: not a regular file (a "
+                                    "FIFO, device or socket)\n", d);
+    assert_string_equal(e, expect);
+    snprintf(args, sizeof args, "%s/ok.xml -o %s/x.png", d, d);
+    assert_int_equal(run(args, e, sizeof e), 1);
+    assert_non_null(strstr(e, "m.3d: cannot read: not a regular file (a FIFO, device or socket)\n"));
+    snprintf(args, sizeof args, "%s/tex.xml -o %s/x.png", d, d);
+    assert_int_equal(run(args, e, sizeof e), 1);
+    assert_non_null(strstr(e, "/t.png: cannot read: not a regular file (a FIFO, device or socket)\n"));
+    snprintf(args, sizeof args, "scenes/lights.xml --size 8x8 -o %s/out.png", d);
+    assert_int_equal(run(args, e, sizeof e), 1);
+    snprintf(expect, sizeof expect, "render-frame: %s/out.png: cannot open output file: a FIFO that "
+                                    "no process is reading\n", d);
+    assert_string_equal(e, expect);
+    /* A folder as the scene says so. */
+    snprintf(args, sizeof args, "%s -o %s/x.png", d, d);
+    assert_int_equal(run(args, e, sizeof e), 1);
+    snprintf(expect, sizeof expect, "render-frame: %s: cannot read: is a folder, not a file\n", d);
+    assert_string_equal(e, expect);
+    /* The generator's patch file. */
+    char cmd[16384];
+    snprintf(cmd, sizeof cmd, "timeout 10 %s/%s patch %s/teapot.patch 4 %s/t.3d 2>/dev/null; "
+             "test $? -eq 1", cwd, tu_build("generator"), d, d);
+    assert_int_equal(system(cmd), 0);
+    snprintf(path, sizeof path, "%s/x.png", d);
+    assert_false(tu_file_exists(path));
+}
+
+/* No file the user did not ask to replace is lost: without -o an existing
+** file of the default name stays; no output may be one of the inputs. */
+static void test_no_clobber(void **state)
+{
+    (void)state;
+    char e[4096], args[2048], path[256], expect[1024], cmd[16384];
+    snprintf(path, sizeof path, "%s/lights.png", dir);
+    FILE *fp = fopen(path, "w");
+    fputs("the teachers' screenshot", fp);
+    fclose(fp);
+    snprintf(cmd, sizeof cmd, "cd '%s' && %s/%s %s/scenes/lights.xml --size 8x8 2> stderr.txt; "
+             "test $? -eq 1", dir, cwd, tu_build("render-frame"), cwd);
+    assert_int_equal(system(cmd), 0);
+    assert_int_equal(file_size(path), (long)strlen("the teachers' screenshot"));
+    snprintf(path, sizeof path, "%s/stderr.txt", dir);
+    fp = fopen(path, "r");
+    assert_non_null(fp);
+    assert_non_null(fgets(e, sizeof e, fp));
+    fclose(fp);
+    assert_string_equal(e, "render-frame: lights.png exists; not replacing it without -o (give -o "
+                           "lights.png to replace it, or -o another name)\n");
+    /* With -o it is replaced, as asked. */
+    snprintf(args, sizeof args, "scenes/lights.xml --size 8x8 -o %s/lights.png", dir);
+    assert_int_equal(run(args, e, sizeof e), 0);
+    snprintf(path, sizeof path, "%s/lights.png", dir);
+    assert_int_equal(file_size(path) > 0 && file_size(path) != (long)strlen("the teachers' screenshot"), 1);
+    /* The scene itself, however it is spelt, and a model. */
+    snprintf(path, sizeof path, "%s/self.xml", dir);
+    snprintf(cmd, sizeof cmd, "cp scenes/lights.xml '%s'", path);
+    assert_int_equal(system(cmd), 0);
+    const long before = file_size(path);
+    snprintf(args, sizeof args, "%s --search scenes -o %s/./self.xml", path, dir);
+    assert_int_equal(run(args, e, sizeof e), 1);
+    snprintf(expect, sizeof expect, "render-frame: %s/./self.xml is the scene; not writing an image "
+                                    "over it (choose another name with -o)\n", dir);
+    assert_string_equal(e, expect);
+    assert_int_equal(file_size(path), before);
+    const long model = file_size("scenes/models/sphere.3d");
+    assert_int_equal(run("scenes/lights.xml -o scenes/models/../models/sphere.3d", e, sizeof e), 1);
+    assert_string_equal(e, "render-frame: scenes/models/../models/sphere.3d is a model of the "
+                           "scene; not writing an image over it (choose another name with -o)\n");
+    assert_int_equal(file_size("scenes/models/sphere.3d"), model);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -307,6 +405,8 @@ int main(void)
         cmocka_unit_test(test_outputs),
         cmocka_unit_test(test_sequence_frames_are_pure),
         cmocka_unit_test(test_camera_override),
+        cmocka_unit_test(test_fifos),
+        cmocka_unit_test(test_no_clobber),
     };
     return cmocka_run_group_tests_name("render_frame_cli", tests, setup, teardown);
 }

@@ -11,6 +11,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <time.h>
 #include <unistd.h>
 
@@ -30,7 +31,9 @@ static const char usage[] =
     "\n"
     "output:\n"
     "  -o FILE              PNG, or PPM if FILE ends in .ppm; '-' writes PPM to\n"
-    "                       standard output (default: SCENE.png in this folder)\n"
+    "                       standard output. Default: SCENE.png in this folder,\n"
+    "                       never replacing a file that exists. No output may be\n"
+    "                       a file the scene is read from\n"
     "  --size WxH           image size (default: the file's <window>, else 800x800)\n"
     "time:\n"
     "  --time T             the time in seconds (default 0)\n"
@@ -301,6 +304,49 @@ static void progress(long done, long total, double elapsed)
     if (done == total) fputc('\n', stderr);
 }
 
+/* Whether path names a file the scene was read from (the same file by
+** device and inode, however it is spelt): its kind, or NULL. */
+static const char *input_kind(const ff_scene *scene, const char *path)
+{
+    struct stat out, in;
+    if (stat(path, &out) != 0) return NULL;
+    if (stat(scene->path, &in) == 0 && in.st_dev == out.st_dev && in.st_ino == out.st_ino)
+        return "the scene";
+    for (size_t i = 0; i < scene->mesh_count; i++)
+        if (stat(scene->mesh_paths[i], &in) == 0 && in.st_dev == out.st_dev && in.st_ino == out.st_ino)
+            return "a model of the scene";
+    for (size_t i = 0; i < scene->texture_count; i++)
+        if (scene->textures[i].path && stat(scene->textures[i].path, &in) == 0 &&
+            in.st_dev == out.st_dev && in.st_ino == out.st_ino)
+            return "a texture of the scene";
+    return NULL;
+}
+
+/* Before anything is drawn: no output file may be one the scene was read
+** from, and without -o no existing file is replaced (the default name is a
+** guess; in the assignment's folders it is the teachers' screenshot). */
+static int check_outputs(const options *o, const ff_scene *scene, const char *output, int sequence)
+{
+    for (long i = 0; i < (sequence ? o->frames : 1); i++) {
+        char name[4096];
+        if (sequence) snprintf(name, sizeof name, output, (int)i);
+        else snprintf(name, sizeof name, "%s", output);
+        const char *kind = input_kind(scene, name);
+        if (kind) {
+            fprintf(stderr, "render-frame: %s is %s; not writing an image over it (choose "
+                            "another name with -o)\n", name, kind);
+            return 1;
+        }
+        struct stat st;
+        if (!o->output && stat(name, &st) == 0) {
+            fprintf(stderr, "render-frame: %s exists; not replacing it without -o (give -o %s "
+                            "to replace it, or -o another name)\n", name, name);
+            return 1;
+        }
+    }
+    return 0;
+}
+
 /* --check: the frame against the reference, one line on standard output;
 ** 0 when the project's rule holds, 3 when not. */
 static int check_frame(const options *o, const uint8_t *rgb, int w, int h, const uint8_t *ref,
@@ -367,6 +413,11 @@ int main(int argc, char **argv)
     if (!o.quiet)
         for (size_t i = 0; i < scene.warning_count; i++)
             fprintf(stderr, "render-frame: warning: %s\n", scene.warnings[i]);
+    if (output && !to_stdout && check_outputs(&o, &scene, output, sequence) != 0) {
+        ff_scene_free(&scene);
+        free(ref);
+        return 1;
+    }
     const int W = o.width ? o.width : scene.width ? scene.width : 800;
     const int H = o.width ? o.height : scene.height ? scene.height : 800;
 

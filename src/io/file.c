@@ -5,6 +5,7 @@
 #include "ff_file.h"
 
 #include <errno.h>
+#include <fcntl.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
@@ -21,9 +22,20 @@ int ff_out_open(ff_out *out, const char *path, ff_error *err)
     if (stat(path, &st) == 0 && !S_ISREG(st.st_mode)) {
         if (S_ISDIR(st.st_mode))
             return ff_fail(err, "%s: is a folder, not a file", path);
-        out->fp = fopen(path, "wb");
-        if (!out->fp)
-            return ff_fail(err, "%s: cannot open output file: %s", path, strerror(errno));
+        /* Without blocking: a FIFO that nobody reads would otherwise hold
+        ** the open for ever (ENXIO instead). Writes then block as usual. */
+        const int fd = open(path, O_WRONLY | O_NONBLOCK | O_CLOEXEC);
+        if (fd < 0)
+            return ff_fail(err, "%s: cannot open output file: %s", path,
+                           errno == ENXIO ? "a FIFO that no process is reading" : strerror(errno));
+        const int flags = fcntl(fd, F_GETFL);
+        if (flags >= 0) fcntl(fd, F_SETFL, flags & ~O_NONBLOCK);
+        out->fp = fdopen(fd, "wb");
+        if (!out->fp) {
+            const int e = errno;
+            close(fd);
+            return ff_fail(err, "%s: cannot open output file: %s", path, strerror(e));
+        }
         return 0;
     }
     /* The temporary name sits beside the target: "dir/.name.tmp-XXXXXX". */
@@ -88,30 +100,52 @@ int ff_read_file(const char *path, size_t max_size, char **data, size_t *size,
 {
     *data = NULL;
     *size = 0;
-    FILE *fp = fopen(path, "rb");
-    if (!fp)
+    /* Opened without blocking, then checked to be a regular file: opening a
+    ** FIFO with no writer would otherwise wait for ever, and a folder or a
+    ** device has no size to read. */
+    const int fd = open(path, O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+    if (fd < 0)
         return ff_fail(err, "%s: cannot open: %s", path, strerror(errno));
-    if (fseek(fp, 0, SEEK_END) != 0) {
-        fclose(fp);
-        return ff_fail(err, "%s: cannot read: not a regular file", path);
+    struct stat st;
+    if (fstat(fd, &st) != 0) {
+        const int e = errno;
+        close(fd);
+        return ff_fail(err, "%s: cannot read: %s", path, strerror(e));
     }
-    long len = ftell(fp);
-    if (len < 0 || (unsigned long)len > max_size) {
-        fclose(fp);
-        return ff_fail(err, "%s: file too large (%ld bytes, limit %zu)", path, len, max_size);
+    if (!S_ISREG(st.st_mode)) {
+        close(fd);
+        return ff_fail(err, "%s: cannot read: %s", path,
+                       S_ISDIR(st.st_mode) ? "is a folder, not a file"
+                                           : "not a regular file (a FIFO, device or socket)");
     }
-    rewind(fp);
-    char *buf = malloc((size_t)len + 1);
+    if (st.st_size < 0 || (unsigned long long)st.st_size > max_size) {
+        close(fd);
+        return ff_fail(err, "%s: file too large (%lld bytes, limit %zu)", path,
+                       (long long)st.st_size, max_size);
+    }
+    const size_t len = (size_t)st.st_size;
+    char *buf = malloc(len + 1);
     if (!buf) {
-        fclose(fp);
-        return ff_fail(err, "%s: out of memory reading %ld bytes", path, len);
+        close(fd);
+        return ff_fail(err, "%s: out of memory reading %zu bytes", path, len);
     }
-    size_t got = fread(buf, 1, (size_t)len, fp);
-    int bad = ferror(fp);
-    fclose(fp);
-    if (bad || got != (size_t)len) {
+    /* The whole file, and not a byte more: one that grows or shrinks while
+    ** it is read is refused rather than read in part. */
+    size_t got = 0;
+    int e = 0;
+    for (;;) {
+        const ssize_t n = read(fd, buf + got, len + 1 - got);
+        if (n < 0 && errno == EINTR) continue;
+        if (n < 0) { e = errno; break; }
+        if (n == 0) break;
+        got += (size_t)n;
+        if (got > len) break;
+    }
+    close(fd);
+    if (e || got != len) {
         free(buf);
-        return ff_fail(err, "%s: read error", path);
+        return e ? ff_fail(err, "%s: read error: %s", path, strerror(e))
+                 : ff_fail(err, "%s: read error: the file changed while it was read", path);
     }
     buf[got] = '\0';
     *data = buf;

@@ -136,6 +136,31 @@ static const char *png_fault(const uint8_t *p, size_t n)
     return NULL;
 }
 
+/* An uncompressed TGA (types 1, 2 and 3) must hold every pixel its header
+** announces: stb_image 2.27 ignores a short read there and hands back rows
+** it never wrote (so the frame would change from run to run). TGA has no
+** magic number; stb_image takes a file as TGA when no other format claims
+** it and the header passes its test, as here. The bytes it reads: the
+** 18-byte header, the image ID, for a colour-mapped image the map (after
+** skipping "first entry" bytes, as stb does), then the pixels. RLE images
+** (types 9 to 11) fail cleanly when short, and are not checked. */
+static int tga_fault(const uint8_t *p, size_t n, const char *name, ff_error *err)
+{
+    if (n < 18) return 0;                  /* not a TGA stb_image would take */
+    const unsigned id_len = p[0], map_type = p[1], type = p[2];
+    const unsigned map_first = p[3] | (unsigned)p[4] << 8, map_len = p[5] | (unsigned)p[6] << 8;
+    const unsigned map_bits = p[7], w = p[12] | (unsigned)p[13] << 8, h = p[14] | (unsigned)p[15] << 8;
+    const unsigned bits = p[16];
+    if (map_type > 1 || (type != 1 && type != 2 && type != 3) || w == 0 || h == 0) return 0;
+    if (bits != 8 && bits != 15 && bits != 16 && bits != 24 && bits != 32) return 0;
+    uint64_t need = 18 + (uint64_t)id_len + (uint64_t)w * h * ((bits + 7) / 8);
+    if (type == 1) need += map_first + (uint64_t)map_len * ((map_bits + 7) / 8);
+    if ((uint64_t)n < need)
+        return ff_fail(err, "%s: truncated: the TGA header announces %ux%u pixels (%llu bytes "
+                       "in all) but the file has %zu", name, w, h, (unsigned long long)need, n);
+    return 0;
+}
+
 /* The formats a texture may be in, and what stb_image 2.27 (Debian's) gets
 ** wrong, both checked before stb sees the bytes (fuzzing found both bugs):
 ** - PNG, JPEG, BMP, TGA and 8-bit PNM are read. GIF, PSD, HDR and Softimage
@@ -162,8 +187,9 @@ static int check_format(const uint8_t *p, size_t n, const char *name, ff_error *
     const char *fault = jpeg_fault(p, n);
     if (!fault) fault = png_fault(p, n);
     if (fault) return ff_fail(err, "%s: %s", name, fault);
-    if (n < 2 || p[0] != 'P' || (p[1] != '5' && p[1] != '6')) return 0;
+    if (n < 2 || p[0] != 'P' || (p[1] != '5' && p[1] != '6')) return tga_fault(p, n, name, err);
     size_t i = 2;
+    uint32_t dims[3] = { 0, 0, 0 };
     uint32_t value = 0;                 /* width, then height, then maximum value */
     for (int number = 0; number < 3; number++) {
         for (;;) {
@@ -178,10 +204,19 @@ static int check_format(const uint8_t *p, size_t n, const char *name, ff_error *
                 return ff_fail(err, "%s: a number in the PNM header is larger than 16777216",
                                name);
         }
+        dims[number] = value;
     }
     if (value > 255)
         return ff_fail(err, "%s: 16-bit PNM (maximum value %u) is not read as a texture; "
                        "8-bit PNM is", name, (unsigned)value);
+    /* One white-space byte ends the header; then every pixel must be there
+    ** (stb_image 2.27 leaves the missing ones unwritten: any bytes at all). */
+    const uint64_t need = (uint64_t)dims[0] * dims[1] * (p[1] == '6' ? 3u : 1u);
+    const uint64_t have = i + 1 <= n ? (uint64_t)(n - i - 1) : 0;
+    if (have < need)
+        return ff_fail(err, "%s: truncated: the PNM header announces %ux%u pixels (%llu bytes) "
+                       "but only %llu bytes follow it", name, (unsigned)dims[0], (unsigned)dims[1],
+                       (unsigned long long)need, (unsigned long long)have);
     return 0;
 }
 

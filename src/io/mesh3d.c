@@ -113,6 +113,8 @@ static int parse_numbers(line_reader *r, const char *b, const char *e, float *ou
             return ff_fail_at(err, r->name, r->line, "expected %d numbers, found more", want);
         if (len >= sizeof tok)
             return ff_fail_at(err, r->name, r->line, "'%.20s...' is not a number", s);
+        if (memchr(s, '\0', len))
+            return ff_fail_at(err, r->name, r->line, "a NUL byte inside a number");
         memcpy(tok, s, len);
         tok[len] = '\0';
         char *stop;

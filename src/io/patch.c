@@ -65,6 +65,8 @@ static int parse_line(reader *r, const char *b, const char *e, double *out, int 
             return ff_fail_at(err, r->name, r->line, "'%.20s...' is not a number", s);
         if (n == want)
             return ff_fail_at(err, r->name, r->line, "expected %d numbers, found more", want);
+        if (memchr(s, '\0', len))
+            return ff_fail_at(err, r->name, r->line, "a NUL byte inside a number");
         memcpy(tok, s, len);
         tok[len] = '\0';
         char *stop;

@@ -1,0 +1,1 @@
+<world><group><models><model file="ok.3d"><texture file="tga_truncated.tga"/></model></models></group></world>

@@ -71,10 +71,10 @@ $(LIB): $(LIB_OBJ)
 	$(AR) rcs $@ $^
 
 # ---- programs --------------------------------------------------------------
-$(BUILD)/generator: $(BUILD)/src/cli/generator.o $(LIB)
+$(BUILD)/generator: $(BUILD)/src/cli/generator.o $(BUILD)/src/cli/interrupt.o $(LIB)
 	$(CC) $(ALL_CFLAGS) $^ $(LIB_LIBS) -o $@
 
-$(BUILD)/render-frame: $(BUILD)/src/cli/render_frame.o $(LIB)
+$(BUILD)/render-frame: $(BUILD)/src/cli/render_frame.o $(BUILD)/src/cli/interrupt.o $(LIB)
 	$(CC) $(ALL_CFLAGS) $^ $(LIB_LIBS) -o $@
 
 $(BUILD)/ffcompare: $(BUILD)/src/cli/ffcompare.o $(LIB)

@@ -111,9 +111,22 @@ typedef struct ff_scene {
     size_t warning_count;
 } ff_scene;
 
+/* What one scene may make the loader hold, at most, unless its options say
+** otherwise (for trusted inputs): the decoded texels of all its textures
+** (4 bytes each: 1 GiB) and the vertices of all its models (up to 32 bytes
+** each). A file named twice, under any spelling, is read and counted once. */
+#define FF_SCENE_MAX_TEXELS ((uint64_t)1 << 28)
+#define FF_SCENE_MAX_VERTICES ((uint64_t)100000000)
+
 typedef struct ff_load_options {
     int lenient;                    /* libxml2's recovery for files that are not well-formed */
     const char *search_dir;         /* another folder to look for models and textures, or NULL */
+    uint64_t max_texels;            /* 0: FF_SCENE_MAX_TEXELS */
+    uint64_t max_vertices;          /* 0: FF_SCENE_MAX_VERTICES */
+    /* For scenes nobody checked: models and textures are read only from
+    ** the scene's folder and search_dir, below them: no absolute names, no
+    ** "..", no symbolic link that leads out. */
+    int sandbox;
 } ff_load_options;
 
 /* The most lights a scene may declare: ff.h's FF_MAX_LIGHTS. */

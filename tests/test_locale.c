@@ -103,7 +103,7 @@ static void test_frame_bytes(void **state)
     NEED_COMMA_LOCALE();
     ff_scene scene;
     ff_error err;
-    ff_load_options lo = { 0, NULL };
+    ff_load_options lo = { .lenient = 0 };
     if (ff_scene_load(&scene, "scenes/lights.xml", &lo, &err) != 0) fail_msg("%s", err.msg);
     const int w = 320, h = 200;
     ff_context *ctx;

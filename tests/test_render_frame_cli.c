@@ -263,6 +263,51 @@ static void test_interrupted_sequence(void **state)
     assert_int_equal(temporaries(seq), 0);
 }
 
+/* Every signal that would end the process, once or twice, in the middle
+** of a sequence of frames that take long to encode: exit 128 + N, the
+** frames written complete, no temporary file left. */
+static void test_signals(void **state)
+{
+    (void)state;
+    static const struct { const char *name; int number; int twice; } sigs[] = {
+        { "HUP", 1, 0 }, { "QUIT", 3, 0 }, { "USR1", 10, 0 }, { "ALRM", 14, 0 },
+        { "TERM", 15, 0 }, { "INT", 2, 1 },
+    };
+    for (size_t k = 0; k < sizeof sigs / sizeof sigs[0]; k++) {
+        char cmd[16384], seq[128], path[256];
+        snprintf(seq, sizeof seq, "%s/sig-%s", dir, sigs[k].name);
+        mkdir(seq, 0777);
+        snprintf(cmd, sizeof cmd,
+                 "cd '%s' && { %s/%s scenes/solar_system.xml --size 1600x1200 --frames 500 -q "
+                 "-o %s/f-%%04d.png 2> %s/stderr.txt & pid=$!; sleep 1.2; kill -%s $pid; %s "
+                 "wait $pid; echo $? > %s/rc.txt; }",
+                 cwd, cwd, tu_build("render-frame"), seq, seq, sigs[k].name,
+                 sigs[k].twice ? "sleep 0.05; kill -INT $pid;" : "", seq);
+        assert_int_equal(system(cmd), 0);
+        snprintf(path, sizeof path, "%s/rc.txt", seq);
+        FILE *fp = fopen(path, "r");
+        int rc = -1;
+        assert_non_null(fp);
+        assert_int_equal(fscanf(fp, "%d", &rc), 1);
+        fclose(fp);
+        print_message("SIG%s%s: exit %d, %d complete frames\n", sigs[k].name,
+                      sigs[k].twice ? " twice" : "", rc, complete_frames(seq, "f-"));
+        /* 128 + N is also what a shell reports for a process the signal
+        ** killed: the message shows it was caught and the program stopped. */
+        assert_int_equal(rc, 128 + sigs[k].number);
+        char text[512] = "", want[128];
+        snprintf(path, sizeof path, "%s/stderr.txt", seq);
+        fp = fopen(path, "r");
+        assert_non_null(fp);
+        size_t got = fread(text, 1, sizeof text - 1, fp);
+        text[got] = '\0';
+        fclose(fp);
+        snprintf(want, sizeof want, "render-frame: SIG%s: stopped after ", sigs[k].name);
+        assert_non_null(strstr(text, want));
+        assert_int_equal(temporaries(seq), 0);
+    }
+}
+
 static void test_full_disk(void **state)
 {
     (void)state;
@@ -399,6 +444,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_interrupted_sequence),
+        cmocka_unit_test(test_signals),
         cmocka_unit_test(test_full_disk),
         cmocka_unit_test(test_usage),
         cmocka_unit_test(test_errors_leave_no_file),

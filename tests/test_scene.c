@@ -235,7 +235,7 @@ static void test_rejections(void **state)
         /* libxml2 reports this one through its generic error function. */
         { "<?xml version='1.0' encoding='SHIFT_JIS'?>\n<world>\xff\xfe</world>",
           "2: cannot read the XML: input conversion failed due to input error, bytes 0xFF 0xFE 0x3C 0x2F" },
-        { "<!DOCTYPE world [<!ENTITY a 'b'>]><world/>", "a DOCTYPE declaration is not allowed in a scene file" },
+        { "<!DOCTYPE world [<!ENTITY a 'b'>]><world/>", "1: a DOCTYPE declaration is not allowed in a scene file" },
         { "<scene><group><translate X='1'><point X='1'/></translate></group></scene>",
           "1: <point>: points need a 'time' on their <translate>" },
         { "<scene><lights><light type='DIRECTIONAL'/></lights></scene>",
@@ -271,7 +271,7 @@ static void test_lenient(void **state)
     const char *xml = "<world> <>\n<group><transform><rotate angle=-90 x=\"1\" y=\"0\" z=\"0\" /></transform>"
                       "<models><model file=\"m.3d\"/></models></group></world>";
     assert_int_equal(ff_scene_load_buffer(&s, xml, strlen(xml), path, NULL, &err), -1);
-    ff_load_options lo = { 1, NULL };
+    ff_load_options lo = { .lenient = 1 };
     if (ff_scene_load_buffer(&s, xml, strlen(xml), path, &lo, &err)) fail_msg("%s", err.msg);
     /* The unquoted angle was repaired, so the rotation keeps its axis. */
     const ff_transform *t = &s.root.children[0].transforms[0];
@@ -290,7 +290,7 @@ static void test_search_folder(void **state)
     ff_scene s;
     ff_error err;
     const char *xml = "<world><group><models><model file='m.3d'/></models></group></world>";
-    ff_load_options lo = { 0, dir };
+    ff_load_options lo = { .search_dir = dir };
     assert_int_equal(ff_scene_load_buffer(&s, xml, strlen(xml), "/nonexistent/s.xml", &lo, &err), 0);
     assert_int_equal(s.mesh_count, 1);
     ff_scene_free(&s);

@@ -13,6 +13,7 @@
 #include "ff_mesh.h"
 #include "ff_patch.h"
 #include "ff_shapes.h"
+#include "interrupt.h"
 
 static const char usage[] =
     "usage: generator SHAPE ARGS... OUTPUT.3d\n"
@@ -97,6 +98,7 @@ static const shape_form forms[] = {
 
 int main(int argc, char **argv)
 {
+    cli_catch_signals();
     for (int i = 1; i < argc; i++)
         if (!strcmp(argv[i], "--help") || !strcmp(argv[i], "-h")) {
             fputs(usage, stdout);
@@ -190,6 +192,13 @@ int main(int argc, char **argv)
             rc = ff_patch_tessellate(&ps, cnt[1], &m, &err);
             ff_patch_free(&ps);
         }
+    }
+    /* Interrupted before the model is written: no file (interrupt.h). */
+    if (rc == 0 && cli_interrupted()) {
+        ff_mesh_free(&m);
+        fprintf(stderr, "generator: %s: stopped; nothing written\n",
+                cli_signal_name(cli_interrupted()));
+        return 128 + cli_interrupted();
     }
     if (rc == 0)
         rc = ff_mesh_write_file(&m, output, &err);

@@ -7,7 +7,6 @@
 #define _POSIX_C_SOURCE 200809L
 #include <errno.h>
 #include <math.h>
-#include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -20,6 +19,7 @@
 #include "ff_gl.h"
 #include "ff_image.h"
 #include "ff_scene.h"
+#include "interrupt.h"
 
 #define MAX_FRAMES 1000000L
 
@@ -56,6 +56,12 @@ static const char usage[] =
     "files:\n"
     "  --search DIR         another folder to look for models and textures in\n"
     "  --lenient            recover from XML that is not well-formed (with a warning)\n"
+    "  --sandbox            for scenes nobody checked: read models and textures only\n"
+    "                       from the scene's folder and --search, below them (no\n"
+    "                       absolute names, no '..', no symbolic link leading out)\n"
+    "  --max-texels N       the most texels all the scene's textures may hold\n"
+    "                       (default 268435456: 1 GiB decoded)\n"
+    "  --max-vertices N     the most vertices all its models may hold (default 100000000)\n"
     "checking:\n"
     "  --check REF          compare the frame with the image REF under the project's\n"
     "                       rule (99.9 %% of pixels within 2/255, mean below 0.5/255;\n"
@@ -68,11 +74,10 @@ static const char usage[] =
     "  -h, --help           this text;  --version  the version\n"
     "\n"
     "Exit status: 0 done, 1 an error in the scene or a file, 2 bad usage, 3 the\n"
-    "frame does not match --check's reference, 130 interrupted. On an error no\n"
-    "output file is written or left half-written.\n";
+    "frame does not match --check's reference, 128+N stopped by signal N (130:\n"
+    "Ctrl-C; the frames written are complete, the one being made is not\n"
+    "written). On an error no output file is written or left half-written.\n";
 
-static volatile sig_atomic_t interrupted = 0;
-static void on_signal(int sig) { (void)sig; interrupted = 1; }
 
 static int usage_error(const char *fmt, const char *arg)
 {
@@ -124,7 +129,8 @@ static int check_pattern(const char *p)
 
 typedef struct options {
     const char *scene, *output, *search, *check;
-    int width, height, lenient, quiet, verbose, axes, wireframe, threads, threads_set;
+    int width, height, lenient, quiet, verbose, axes, wireframe, threads, threads_set, sandbox;
+    unsigned long long max_texels, max_vertices;
     double time, fps, range[3];
     long frames;
     int have_range, have_frames;
@@ -252,6 +258,17 @@ static int parse_args(int argc, char **argv, options *o)
         } else if (!strcmp(a, "--check")) {
             NEED();
             o->check = v;
+        } else if (!strcmp(a, "--max-texels") || !strcmp(a, "--max-vertices")) {
+            NEED();
+            char *x;
+            errno = 0;
+            const unsigned long long n = strtoull(v, &x, 10);
+            if (*x || x == v || v[0] == '-' || errno || n < 1)
+                return usage_error("'%s' needs a whole number from 1", a);
+            if (a[6] == 't') o->max_texels = n;
+            else o->max_vertices = n;
+        } else if (!strcmp(a, "--sandbox")) {
+            o->sandbox = 1;
         } else if (!strcmp(a, "--lenient")) {
             o->lenient = 1;
         } else if (!strcmp(a, "-q") || !strcmp(a, "--quiet")) {
@@ -368,6 +385,7 @@ static int check_frame(const options *o, const uint8_t *rgb, int w, int h, const
 
 int main(int argc, char **argv)
 {
+    cli_catch_signals();
     options o;
     int rc = parse_args(argc, argv, &o);
     if (rc) return rc;
@@ -404,7 +422,8 @@ int main(int argc, char **argv)
     }
 
     ff_scene scene;
-    ff_load_options lo = { o.lenient, o.search };
+    ff_load_options lo = { .lenient = o.lenient, .search_dir = o.search, .sandbox = o.sandbox,
+                           .max_texels = o.max_texels, .max_vertices = o.max_vertices };
     if (ff_scene_load(&scene, o.scene, &lo, &err) != 0) {
         fprintf(stderr, "render-frame: %s\n", err.msg);
         free(ref);
@@ -449,15 +468,13 @@ int main(int argc, char **argv)
         free(ref);
         return 1;
     }
-    signal(SIGINT, on_signal);
-    signal(SIGTERM, on_signal);
     const int show_progress = sequence && !o.quiet && isatty(STDERR_FILENO);
     size_t models, tris;
     ff_scene_count(&scene, &models, &tris);
     const double start = now();
     long done = 0;
     rc = 0;
-    for (long i = 0; i < o.frames && !interrupted; i++) {
+    for (long i = 0; i < o.frames && !cli_interrupted(); i++) {
         ff_frame f;
         memset(&f, 0, sizeof f);
         f.time = o.have_range ? o.range[0] + (double)i * o.range[2] : o.time + (double)i / o.fps;
@@ -483,6 +500,7 @@ int main(int argc, char **argv)
         ff_scene_draw(&scene, &gl, &tex, &f);
         ff_read_rgb(ctx, rgb);
         const double t1 = now();
+        if (cli_interrupted()) break;       /* an interrupted frame is not written */
         if (ref) {
             rc = check_frame(&o, rgb, W, H, ref, ref_w, ref_h);
         }
@@ -510,10 +528,10 @@ int main(int argc, char **argv)
                             "%dx%d, %.1f ms\n", i, f.time, models, tris, W, H, 1000 * (t1 - t0));
         if (show_progress) progress(done, o.frames, now() - start);
     }
-    if (interrupted && rc == 0) {
-        fprintf(stderr, "\nrender-frame: interrupted after %ld of %ld frames (those are complete)\n",
-                done, o.frames);
-        rc = 130;
+    if (cli_interrupted() && rc == 0) {
+        fprintf(stderr, "\nrender-frame: %s: stopped after %ld of %ld frames (those are "
+                        "complete)\n", cli_signal_name(cli_interrupted()), done, o.frames);
+        rc = 128 + cli_interrupted();
     }
     free(rgb);
     free(ref);

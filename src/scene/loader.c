@@ -6,7 +6,7 @@
 ** with a DOCTYPE is refused outright: scenes need neither, and it closes the
 ** door on external entities and entity-expansion bombs.
 */
-#define _POSIX_C_SOURCE 200809L
+#define _XOPEN_SOURCE 700
 #include "loader.h"
 
 #include <errno.h>
@@ -15,6 +15,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <unistd.h>
 #include <libxml/parser.h>
 
@@ -22,6 +23,7 @@
 #include "ff_file.h"
 #include "ff_image.h"
 #include "../io/c_locale.h"
+#include "prescan.h"
 
 /* ---- messages ----------------------------------------------------------- */
 
@@ -336,66 +338,143 @@ int ld_one_of_each(loader *ld, const ff_group *g)
 
 /* ---- files ------------------------------------------------------------------ */
 
-/* The first existing path among: scene folder + file, file, search + file. */
-static int resolve(loader *ld, const char *file, char *out, size_t size)
+/* The first existing path among: scene folder + file, file, search + file
+** (with --sandbox, only the first and the last). 0 found, 1 not found, -1
+** a name too long for a path (*why says so). */
+static int resolve(loader *ld, const char *file, char *out, size_t size, const char **why)
 {
-    if (file[0] != '/' && ld->dir[0]) {
-        snprintf(out, size, "%s/%s", ld->dir, file);
-        if (access(out, R_OK) == 0) return 0;
+    const int sandbox = ld->opt && ld->opt->sandbox;
+    const char *search = ld->opt ? ld->opt->search_dir : NULL;
+    const char *bases[3] = { file[0] != '/' && ld->dir[0] ? ld->dir : NULL,
+                             sandbox ? NULL : "", file[0] != '/' ? search : NULL };
+    for (int k = 0; k < 3; k++) {
+        if (!bases[k]) continue;
+        const int n = bases[k][0] ? snprintf(out, size, "%s/%s", bases[k], file)
+                                  : snprintf(out, size, "%s", file);
+        if (n < 0 || (size_t)n >= size) {
+            /* Cut short, it could name another file that exists. */
+            *why = "the name is too long for a path";
+            return -1;
+        }
+        if (access(out, F_OK) == 0) return 0;
     }
-    snprintf(out, size, "%s", file);
-    if (access(out, R_OK) == 0) return 0;
-    if (file[0] != '/' && ld->opt && ld->opt->search_dir) {
-        snprintf(out, size, "%s/%s", ld->opt->search_dir, file);
-        if (access(out, R_OK) == 0) return 0;
+    return 1;
+}
+
+/* Whether real (a resolved path) lies inside folder dir ("" the current). */
+static int inside(const char *real, const char *dir)
+{
+    char *base = realpath(dir[0] ? dir : ".", NULL);
+    if (!base) return 0;
+    const size_t n = strlen(base);
+    const int in = !strncmp(real, base, n) && (real[n] == '/' || real[n] == '\0' || n == 1);
+    free(base);
+    return in;
+}
+
+/* --sandbox: the file must be named relative, without "..", and be, links
+** followed, inside the scene's folder or the search folder. */
+static int sandboxed(loader *ld, const xmlNode *node, const char *what, const char *file,
+                     const char *path)
+{
+    if (file[0] == '/')
+        return ld_fail(ld, node, "%s file '%s': an absolute name is not read with --sandbox",
+                       what, file);
+    for (const char *c = file; (c = strstr(c, "..")) != NULL; c += 2)
+        if ((c == file || c[-1] == '/') && (c[2] == '/' || c[2] == '\0'))
+            return ld_fail(ld, node, "%s file '%s': '..' is not followed with --sandbox", what,
+                           file);
+    char *real = realpath(path, NULL);
+    const int ok = real && (inside(real, ld->dir) ||
+                            (ld->opt->search_dir && inside(real, ld->opt->search_dir)));
+    free(real);
+    if (!ok)
+        return ld_fail(ld, node, "%s file '%s' leads out of the scene's folder (a symbolic "
+                       "link?); not read with --sandbox", what, file);
+    return 0;
+}
+
+static void where_looked(const loader *ld, char *buf, size_t size)
+{
+    const int sandbox = ld->opt && ld->opt->sandbox;
+    int n = snprintf(buf, size, "looked in '%s'", ld->dir[0] ? ld->dir : ".");
+    if (ld->dir[0] && !sandbox && n >= 0 && (size_t)n < size)
+        n += snprintf(buf + n, size - (size_t)n, " and '.'");
+    if (ld->opt && ld->opt->search_dir && n >= 0 && (size_t)n < size)
+        snprintf(buf + n, size - (size_t)n, " and '%s'", ld->opt->search_dir);
+}
+
+/* Resolves `file` into path and names the file it is, or fails naming
+** where it looked. */
+static int find_file(loader *ld, const xmlNode *node, const char *what, const char *file,
+                     char *path, size_t size, ld_file_id *id)
+{
+    const char *why = NULL;
+    const int found = resolve(ld, file, path, size, &why);
+    if (found < 0) return ld_fail(ld, node, "%s file '%.64s...': %s", what, file, why);
+    if (found > 0) {
+        char looked[1024];
+        where_looked(ld, looked, sizeof looked);
+        return ld_fail(ld, node, "%s file '%s' not found (%s)", what, file, looked);
     }
+    if (ld->opt && ld->opt->sandbox && sandboxed(ld, node, what, file, path) != 0) return -1;
+    struct stat st;
+    if (stat(path, &st) != 0) return ld_fail(ld, node, "%s: %s", path, strerror(errno));
+    id->dev = (unsigned long long)st.st_dev;
+    id->ino = (unsigned long long)st.st_ino;
+    return 0;
+}
+
+/* The index of the file among n already read, or -1. */
+static long known(const ld_file_id *ids, size_t n, const ld_file_id *id)
+{
+    for (size_t i = 0; i < n; i++)
+        if (ids[i].dev == id->dev && ids[i].ino == id->ino) return (long)i;
     return -1;
 }
 
-static void where_looked(const loader *ld, const char *file, char *buf, size_t size)
+static uint64_t budget(uint64_t set, uint64_t def)
 {
-    int n = snprintf(buf, size, "looked in '%s'", ld->dir[0] ? ld->dir : ".");
-    if (ld->dir[0] && n >= 0 && (size_t)n < size) n += snprintf(buf + n, size - (size_t)n, " and '.'");
-    if (ld->opt && ld->opt->search_dir && n >= 0 && (size_t)n < size)
-        snprintf(buf + n, size - (size_t)n, " and '%s'", ld->opt->search_dir);
-    (void)file;
-}
-
-/* Resolves `file` into path, or fails naming where it looked. */
-static int find_file(loader *ld, const xmlNode *node, const char *what, const char *file,
-                     char *path, size_t size)
-{
-    if (resolve(ld, file, path, size) == 0) return 0;
-    char looked[1024];
-    where_looked(ld, file, looked, sizeof looked);
-    return ld_fail(ld, node, "%s file '%s' not found (%s)", what, file, looked);
+    return set ? set : def;
 }
 
 int ld_mesh(loader *ld, const xmlNode *node, const char *file, size_t *index)
 {
     char path[4096];
-    if (find_file(ld, node, "model", file, path, sizeof path) != 0) return -1;
+    ld_file_id id;
+    if (find_file(ld, node, "model", file, path, sizeof path, &id) != 0) return -1;
     ff_scene *s = ld->scene;
-    for (size_t i = 0; i < s->mesh_count; i++)
-        if (!strcmp(s->mesh_paths[i], path)) {
-            *index = i;
-            return 0;
-        }
+    const long seen = known(ld->mesh_ids, s->mesh_count, &id);
+    if (seen >= 0) {
+        *index = (size_t)seen;
+        return 0;
+    }
     ff_mesh m;
     ff_error e;
     if (ff_mesh_read_file(&m, path, &e) != 0) return ld_fail(ld, node, "%s", e.msg);
+    const uint64_t limit = budget(ld->opt ? ld->opt->max_vertices : 0, FF_SCENE_MAX_VERTICES);
+    if (ld->vertices + m.count > limit) {
+        ff_mesh_free(&m);
+        return ld_fail(ld, node, "%s: the scene's models would hold %llu vertices, over the "
+                       "limit of %llu (--max-vertices raises it)", path,
+                       (unsigned long long)(ld->vertices + m.count), (unsigned long long)limit);
+    }
     ff_mesh *grown = realloc(s->meshes, (s->mesh_count + 1) * sizeof *grown);
-    char **names = grown ? realloc(s->mesh_paths, (s->mesh_count + 1) * sizeof *names) : NULL;
     if (grown) s->meshes = grown;
+    char **names = grown ? realloc(s->mesh_paths, (s->mesh_count + 1) * sizeof *names) : NULL;
     if (names) s->mesh_paths = names;
+    ld_file_id *ids = names ? realloc(ld->mesh_ids, (s->mesh_count + 1) * sizeof *ids) : NULL;
+    if (ids) ld->mesh_ids = ids;
     char *copy = strdup(path);
-    if (!grown || !names || !copy) {
+    if (!grown || !names || !ids || !copy) {
         free(copy);
         ff_mesh_free(&m);
         return ld_fail(ld, node, "out of memory");
     }
+    ld->vertices += m.count;
     s->meshes[s->mesh_count] = m;
     s->mesh_paths[s->mesh_count] = copy;
+    ld->mesh_ids[s->mesh_count] = id;
     *index = s->mesh_count++;
     return 0;
 }
@@ -403,26 +482,39 @@ int ld_mesh(loader *ld, const xmlNode *node, const char *file, size_t *index)
 int ld_texture(loader *ld, const xmlNode *node, const char *file, long *index)
 {
     char path[4096];
-    if (find_file(ld, node, "texture", file, path, sizeof path) != 0) return -1;
+    ld_file_id id;
+    if (find_file(ld, node, "texture", file, path, sizeof path, &id) != 0) return -1;
     ff_scene *s = ld->scene;
-    for (size_t i = 0; i < s->texture_count; i++)
-        if (!strcmp(s->textures[i].path, path)) {
-            *index = (long)i;
-            return 0;
-        }
+    const long seen = known(ld->texture_ids, s->texture_count, &id);
+    if (seen >= 0) {
+        *index = seen;
+        return 0;
+    }
     ff_texture_image img;
     ff_error e;
     if (ff_image_load_texture(path, &img.width, &img.height, &img.rgba, &e) != 0)
         return ld_fail(ld, node, "%s", e.msg);
+    const uint64_t texels = (uint64_t)img.width * (uint64_t)img.height;
+    const uint64_t limit = budget(ld->opt ? ld->opt->max_texels : 0, FF_SCENE_MAX_TEXELS);
+    if (ld->texels + texels > limit) {
+        free(img.rgba);
+        return ld_fail(ld, node, "%s: the scene's textures would hold %llu texels, over the "
+                       "limit of %llu (--max-texels raises it)", path,
+                       (unsigned long long)(ld->texels + texels), (unsigned long long)limit);
+    }
     img.path = strdup(path);
     ff_texture_image *grown = realloc(s->textures, (s->texture_count + 1) * sizeof *grown);
-    if (!grown || !img.path) {
+    if (grown) s->textures = grown;
+    ld_file_id *ids = grown ? realloc(ld->texture_ids, (s->texture_count + 1) * sizeof *ids) : NULL;
+    if (ids) ld->texture_ids = ids;
+    if (!grown || !ids || !img.path) {
         free(img.rgba);
         free(img.path);
         return ld_fail(ld, node, "out of memory");
     }
-    s->textures = grown;
+    ld->texels += texels;
     s->textures[s->texture_count] = img;
+    ld->texture_ids[s->texture_count] = id;
     *index = (long)s->texture_count++;
     return 0;
 }
@@ -476,8 +568,6 @@ void ff_scene_count(const ff_scene *s, size_t *models, size_t *triangles)
     count_group(s, &s->root, models, triangles);
 }
 
-/* Is there a <!DOCTYPE before the root element? Skips the XML declaration,
-** processing instructions, comments and white space. */
 /* libxml2 reports some errors (a failed encoding conversion, for one) not
 ** through the parser context but through its generic error function, which
 ** prints to stderr. While a scene is parsed that function is pointed here, so
@@ -503,31 +593,6 @@ static void collect_generic_error(void *ctx, const char *fmt, ...)
         else if (ge->used + 1 < sizeof ge->first) ge->first[ge->used++] = *c;
     }
     ge->first[ge->used] = '\0';
-}
-
-static int has_doctype(const char *p, size_t n)
-{
-    size_t i = 0;
-    if (n >= 3 && (unsigned char)p[0] == 0xEF && (unsigned char)p[1] == 0xBB && (unsigned char)p[2] == 0xBF)
-        i = 3;                      /* a UTF-8 byte order mark */
-    while (i < n) {
-        const char c = p[i];
-        if (c == ' ' || c == '\t' || c == '\r' || c == '\n') { i++; continue; }
-        if (c != '<' || i + 1 >= n) return 0;
-        if (p[i + 1] == '?') {                                  /* <? ... ?> */
-            const char *end = memchr(p + i, '>', n - i);
-            if (!end) return 0;
-            i = (size_t)(end - p) + 1;
-        } else if (i + 3 < n && !memcmp(p + i, "<!--", 4)) {    /* comment */
-            size_t j = i + 4;
-            while (j + 2 < n && memcmp(p + j, "-->", 3)) j++;
-            if (j + 2 >= n) return 0;
-            i = j + 3;
-        } else {
-            return i + 9 <= n && !memcmp(p + i, "<!DOCTYPE", 9);
-        }
-    }
-    return 0;
 }
 
 /* --lenient repairs, before libxml2's own recovery, the two faults that the
@@ -597,7 +662,7 @@ static int load_buffer(ff_scene *s, const char *data, size_t size, const char *p
     s->axes = -1;
     s->skybox_texture = -1;
     s->path = strdup(path);
-    loader ld = { s, path, NULL, opt, err, 0, 0 };
+    loader ld = { s, path, NULL, opt, err, 0, 0, NULL, NULL, 0, 0 };
     const char *slash = strrchr(path, '/');
     ld.dir = slash ? strndup(path, (size_t)(slash - path)) : strdup("");
     if (!s->path || !ld.dir) {
@@ -611,13 +676,13 @@ static int load_buffer(ff_scene *s, const char *data, size_t size, const char *p
         return ff_fail(err, "%s: scene file too large", path);
     }
 
-    /* A DOCTYPE is refused before libxml2 sees the file, so that not one
-    ** entity is expanded: an entity bomb or an external entity costs nothing.
-    ** It can only stand in the prolog, before the root element. */
-    if (has_doctype(data, size)) {
+    /* The bytes first (prescan.h): a DOCTYPE, a NUL byte, an element with
+    ** thousands of attributes or an encoding that is not ASCII's extension
+    ** is refused before libxml2 spends anything on it. */
+    if (ff__scene_prescan(data, size, path, err) != 0) {
         free(ld.dir);
         ff_scene_free(s);
-        return ff_fail(err, "%s: a DOCTYPE declaration is not allowed in a scene file", path);
+        return -1;
     }
     /* No network, no DTD, no entity substitution; errors kept, not printed. */
     int options = XML_PARSE_NONET | XML_PARSE_NOERROR | XML_PARSE_NOWARNING | XML_PARSE_BIG_LINES;
@@ -694,6 +759,8 @@ done:
     if (doc) xmlFreeDoc(doc);
     if (ctxt) xmlFreeParserCtxt(ctxt);
     free(ld.dir);
+    free(ld.mesh_ids);
+    free(ld.texture_ids);
     if (rc != 0) ff_scene_free(s);
     return rc;
 }

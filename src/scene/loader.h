@@ -8,8 +8,14 @@
 #ifndef FF_SCENE_LOADER_H
 #define FF_SCENE_LOADER_H
 
+#include <stdint.h>
 #include <libxml/tree.h>
 #include "ff_scene.h"
+
+/* A file by what it is, not by its name (device and inode). */
+typedef struct ld_file_id {
+    unsigned long long dev, ino;
+} ld_file_id;
 
 typedef struct loader {
     ff_scene *scene;
@@ -19,6 +25,8 @@ typedef struct loader {
     ff_error *err;
     size_t total_lights;
     int depth;                      /* of the group being read */
+    ld_file_id *mesh_ids, *texture_ids;     /* beside the scene's meshes and textures */
+    uint64_t texels, vertices;      /* held so far, against the options' budget */
 } loader;
 
 /* Groups may nest this deep: each level is a glPushMatrix, and the matrix

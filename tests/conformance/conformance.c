@@ -269,7 +269,7 @@ int main(int argc, char **argv)
         if (sscanf(size, "%dx%d", &w, &h) != 2) continue;
         ff_scene scene;
         ff_error err;
-        ff_load_options lo = { lenient, search };
+        ff_load_options lo = { .lenient = lenient, .search_dir = search };
         if (ff_scene_load(&scene, path, &lo, &err) != 0) {
             printf("%-24s %-8s cannot load: %s\n", rel, size, err.msg);
             failed++;

@@ -92,7 +92,7 @@ static int harness_draw(const ff_scene *s, int width, int height, int threads, u
 ** depend on the threads). */
 static int harness_scene(const char *data, size_t size, const char *scene_path, int lenient)
 {
-    ff_load_options opt = { lenient, NULL };
+    ff_load_options opt = { .lenient = lenient };
     ff_scene s;
     ff_error err;
     err.msg[0] = '\0';

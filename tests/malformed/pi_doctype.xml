@@ -1,0 +1,4 @@
+<?xml version="1.0"?>
+<?style a>b?>
+<!DOCTYPE world [<!ENTITY a "b">]>
+<world/>

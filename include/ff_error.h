@@ -5,6 +5,8 @@
 ** returns 0 on success, -1 on failure. On failure the error holds one line of
 ** text naming what went wrong and, where there is one, the file and line:
 **     "models/box.3d:12: expected 3 numbers, found 2"
+** A message is always one line: control characters in what it quotes (a
+** file name with a newline, bytes of a file) are written as \n, \t or \xNN.
 ** The library never prints and never calls exit(); the command-line tools print
 ** the message and choose the exit status. Passing NULL for the error is allowed
 ** when the caller does not want the text.

@@ -19,8 +19,8 @@
 ** (+x,+z) corner (src/shapes/grid.h).
 **
 ** Each function appends to `m`, which must have been initialised with
-** attributes, and fails (leaving `m` unchanged) on a non-positive size or
-** too few divisions, with a message naming the argument.
+** attributes, and fails (leaving `m` unchanged) on a size out of range or
+** too few or too many divisions, with a message naming the argument.
 */
 #ifndef FF_SHAPES_H
 #define FF_SHAPES_H
@@ -40,5 +40,9 @@ int ff_shape_ring(ff_mesh *m, double inner, double outer, int slices, ff_error *
 
 /* The most divisions of one kind any shape accepts: keeps counts in range. */
 #define FF_SHAPE_MAX_DIVISIONS 4096
+/* Sizes (radii, lengths, heights) from FF_SHAPE_MIN_SIZE to FF_SHAPE_MAX_SIZE:
+** their coordinates, and the products of two of them, stay normal floats. */
+#define FF_SHAPE_MIN_SIZE 1e-15
+#define FF_SHAPE_MAX_SIZE 1e15
 
 #endif

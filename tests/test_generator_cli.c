@@ -93,10 +93,23 @@ static void test_bad_runs(void **state)
         { "sphere -1 8 8", 1, "generator: sphere: radius must be positive, got -1\n" },
         { "sphere 1 8 1", 1, "generator: sphere stacks must be a whole number from 2 to 4096, "
                              "got 1\n" },
-        { "sphere 1e999 8 8", 1, "generator: sphere: radius '1e999' is not a number\n" },
+        { "sphere 1e999 8 8", 1, "generator: sphere: radius 1e999 is out of range (sizes are "
+                                 "from 1e-15 to 1e+15)\n" },
+        { "sphere 1e300 8 8", 1, "generator: sphere: radius 1e300 is out of range (sizes are "
+                                 "from 1e-15 to 1e+15)\n" },
+        { "sphere 1e-300 8 8", 1, "generator: sphere: radius 1e-300 is out of range (sizes are "
+                                  "from 1e-15 to 1e+15)\n" },
+        { "torus 3e38 0.5 8 8", 1, "generator: torus: radius 3e38 is out of range (sizes are "
+                                   "from 1e-15 to 1e+15)\n" },
         { "plane 2 0", 1, "generator: plane: divisions must be from 1 to 4096, got 0\n" },
-        { "cone 1 2 4", 2, "generator: cone: wrong number of arguments (3); see --help\n" },
-        { "cube 1 2", 2, "generator: unknown shape 'cube' (try --help)\n" },
+        { "patch scenes/teapot.patch 2000", 1, "generator: patch: tessellation must be from 1 to "
+                                               "1024, got 2000\n" },
+        { "cone 1 2 4", 2, "generator: cone: 4 arguments given; cone takes\n"
+                           "    generator cone RADIUS HEIGHT SLICES STACKS OUTPUT.3d\n" },
+        { "cube 1 2", 2, "generator: unknown shape 'cube'; did you mean 'box'? (shapes: plane, "
+                         "box, sphere, cone, cylinder, torus, ring, patch)\n" },
+        { "sphre 1 8 8", 2, "generator: unknown shape 'sphre'; did you mean 'sphere'? (shapes: "
+                            "plane, box, sphere, cone, cylinder, torus, ring, patch)\n" },
         { "patch /nonexistent.patch 10", 1,
           "generator: /nonexistent.patch: cannot open: No such file or directory\n" },
         { "ring 2 1 8", 1, "generator: ring outer radius (1) must be larger than the inner "
@@ -126,7 +139,41 @@ static void test_help(void **state)
 {
     (void)state;
     char cmd[512];
-    snprintf(cmd, sizeof cmd, "%s --help | grep -q 'usage: generator SHAPE'", tu_build("generator"));
+    snprintf(cmd, sizeof cmd, "%s --help | grep -q 'usage: generator \\[options\\] SHAPE'",
+             tu_build("generator"));
+    assert_int_equal(system(cmd), 0);
+    snprintf(cmd, sizeof cmd, "%s --version | grep -qx 'generator [0-9]*\\.[0-9]*\\.[0-9]*'",
+             tu_build("generator"));
+    assert_int_equal(system(cmd), 0);
+}
+
+/* The output file missing, or named with -o before the shape. */
+static void test_output_forms(void **state)
+{
+    (void)state;
+    char text[2048], cmd[1024];
+    snprintf(cmd, sizeof cmd, "%s sphere 1 8 8 2>%s.err; test $? -eq 2", tu_build("generator"),
+             out_path);
+    assert_int_equal(system(cmd), 0);
+    FILE *fp = fopen(strcat(strcpy(text, out_path), ".err"), "r");
+    assert_non_null(fp);
+    size_t n = fread(text, 1, sizeof text - 1, fp);
+    text[n] = '\0';
+    fclose(fp);
+    assert_string_equal(text, "generator: sphere: the output file is missing; sphere takes\n"
+                              "    generator sphere RADIUS SLICES STACKS OUTPUT.3d\n");
+    remove(out_path);
+    snprintf(cmd, sizeof cmd, "%s -o %s sphere 1 8 8", tu_build("generator"), out_path);
+    assert_int_equal(system(cmd), 0);
+    ff_mesh m;
+    ff_error err;
+    assert_int_equal(ff_mesh_read_file(&m, out_path, &err), 0);
+    assert_int_equal(m.count, 6 * 8 * 7);
+    ff_mesh_free(&m);
+    /* The patch file itself is never the output. */
+    snprintf(cmd, sizeof cmd, "cp scenes/teapot.patch %s.patch && %s patch %s.patch 3 %s.patch "
+             "2>/dev/null; test $? -eq 1 && cmp -s scenes/teapot.patch %s.patch",
+             out_path, tu_build("generator"), out_path, out_path, out_path);
     assert_int_equal(system(cmd), 0);
 }
 
@@ -136,6 +183,7 @@ int main(void)
         cmocka_unit_test(test_good_runs),
         cmocka_unit_test(test_bad_runs),
         cmocka_unit_test(test_help),
+        cmocka_unit_test(test_output_forms),
     };
     return cmocka_run_group_tests_name("generator_cli", tests, setup, teardown);
 }

@@ -83,7 +83,10 @@ static void test_malformed(void **state)
     (void)state;
     static const bad_case cases[] = {
         { "", "t.3d:1: empty file: expected the vertex count" },
-        { "abc\n", "t.3d:1: vertex count 'abc' is not a whole number" },
+        { "abc\n", "t.3d:1: does not start like a .3d model (its first line must be the vertex "
+                   "count, a whole number)" },
+        { "root:x:0:0:root:/root:/bin/bash\n", "t.3d:1: does not start like a .3d model (its first "
+                                               "line must be the vertex count, a whole number)" },
         { "-3\n", "t.3d:1: vertex count '-3' is not a whole number" },
         { "3.0\n", "t.3d:1: vertex count '3.0' is not a whole number" },
         { "4\n0 0 0\n0 0 0\n0 0 0\n0 0 0\n", "t.3d:1: vertex count 4 is not a multiple of 3" },

@@ -120,7 +120,8 @@ static void test_malformed(void **state)
     (void)state;
     static const struct { const char *text, *message; } cases[] = {
         { "", "t.patch:1: file ends early: expected the patch count" },
-        { "x\n", "t.patch:1: 'x' is not a whole number" },
+        { "x\n", "t.patch:1: does not start like a .patch file (its first line must be the patch "
+                 "count, a whole number)" },
         { "0\n", "t.patch:1: the file has no patches" },
         { "1000000000\n", "t.patch:1: patch count 1000000000 exceeds the limit of 1000000" },
         { "1000\n1, 2\n", "t.patch:1: patch count 1000 is more than the file can hold" },

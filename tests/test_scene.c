@@ -296,6 +296,83 @@ static void test_search_folder(void **state)
     ff_scene_free(&s);
 }
 
+/* A file is read once however it is spelt, and what a scene may hold is
+** bounded: the texels of its textures and the vertices of its models. */
+static void test_files_and_budget(void **state)
+{
+    (void)state;
+    ff_scene s;
+    ff_error err;
+    char path[128], expect[1024];
+    snprintf(path, sizeof path, "%s/s.xml", dir);
+    const char *xml = "<world><group><models>"
+                      "<model file='m.3d'><texture file='t.png'/></model>"
+                      "<model file='./m.3d'><texture file='./t.png'/></model>"
+                      "<model file='.//m.3d'><texture file='././t.png'/></model>"
+                      "</models></group></world>";
+    assert_int_equal(ff_scene_load_buffer(&s, xml, strlen(xml), path, NULL, &err), 0);
+    assert_int_equal(s.mesh_count, 1);
+    assert_int_equal(s.texture_count, 1);
+    const uint64_t texels = (uint64_t)s.textures[0].width * (uint64_t)s.textures[0].height;
+    const uint64_t vertices = s.meshes[0].count;
+    ff_scene_free(&s);
+    /* One texel fewer than the texture has is too few; exactly enough passes. */
+    ff_load_options lo = { .max_texels = texels - 1 };
+    assert_int_equal(ff_scene_load_buffer(&s, xml, strlen(xml), path, &lo, &err), -1);
+    snprintf(expect, sizeof expect, "%s/s.xml:1: <texture>: %s/t.png: the scene's textures would "
+             "hold %llu texels, over the limit of %llu (--max-texels raises it)", dir, dir,
+             (unsigned long long)texels, (unsigned long long)(texels - 1));
+    assert_string_equal(err.msg, expect);
+    lo.max_texels = texels;
+    assert_int_equal(ff_scene_load_buffer(&s, xml, strlen(xml), path, &lo, &err), 0);
+    ff_scene_free(&s);
+    ff_load_options lv = { .max_vertices = vertices - 1 };
+    assert_int_equal(ff_scene_load_buffer(&s, xml, strlen(xml), path, &lv, &err), -1);
+    assert_non_null(strstr(err.msg, "over the limit of"));
+    assert_non_null(strstr(err.msg, "(--max-vertices raises it)"));
+    /* A name too long for a path is refused, not cut short to another file. */
+    char longxml[6000];
+    int n = snprintf(longxml, sizeof longxml, "<world><group><models><model file='");
+    for (int i = 0; i < 4200; i++) longxml[n++] = i % 2 ? '/' : '.';
+    snprintf(longxml + n, sizeof longxml - (size_t)n, "m.3d'/></models></group></world>");
+    assert_int_equal(ff_scene_load_buffer(&s, longxml, strlen(longxml), path, NULL, &err), -1);
+    assert_non_null(strstr(err.msg, "...': the name is too long for a path"));
+}
+
+/* --sandbox: nothing outside the scene's folder and the search folder. */
+static void test_sandbox(void **state)
+{
+    (void)state;
+    ff_scene s;
+    ff_error err;
+    char path[128], cmd[512], expect[1024];
+    snprintf(path, sizeof path, "%s/s.xml", dir);
+    snprintf(cmd, sizeof cmd, "mkdir -p %s/sub && ln -sf %s/m.3d %s/sub/inside.3d && "
+             "ln -sf /etc/hostname %s/out.3d", dir, dir, dir, dir);
+    assert_int_equal(system(cmd), 0);
+    ff_load_options lo = { .sandbox = 1 };
+    static const struct { const char *file, *message; } cases[] = {
+        { "/etc/passwd", "model file '/etc/passwd': an absolute name is not read with --sandbox" },
+        { "sub/../m.3d", "model file 'sub/../m.3d': '..' is not followed with --sandbox" },
+        { "out.3d", "model file 'out.3d' leads out of the scene's folder (a symbolic link?); not "
+                    "read with --sandbox" },
+    };
+    for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
+        char xml[512];
+        snprintf(xml, sizeof xml, "<world><group><models><model file='%s'/></models></group></world>",
+                 cases[i].file);
+        assert_int_equal(ff_scene_load_buffer(&s, xml, strlen(xml), path, &lo, &err), -1);
+        snprintf(expect, sizeof expect, "%s/s.xml:1: <model>: %s", dir, cases[i].message);
+        assert_string_equal(err.msg, expect);
+    }
+    /* A link that stays inside is read; so is the plain name. */
+    const char *ok = "<world><group><models><model file='sub/inside.3d'/><model file='m.3d'/>"
+                     "</models></group></world>";
+    assert_int_equal(ff_scene_load_buffer(&s, ok, strlen(ok), path, &lo, &err), 0);
+    assert_int_equal(s.mesh_count, 1);
+    ff_scene_free(&s);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -306,6 +383,8 @@ int main(void)
         cmocka_unit_test(test_rejections),
         cmocka_unit_test(test_lenient),
         cmocka_unit_test(test_search_folder),
+        cmocka_unit_test(test_files_and_budget),
+        cmocka_unit_test(test_sandbox),
     };
     return cmocka_run_group_tests_name("scene", tests, setup, teardown);
 }

@@ -159,10 +159,19 @@ static int read_buffer(ff_mesh *m, const char *data, size_t size,
     size_t len = (size_t)(e - b);
     while (len && is_space(b[len - 1])) len--;
     while (len && is_space(*b)) { b++; len--; }
-    if (len == 0 || len >= sizeof tok)
+    if (len == 0)
         return ff_fail_at(err, name, 1, "expected the vertex count");
+    if (len >= sizeof tok)
+        return ff_fail_at(err, name, 1, "does not start like a .3d model (its first line must "
+                          "be the vertex count, a whole number)");
     memcpy(tok, b, len);
     tok[len] = '\0';
+    /* A first line that is not even number-like is not quoted: the file is
+    ** not a model at all, and its first line may be anything (a password
+    ** file's, say), which a message must not repeat. */
+    if (strspn(tok, "0123456789+-.eE") != len)
+        return ff_fail_at(err, name, 1, "does not start like a .3d model (its first line must "
+                          "be the vertex count, a whole number)");
     for (size_t i = 0; i < len; i++)
         if (tok[i] < '0' || tok[i] > '9')
             return ff_fail_at(err, name, 1, "vertex count '%s' is not a whole number", tok);

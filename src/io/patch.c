@@ -119,6 +119,18 @@ static int read_buffer(ff_patch_set *ps, const char *data, size_t size, const ch
     double v[16];
     long first_patch_line = 0;
 
+    /* A first line that is not number-like is not quoted: the file is not
+    ** a patch file at all, and a message must not repeat its first line. */
+    reader peek = r;
+    if (next_line(&peek, &b, &e)) {
+        while (b < e && (*b == ' ' || *b == '\t')) b++;
+        while (e > b && (e[-1] == ' ' || e[-1] == '\t' || e[-1] == '\r')) e--;
+        size_t k = 0;
+        while (b + k < e && strchr("0123456789+-.eE", b[k]) && b[k]) k++;
+        if (b + k != e || k > 24)
+            return ff_fail_at(err, name, 1, "does not start like a .patch file (its first line "
+                              "must be the patch count, a whole number)");
+    }
     /* 16 indices take at least 31 bytes ("0,0,...,0\n"); a point at least 6. */
     if (read_count(&r, "patch count", FF_PATCH_MAX_PATCHES, 31, &ps->patch_count, err))
         return -1;

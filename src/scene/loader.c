@@ -39,15 +39,15 @@ static void format_at(loader *ld, const xmlNode *node, char *buf, size_t size,
     if ((size_t)n < size) vsnprintf(buf + n, size - (size_t)n, fmt, ap);
 }
 
+/* Through ff_fail, so that the message is one line (ff_error.h). */
 int ld_fail(loader *ld, const xmlNode *node, const char *fmt, ...)
 {
-    if (ld->err) {
-        va_list ap;
-        va_start(ap, fmt);
-        format_at(ld, node, ld->err->msg, sizeof ld->err->msg, fmt, ap);
-        va_end(ap);
-    }
-    return -1;
+    char buf[sizeof ld->err->msg];
+    va_list ap;
+    va_start(ap, fmt);
+    format_at(ld, node, buf, sizeof buf, fmt, ap);
+    va_end(ap);
+    return ff_fail(ld->err, "%s", buf);
 }
 
 void ld_warn(loader *ld, const xmlNode *node, const char *fmt, ...)
@@ -57,11 +57,13 @@ void ld_warn(loader *ld, const xmlNode *node, const char *fmt, ...)
     va_start(ap, fmt);
     format_at(ld, node, buf, sizeof buf, fmt, ap);
     va_end(ap);
+    ff_error line;
+    ff_fail(&line, "%s", buf);
     ff_scene *s = ld->scene;
     char **w = realloc(s->warnings, (s->warning_count + 1) * sizeof *w);
     if (!w) return;
     s->warnings = w;
-    s->warnings[s->warning_count] = strdup(buf);
+    s->warnings[s->warning_count] = strdup(line.msg);
     if (s->warnings[s->warning_count]) s->warning_count++;
 }
 
@@ -343,10 +345,11 @@ int ld_one_of_each(loader *ld, const ff_group *g)
 ** a name too long for a path (*why says so). */
 static int resolve(loader *ld, const char *file, char *out, size_t size, const char **why)
 {
-    const int sandbox = ld->opt && ld->opt->sandbox;
+    const int sandbox = ld->opt && ld->opt->sandbox, relative = file[0] != '/';
     const char *search = ld->opt ? ld->opt->search_dir : NULL;
-    const char *bases[3] = { file[0] != '/' && ld->dir[0] ? ld->dir : NULL,
-                             sandbox ? NULL : "", file[0] != '/' ? search : NULL };
+    /* "" stands for the name as it is (from the current folder). */
+    const char *bases[3] = { relative ? ld->dir : NULL, sandbox || !ld->dir[0] ? NULL : "",
+                             relative ? search : NULL };
     for (int k = 0; k < 3; k++) {
         if (!bases[k]) continue;
         const int n = bases[k][0] ? snprintf(out, size, "%s/%s", bases[k], file)
@@ -373,9 +376,8 @@ static int inside(const char *real, const char *dir)
 }
 
 /* --sandbox: the file must be named relative, without "..", and be, links
-** followed, inside the scene's folder or the search folder. */
-static int sandboxed(loader *ld, const xmlNode *node, const char *what, const char *file,
-                     const char *path)
+** followed, inside the scene's folder or the search folder (sandboxed). */
+static int sandbox_name(loader *ld, const xmlNode *node, const char *what, const char *file)
 {
     if (file[0] == '/')
         return ld_fail(ld, node, "%s file '%s': an absolute name is not read with --sandbox",
@@ -384,6 +386,12 @@ static int sandboxed(loader *ld, const xmlNode *node, const char *what, const ch
         if ((c == file || c[-1] == '/') && (c[2] == '/' || c[2] == '\0'))
             return ld_fail(ld, node, "%s file '%s': '..' is not followed with --sandbox", what,
                            file);
+    return 0;
+}
+
+static int sandboxed(loader *ld, const xmlNode *node, const char *what, const char *file,
+                     const char *path)
+{
     char *real = realpath(path, NULL);
     const int ok = real && (inside(real, ld->dir) ||
                             (ld->opt->search_dir && inside(real, ld->opt->search_dir)));
@@ -410,6 +418,7 @@ static int find_file(loader *ld, const xmlNode *node, const char *what, const ch
                      char *path, size_t size, ld_file_id *id)
 {
     const char *why = NULL;
+    if (ld->opt && ld->opt->sandbox && sandbox_name(ld, node, what, file) != 0) return -1;
     const int found = resolve(ld, file, path, size, &why);
     if (found < 0) return ld_fail(ld, node, "%s file '%.64s...': %s", what, file, why);
     if (found > 0) {

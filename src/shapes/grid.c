@@ -99,6 +99,11 @@ int shape_check_size(const char *what, double value, ff_error *err)
 {
     if (!isfinite(value) || value <= 0)
         return ff_fail(err, "%s must be a positive number, got %g", what, value);
+    /* Beyond these, a float coordinate (or a product of two in a normal)
+    ** overflows to infinity or underflows to 0. */
+    if (value < FF_SHAPE_MIN_SIZE || value > FF_SHAPE_MAX_SIZE)
+        return ff_fail(err, "%s must be from %g to %g, got %g", what, FF_SHAPE_MIN_SIZE,
+                       FF_SHAPE_MAX_SIZE, value);
     return 0;
 }
 

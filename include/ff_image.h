@@ -4,9 +4,9 @@
 ** In: any file stb_image reads (PNG, JPEG, BMP, TGA, ...), as 8-bit RGBA.
 ** The header is read first and sizes over FF_IMAGE_MAX_SIDE per side or
 ** FF_IMAGE_MAX_PIXELS in all are refused before decoding.
-** Out: 8-bit RGB as PNG or binary PPM (P6), chosen by the file name's
-** extension (.ppm or .pnm for PPM, anything else PNG); "-" writes PPM to
-** standard output. Files are written whole or not at all (ff_file.h).
+** Out: 8-bit RGB as PNG, binary PPM (P6), JPEG, BMP or TGA, chosen by the
+** file name's extension; "-" writes PPM to standard output. Files are
+** written whole or not at all (ff_file.h).
 */
 #ifndef FF_IMAGE_H
 #define FF_IMAGE_H
@@ -33,7 +33,27 @@ int ff_image_load_texture_buffer(const uint8_t *data, size_t size, const char *n
 ** comparisons). */
 int ff_image_load_rgb(const char *path, int *width, int *height, uint8_t **rgb, ff_error *err);
 
-/* Writes rows top to bottom. */
+/* The output formats, by the file name's extension in any case: .png,
+** .ppm or .pnm (binary P6), .jpg or .jpeg, .bmp, .tga (run-length coded).
+** A name without an extension is PNG. */
+typedef enum ff_image_format {
+    FF_IMAGE_PNG, FF_IMAGE_PPM, FF_IMAGE_JPEG, FF_IMAGE_BMP, FF_IMAGE_TGA
+} ff_image_format;
+
+/* The format a file name asks for, or -1 for an extension that is none of
+** them. */
+int ff_image_format_of(const char *path);
+
+#define FF_IMAGE_JPEG_QUALITY 90
+
+typedef struct ff_image_write_options {
+    int jpeg_quality;               /* 1 to 100; 0: FF_IMAGE_JPEG_QUALITY */
+} ff_image_write_options;
+
+/* Writes rows top to bottom, in the format of the name (an unknown
+** extension is an error); opt may be NULL. */
+int ff_image_write_with(const char *path, const uint8_t *rgb, int width, int height,
+                        const ff_image_write_options *opt, ff_error *err);
 int ff_image_write(const char *path, const uint8_t *rgb, int width, int height, ff_error *err);
 /* Appends one binary PPM to an open stream (a frame of a "-o -" sequence). */
 int ff_image_write_ppm_stream(FILE *fp, const uint8_t *rgb, int width, int height);

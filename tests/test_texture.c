@@ -13,6 +13,7 @@
 #include <string.h>
 #include <cmocka.h>
 
+#include "ff_image.h"
 #include "pipeline/internal.h"
 
 /* A texture whose red channel is given, rows bottom to top. */
@@ -340,9 +341,56 @@ static void test_limits(void **state)
     ff_texture_release(&t);
 }
 
+/* A 4x4 24-bit BMP whose rows, in the order the file holds them, are
+** red, red, blue, blue; top-down (negative height) or bottom-up. */
+static size_t make_bmp(uint8_t *out, int top_down)
+{
+    const uint8_t red[3] = { 0, 0, 255 }, blue[3] = { 255, 0, 0 };    /* BGR */
+    const uint32_t data = 4 * 4 * 3, file = 54 + data;
+    const int32_t height = top_down ? -4 : 4;
+    memset(out, 0, 54);
+    out[0] = 'B';
+    out[1] = 'M';
+    memcpy(out + 2, &file, 4);
+    out[10] = 54;
+    out[14] = 40;
+    out[18] = 4;
+    memcpy(out + 22, &height, 4);
+    out[26] = 1;
+    out[28] = 24;
+    memcpy(out + 34, &data, 4);
+    for (int row = 0; row < 4; row++)
+        for (int x = 0; x < 4; x++) memcpy(out + 54 + 12 * row + 3 * x, row < 2 ? red : blue, 3);
+    return file;
+}
+
+/* A top-down BMP (valid: a negative height) is read the right way up: its
+** first row is the top, as a bottom-up BMP's last row is. */
+static void test_top_down_bmp(void **state)
+{
+    (void)state;
+    uint8_t file[54 + 48];
+    int w, h;
+    uint8_t *rgba;
+    ff_error err;
+    make_bmp(file, 1);
+    assert_int_equal(ff_image_load_texture_buffer(file, sizeof file, "td.bmp", &w, &h, &rgba, &err), 0);
+    assert_true(w == 4 && h == 4);
+    /* Texture rows run bottom (t = 0) to top: the last row is the file's first, red. */
+    assert_true(rgba[4 * 12] == 255 && rgba[4 * 12 + 2] == 0);
+    assert_true(rgba[0] == 0 && rgba[2] == 255);
+    free(rgba);
+    make_bmp(file, 0);
+    assert_int_equal(ff_image_load_texture_buffer(file, sizeof file, "bu.bmp", &w, &h, &rgba, &err), 0);
+    /* Bottom-up: the file's first row is the bottom, red at t = 0. */
+    assert_true(rgba[0] == 255 && rgba[2] == 0);
+    free(rgba);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_top_down_bmp),
         cmocka_unit_test(test_mipmap_odd_sizes),
         cmocka_unit_test(test_chain_sizes),
         cmocka_unit_test(test_wrap_and_bilinear),

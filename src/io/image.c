@@ -2,11 +2,13 @@
 ** image.c: texture files in (stb_image), frames out (stb_image_write, PPM).
 ** See ff_image.h.
 */
+#define _POSIX_C_SOURCE 200809L
 #include "ff_image.h"
 #include "ff_file.h"
 
 #include <stdlib.h>
 #include <string.h>
+#include <strings.h>
 #include <stb_image.h>
 #include <stb_image_write.h>
 
@@ -231,6 +233,11 @@ static int decode(const uint8_t *data, size_t size, const char *name, int channe
     int comp;
     if (!stbi_info_from_memory(data, (int)size, w, h, &comp))
         return refuse_unreadable(name, data, size, err);
+    /* A BMP stored top to bottom has a negative height in its header, and
+    ** stb_image 2.27's info passes it on as it is (its decoder flips the
+    ** rows and returns the height positive). */
+    if (*h < 0 && *h > -FF_IMAGE_MAX_SIDE - 1 && size >= 2 && data[0] == 'B' && data[1] == 'M')
+        *h = -*h;
     if (check_size(name, *w, *h, size, err) != 0) return -1;
     int w2, h2;
     uint8_t *px = stbi_load_from_memory(data, (int)size, &w2, &h2, &comp, channels);
@@ -319,26 +326,51 @@ static void to_file(void *context, void *data, int size)
     fwrite(data, 1, (size_t)size, (FILE *)context);
 }
 
-static int is_ppm_name(const char *path)
+int ff_image_format_of(const char *path)
 {
-    const char *dot = strrchr(path, '.');
-    return dot && (!strcmp(dot, ".ppm") || !strcmp(dot, ".PPM") || !strcmp(dot, ".pnm"));
+    static const struct { const char *ext; ff_image_format format; } names[] = {
+        { ".png", FF_IMAGE_PNG }, { ".ppm", FF_IMAGE_PPM }, { ".pnm", FF_IMAGE_PPM },
+        { ".jpg", FF_IMAGE_JPEG }, { ".jpeg", FF_IMAGE_JPEG }, { ".bmp", FF_IMAGE_BMP },
+        { ".tga", FF_IMAGE_TGA },
+    };
+    const char *slash = strrchr(path, '/'), *dot = strrchr(path, '.');
+    if (!dot || (slash && dot < slash) || dot == (slash ? slash + 1 : path)) return FF_IMAGE_PNG;
+    for (size_t i = 0; i < sizeof names / sizeof names[0]; i++)
+        if (!strcasecmp(dot, names[i].ext)) return (int)names[i].format;
+    return -1;
 }
 
-int ff_image_write(const char *path, const uint8_t *rgb, int width, int height, ff_error *err)
+int ff_image_write_with(const char *path, const uint8_t *rgb, int width, int height,
+                        const ff_image_write_options *opt, ff_error *err)
 {
     if (!strcmp(path, "-")) {
         if (ff_image_write_ppm_stream(stdout, rgb, width, height) != 0 || fflush(stdout) != 0)
             return ff_fail(err, "standard output: write error");
         return 0;
     }
+    const int format = ff_image_format_of(path);
+    if (format < 0)
+        return ff_fail(err, "%s: unknown image type '%s' (names end in .png, .ppm, .pnm, .jpg, "
+                       ".jpeg, .bmp or .tga)", path, strrchr(path, '.'));
+    const int quality = opt && opt->jpeg_quality ? opt->jpeg_quality : FF_IMAGE_JPEG_QUALITY;
     ff_out out;
     if (ff_out_open(&out, path, err) != 0) return -1;
-    if (is_ppm_name(path)) {
-        ff_image_write_ppm_stream(out.fp, rgb, width, height);
-    } else if (!stbi_write_png_to_func(to_file, out.fp, width, height, 3, rgb, width * 3)) {
+    int ok = 1;
+    switch ((ff_image_format)format) {
+    case FF_IMAGE_PPM: ff_image_write_ppm_stream(out.fp, rgb, width, height); break;
+    case FF_IMAGE_PNG: ok = stbi_write_png_to_func(to_file, out.fp, width, height, 3, rgb, width * 3); break;
+    case FF_IMAGE_JPEG: ok = stbi_write_jpg_to_func(to_file, out.fp, width, height, 3, rgb, quality); break;
+    case FF_IMAGE_BMP: ok = stbi_write_bmp_to_func(to_file, out.fp, width, height, 3, rgb); break;
+    case FF_IMAGE_TGA: ok = stbi_write_tga_to_func(to_file, out.fp, width, height, 3, rgb); break;
+    }
+    if (!ok) {
         ff_out_abort(&out);
-        return ff_fail(err, "%s: cannot encode PNG", path);
+        return ff_fail(err, "%s: cannot encode the image", path);
     }
     return ff_out_commit(&out, err);
+}
+
+int ff_image_write(const char *path, const uint8_t *rgb, int width, int height, ff_error *err)
+{
+    return ff_image_write_with(path, rgb, width, height, NULL, err);
 }

@@ -217,7 +217,9 @@ int ff_load_scene(loader *ld, const xmlNode *root)
             rc = read_lights(ld, c, &s->lights, &s->light_count);
         } else if (ld_is(c, "group")) {
             ff_group *g = ld_push(ld, (void **)&s->root.children, &s->root.child_count, sizeof *g);
-            rc = g ? read_group(ld, c, g) : -1;
+            /* A group at the top counts as one level too: it is a push. */
+            rc = g && !ld_enter_group(ld, c) ? read_group(ld, c, g) : -1;
+            if (rc == 0) ld->depth--;
         } else if (ld_is(c, "model")) {
             rc = read_model(ld, c, &s->root);          /* phase-1 files */
         } else if (ld_is(c, "models")) {

@@ -266,6 +266,9 @@ int ff_load_world(loader *ld, const xmlNode *root)
             if (!(w >= 1 && h >= 1 && w <= FF_MAX_SIZE && h <= FF_MAX_SIZE) || w != (int)w || h != (int)h)
                 return ld_fail(ld, c, "window size %gx%g is not whole numbers from 1 to %d", w, h,
                                FF_MAX_SIZE);
+            if (w * h > FF_MAX_PIXELS)
+                return ld_fail(ld, c, "window size %gx%g is %.0f pixels; the limit is %d", w, h,
+                               w * h, FF_MAX_PIXELS);
             s->width = (int)w;
             s->height = (int)h;
         } else if (ld_is(c, "camera")) {
@@ -280,7 +283,9 @@ int ff_load_world(loader *ld, const xmlNode *root)
             }
         } else if (ld_is(c, "group")) {
             ff_group *g = ld_push(ld, (void **)&s->root.children, &s->root.child_count, sizeof *g);
-            if (!g || read_group(ld, c, g)) return -1;
+            /* A group at the top counts as one level too: it is a push. */
+            if (!g || ld_enter_group(ld, c) || read_group(ld, c, g)) return -1;
+            ld->depth--;
         } else if (ld_is(c, "eixos") || ld_is(c, "axes")) {
             int on;
             if (ld_bool(ld, c, "value", 1, &on)) return -1;

@@ -74,7 +74,7 @@ $(LIB): $(LIB_OBJ)
 $(BUILD)/generator: $(BUILD)/src/cli/generator.o $(BUILD)/src/cli/interrupt.o $(LIB)
 	$(CC) $(ALL_CFLAGS) $^ $(LIB_LIBS) -o $@
 
-$(BUILD)/render-frame: $(BUILD)/src/cli/render_frame.o $(BUILD)/src/cli/interrupt.o $(LIB)
+$(BUILD)/render-frame: $(BUILD)/src/cli/render_frame.o $(BUILD)/src/cli/frames.o $(BUILD)/src/cli/interrupt.o $(LIB)
 	$(CC) $(ALL_CFLAGS) $^ $(LIB_LIBS) -o $@
 
 $(BUILD)/ffcompare: $(BUILD)/src/cli/ffcompare.o $(LIB)

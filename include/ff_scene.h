@@ -121,11 +121,13 @@ typedef struct ff_scene {
 typedef struct ff_load_options {
     int lenient;                    /* libxml2's recovery for files that are not well-formed */
     const char *search_dir;         /* another folder to look for models and textures, or NULL */
+    const char *const *search_dirs; /* more of them, looked in after search_dir, in order */
+    size_t search_count;
     uint64_t max_texels;            /* 0: FF_SCENE_MAX_TEXELS */
     uint64_t max_vertices;          /* 0: FF_SCENE_MAX_VERTICES */
     /* For scenes nobody checked: models and textures are read only from
-    ** the scene's folder and search_dir, below them: no absolute names, no
-    ** "..", no symbolic link that leads out. */
+    ** the scene's folder and the search folders, below them: no absolute
+    ** names, no "..", no symbolic link that leads out. */
     int sandbox;
 } ff_load_options;
 

@@ -63,7 +63,7 @@ static void test_usage(void **state)
     char e[4096], args[512];
     assert_int_equal(run("--help >/dev/null", e, sizeof e), 0);
     assert_int_equal(run("", e, sizeof e), 2);
-    assert_non_null(strstr(e, "usage: render-frame SCENE.xml"));
+    assert_non_null(strstr(e, "usage: render-frame [options] SCENE.xml"));
     assert_int_equal(run("scenes/lights.xml --size 10x", e, sizeof e), 2);
     assert_string_equal(e, "render-frame: --size '10x' must be WxH, each from 1 to 16384\n");
     assert_int_equal(run("scenes/lights.xml --size 100000x100000", e, sizeof e), 2);
@@ -73,7 +73,7 @@ static void test_usage(void **state)
     assert_string_equal(e, "render-frame: unknown option '--bogus' (try --help)\n");
     snprintf(args, sizeof args, "scenes/animation.xml --frames 3 -o %s/plain.png", dir);
     assert_int_equal(run(args, e, sizeof e), 2);
-    assert_non_null(strstr(e, "needs a file name with one %d in it"));
+    assert_non_null(strstr(e, "needs a numbered name, e.g. frame-%04d.png or frame-####.png"));
     assert_int_equal(run("scenes/lights.xml --eye 1,2", e, sizeof e), 2);
     assert_int_equal(run("scenes/lights.xml --threads 257", e, sizeof e), 2);
     assert_string_equal(e, "render-frame: --threads '257' must be a whole number from 0 to 256 (try --help)\n");
@@ -117,10 +117,15 @@ static void test_errors_leave_no_file(void **state)
     assert_int_equal(run(args, e, sizeof e), 1);
     snprintf(expect, sizeof expect, "render-frame: %s/none.xml: cannot open: No such file or directory\n", dir);
     assert_string_equal(e, expect);
-    /* An output folder that does not exist. */
+    /* An output folder that does not exist is made. */
     snprintf(args, sizeof args, "scenes/lights.xml --size 8x8 -o %s/no/such/dir/x.png", dir);
+    assert_int_equal(run(args, e, sizeof e), 0);
+    snprintf(args, sizeof args, "%s/no/such/dir/x.png", dir);
+    assert_true(tu_file_exists(args));
+    /* A folder that cannot be made: a file stands where it would go. */
+    snprintf(args, sizeof args, "scenes/lights.xml --size 8x8 -o %s/out.png/x.png", dir);
     assert_int_equal(run(args, e, sizeof e), 1);
-    assert_non_null(strstr(e, "cannot create output file"));
+    assert_non_null(strstr(e, "cannot make its folder"));
     /* Nothing but the files we made is left in the folder: no temporaries. */
     char cmd[256];
     snprintf(cmd, sizeof cmd, "test $(ls -A '%s' | grep -c tmp) -eq 0", dir);
@@ -158,13 +163,14 @@ static void test_sequence_frames_are_pure(void **state)
 {
     (void)state;
     char e[4096], args[1024], a[256], b[256];
-    /* Frame 2 of a 25 fps sequence from t = 1 is the frame at t = 1.08. */
+    /* Frame numbers are global: at 25 fps, the third frame from t = 1 is
+    ** frame 27, at t = 1.08. */
     snprintf(args, sizeof args, "scenes/animation.xml --size 64x48 --time 1 --frames 3 --fps 25 -v -o %s/f-%%03d.png", dir);
     assert_int_equal(run(args, e, sizeof e), 0);
-    assert_non_null(strstr(e, "frame 2: t = 1.0800 s, 2 models, 2412 triangles, 64x48"));
+    assert_non_null(strstr(e, "frame 27: t = 1.0800 s, 2 models, 2412 triangles, 64x48"));
     snprintf(args, sizeof args, "scenes/animation.xml --size 64x48 --time 1.08 -o %s/single.png", dir);
     assert_int_equal(run(args, e, sizeof e), 0);
-    snprintf(a, sizeof a, "%s/f-002.png", dir);
+    snprintf(a, sizeof a, "%s/f-027.png", dir);
     snprintf(b, sizeof b, "%s/single.png", dir);
     int w1, h1, w2, h2;
     uint8_t *p1, *p2;
@@ -174,12 +180,12 @@ static void test_sequence_frames_are_pure(void **state)
     assert_memory_equal(p1, p2, (size_t)w1 * (size_t)h1 * 3);
     free(p1);
     free(p2);
-    /* --range gives the same times. */
+    /* --range gives the same times: frame N at N * 0.04 s. */
     snprintf(args, sizeof args, "scenes/animation.xml --size 64x48 --range 1:1.08:0.04 -o %s/r-%%d.png", dir);
     assert_int_equal(run(args, e, sizeof e), 0);
-    snprintf(a, sizeof a, "%s/r-2.png", dir);
+    snprintf(a, sizeof a, "%s/r-27.png", dir);
     assert_true(tu_file_exists(a));
-    snprintf(args, sizeof args, "cmp -s %s/r-2.png %s/single.png", dir, dir);
+    snprintf(args, sizeof args, "cmp -s %s/r-27.png %s/single.png", dir, dir);
     assert_int_equal(system(args), 0);
 }
 

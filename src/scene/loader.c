@@ -340,20 +340,30 @@ int ld_one_of_each(loader *ld, const ff_group *g)
 
 /* ---- files ------------------------------------------------------------------ */
 
-/* The first existing path among: scene folder + file, file, search + file
-** (with --sandbox, only the first and the last). 0 found, 1 not found, -1
-** a name too long for a path (*why says so). */
+/* The k-th search folder (search_dir, then search_dirs), or NULL. */
+static const char *search_at(const loader *ld, size_t k)
+{
+    if (!ld->opt) return NULL;
+    if (ld->opt->search_dir) {
+        if (k == 0) return ld->opt->search_dir;
+        k--;
+    }
+    return k < ld->opt->search_count ? ld->opt->search_dirs[k] : NULL;
+}
+
+/* The first existing path among: scene folder + file, file, each search
+** folder + file (with --sandbox, not the file as given). 0 found, 1 not
+** found, -1 a name too long for a path (*why says so). */
 static int resolve(loader *ld, const char *file, char *out, size_t size, const char **why)
 {
     const int sandbox = ld->opt && ld->opt->sandbox, relative = file[0] != '/';
-    const char *search = ld->opt ? ld->opt->search_dir : NULL;
     /* "" stands for the name as it is (from the current folder). */
-    const char *bases[3] = { relative ? ld->dir : NULL, sandbox || !ld->dir[0] ? NULL : "",
-                             relative ? search : NULL };
-    for (int k = 0; k < 3; k++) {
-        if (!bases[k]) continue;
-        const int n = bases[k][0] ? snprintf(out, size, "%s/%s", bases[k], file)
-                                  : snprintf(out, size, "%s", file);
+    const char *first[2] = { relative ? ld->dir : NULL, sandbox || !ld->dir[0] ? NULL : "" };
+    for (size_t k = 0;; k++) {
+        const char *base = k < 2 ? first[k] : relative ? search_at(ld, k - 2) : NULL;
+        if (k >= 2 && !base) return 1;
+        if (!base) continue;
+        const int n = base[0] ? snprintf(out, size, "%s/%s", base, file) : snprintf(out, size, "%s", file);
         if (n < 0 || (size_t)n >= size) {
             /* Cut short, it could name another file that exists. */
             *why = "the name is too long for a path";
@@ -361,7 +371,6 @@ static int resolve(loader *ld, const char *file, char *out, size_t size, const c
         }
         if (access(out, F_OK) == 0) return 0;
     }
-    return 1;
 }
 
 /* Whether real (a resolved path) lies inside folder dir ("" the current). */
@@ -393,8 +402,8 @@ static int sandboxed(loader *ld, const xmlNode *node, const char *what, const ch
                      const char *path)
 {
     char *real = realpath(path, NULL);
-    const int ok = real && (inside(real, ld->dir) ||
-                            (ld->opt->search_dir && inside(real, ld->opt->search_dir)));
+    int ok = real && inside(real, ld->dir);
+    for (size_t k = 0; real && !ok && search_at(ld, k); k++) ok = inside(real, search_at(ld, k));
     free(real);
     if (!ok)
         return ld_fail(ld, node, "%s file '%s' leads out of the scene's folder (a symbolic "
@@ -408,8 +417,8 @@ static void where_looked(const loader *ld, char *buf, size_t size)
     int n = snprintf(buf, size, "looked in '%s'", ld->dir[0] ? ld->dir : ".");
     if (ld->dir[0] && !sandbox && n >= 0 && (size_t)n < size)
         n += snprintf(buf + n, size - (size_t)n, " and '.'");
-    if (ld->opt && ld->opt->search_dir && n >= 0 && (size_t)n < size)
-        snprintf(buf + n, size - (size_t)n, " and '%s'", ld->opt->search_dir);
+    for (size_t k = 0; search_at(ld, k) && n >= 0 && (size_t)n < size; k++)
+        n += snprintf(buf + n, size - (size_t)n, " and '%s'", search_at(ld, k));
 }
 
 /* Resolves `file` into path and names the file it is, or fails naming

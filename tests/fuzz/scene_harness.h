@@ -2,7 +2,8 @@
 ** scene_harness.h: what the scene fuzz target does with an input, shared
 ** with test_fuzz_regressions, so that a pinned input is replayed exactly as
 ** it was found. A folder of stand-in assets (m.3d, a small sphere; t.png, a
-** 4x4 texture; any other name is a missing file), and one input loaded from
+** 4x4 texture, and link.png a symbolic link to it; u.tga another texture;
+** short.tga a TGA cut short; any other name is a missing file), and one input loaded from
 ** a buffer and, if it loads, drawn at three times (axes at the second,
 ** wireframe at the third) on a 24x16 framebuffer, then read back on the
 ** calling thread alone. One input in four is also drawn on a 160x96
@@ -44,6 +45,23 @@ static int harness_make_assets(char *dir, char *scene_path, size_t n)
     for (int i = 0; i < 48; i++) rgb[i] = (uint8_t)(i * 5);
     snprintf(path, sizeof path, "%s/t.png", dir);
     if (ff_image_write(path, rgb, 4, 4, &err) != 0) return -1;
+    /* The same texture by another name (a link: one file, read once), a
+    ** second texture (the budget below counts both), and an uncompressed
+    ** TGA cut short (refused: its pixels are not all there). */
+    char target[512];
+    snprintf(target, sizeof target, "%s/t.png", dir);
+    snprintf(path, sizeof path, "%s/link.png", dir);
+    if (symlink(target, path) != 0) return -1;
+    snprintf(path, sizeof path, "%s/u.tga", dir);
+    if (ff_image_write(path, rgb, 4, 4, &err) != 0) return -1;
+    static const uint8_t short_tga[18 + 20] = { 0, 0, 2, 0, 0, 0, 0, 0, 0, 0, 0, 0, 4, 0, 4, 0, 24, 0 };
+    snprintf(path, sizeof path, "%s/short.tga", dir);
+    FILE *fp = fopen(path, "wb");
+    if (!fp || fwrite(short_tga, 1, sizeof short_tga, fp) != sizeof short_tga) {
+        if (fp) fclose(fp);
+        return -1;
+    }
+    fclose(fp);
     snprintf(scene_path, n, "%s/s.xml", dir);
     return 0;
 }
@@ -92,7 +110,11 @@ static int harness_draw(const ff_scene *s, int width, int height, int threads, u
 ** depend on the threads). */
 static int harness_scene(const char *data, size_t size, const char *scene_path, int lenient)
 {
-    ff_load_options opt = { .lenient = lenient };
+    /* Chosen by the input's size, so a replay does the same: one input in
+    ** three loaded with --sandbox, one in five with room for 40 texels
+    ** (two of the 4x4 textures, not three). */
+    ff_load_options opt = { .lenient = lenient, .sandbox = size % 3 == 0,
+                            .max_texels = size % 5 == 0 ? 40 : 0 };
     ff_scene s;
     ff_error err;
     err.msg[0] = '\0';

@@ -53,7 +53,7 @@ cat > "$work/class-expected.txt" <<'EOT'
 PASS     alice/lights.xml  match: within2 100.000% (rule 99.9%) mean 0.000 (rule < 0.5) max 0 differing 0 of 64000
 FAIL     bob/lights.xml  differ: within2 98.652% (rule 99.9%) mean 0.719 (rule < 0.5) max 160 differing 863 of 64000 first 209,76
 FAIL     carol/materials.xml  differ: within2 99.396% (rule 99.9%) mean 0.531 (rule < 0.5) max 255 differing 232 of 38400 first 159,0
-REFUSED  dave/lights.xml  dave/lights.xml:36: not well-formed XML: Premature end of data in tag world line 4 (--lenient tries to recover)
+REFUSED  dave/lights.xml  dave/lights.xml:36:1: not well-formed XML: Premature end of data in tag world line 4 (--lenient tries to recover)
 SKIP     erin/hierarchy.xml  no reference image (hierarchy.png)
 1 passed, 3 failed, 1 skipped
 EOT

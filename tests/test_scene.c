@@ -231,7 +231,10 @@ static void test_rejections(void **state)
           "1: <projection>: need 0 < near < far, got near 10, far 1" },
         { "<world><group><models><model file='m.3d'><color><shininess value='200'/></color></model>"
           "</models></group></world>", "1: <shininess>: shininess must be from 0 to 128, got 200" },
-        { "<world><group>", "1: not well-formed XML: Premature end of data in tag group line 1 (--lenient tries to recover)" },
+        { "<world><group>", "1:15: not well-formed XML: Premature end of data in tag group line 1 (--lenient tries to recover)" },
+        /* The first error, not the last: the unclosed <model> on line 2. */
+        { "<world><group><models>\n<model file='m.3d'>\n</models></group>\n\n</world>",
+          "3:10: not well-formed XML: <model> (line 2) is not closed before </models> (--lenient tries to recover)" },
         /* libxml2 reports this one through its generic error function. */
         { "<?xml version='1.0' encoding='SHIFT_JIS'?>\n<world>\xff\xfe</world>",
           "2: cannot read the XML: input conversion failed due to input error, bytes 0xFF 0xFE 0x3C 0x2F" },

@@ -15,6 +15,8 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <dirent.h>
+#include <strings.h>
 #include <sys/stat.h>
 #include <unistd.h>
 #include <libxml/parser.h>
@@ -421,8 +423,66 @@ static void where_looked(const loader *ld, char *buf, size_t size)
         n += snprintf(buf + n, size - (size_t)n, " and '%s'", search_at(ld, k));
 }
 
+/* What the user likely meant by a file that is not there: the name with /
+** for \ (a Windows path), or a file of the same name in another case.
+** Empty if nothing comes close. */
+static void near_miss(loader *ld, const char *file, char *out, size_t size)
+{
+    out[0] = '\0';
+    char fixed[4096], path[4096];
+    const char *why;
+    if (strchr(file, '\\') && strlen(file) < sizeof fixed) {
+        strcpy(fixed, file);
+        for (char *c = fixed; *c; c++)
+            if (*c == '\\') *c = '/';
+        snprintf(out, size, "; a Windows path? folders are separated by '/'%s",
+                 resolve(ld, fixed, path, sizeof path, &why) == 0 ? ", and that file is there" : "");
+        return;
+    }
+    /* Another case: the folder it would be in, read for a name equal but for case. */
+    const char *slash = strrchr(file, '/');
+    const char *base = slash ? slash + 1 : file;
+    char dir[4096];
+    const int n = slash ? snprintf(dir, sizeof dir, "%s%s%.*s", file[0] == '/' ? "" : ld->dir,
+                                   file[0] == '/' || !ld->dir[0] ? "" : "/", (int)(slash - file), file)
+                        : snprintf(dir, sizeof dir, "%s", ld->dir[0] ? ld->dir : ".");
+    if (n < 0 || (size_t)n >= sizeof dir) return;
+    DIR *d = opendir(dir[0] ? dir : "/");
+    if (!d) return;
+    for (struct dirent *e; (e = readdir(d)) != NULL;)
+        if (!strcasecmp(e->d_name, base) && strcmp(e->d_name, base)) {
+            snprintf(out, size, "; did you mean '%.*s%s'? (names are case-sensitive here)",
+                     slash ? (int)(slash - file + 1) : 0, file, e->d_name);
+            break;
+        }
+    closedir(d);
+}
+
+/* A file the scene names is not there: noted, and the load goes on, so
+** that every missing file is reported at once (load_buffer ends it). */
+static int missing(loader *ld, const xmlNode *node, const char *what, const char *file)
+{
+    char hint[4200];
+    near_miss(ld, file, hint, sizeof hint);
+    char note[512];
+    snprintf(note, sizeof note, "%s '%s' (line %ld%s)", what, file, node ? (long)xmlGetLineNo(node) : 0L, hint);
+    if (ld->missing_count == 0) {
+        /* The first in full, as the message is when it is the only one. */
+        char looked[1024];
+        where_looked(ld, looked, sizeof looked);
+        ld_fail(ld, node, "%s file '%s' not found (%s)%s", what, file, looked, hint);
+        snprintf(ld->first_missing, sizeof ld->first_missing, "%s", ld->err ? ld->err->msg : file);
+        snprintf(ld->looked, sizeof ld->looked, "%s", looked);
+    }
+    const size_t used = strlen(ld->missing_list);
+    if (used + strlen(note) + 3 < sizeof ld->missing_list)
+        snprintf(ld->missing_list + used, sizeof ld->missing_list - used, "%s%s", used ? ", " : "", note);
+    ld->missing_count++;
+    return 1;
+}
+
 /* Resolves `file` into path and names the file it is, or fails naming
-** where it looked. */
+** where it looked (1: missing, noted; the caller goes on without it). */
 static int find_file(loader *ld, const xmlNode *node, const char *what, const char *file,
                      char *path, size_t size, ld_file_id *id)
 {
@@ -430,11 +490,7 @@ static int find_file(loader *ld, const xmlNode *node, const char *what, const ch
     if (ld->opt && ld->opt->sandbox && sandbox_name(ld, node, what, file) != 0) return -1;
     const int found = resolve(ld, file, path, size, &why);
     if (found < 0) return ld_fail(ld, node, "%s file '%.64s...': %s", what, file, why);
-    if (found > 0) {
-        char looked[1024];
-        where_looked(ld, looked, sizeof looked);
-        return ld_fail(ld, node, "%s file '%s' not found (%s)", what, file, looked);
-    }
+    if (found > 0) return missing(ld, node, what, file);
     if (ld->opt && ld->opt->sandbox && sandboxed(ld, node, what, file, path) != 0) return -1;
     struct stat st;
     if (stat(path, &st) != 0) return ld_fail(ld, node, "%s: %s", path, strerror(errno));
@@ -460,7 +516,11 @@ int ld_mesh(loader *ld, const xmlNode *node, const char *file, size_t *index)
 {
     char path[4096];
     ld_file_id id;
-    if (find_file(ld, node, "model", file, path, sizeof path, &id) != 0) return -1;
+    const int found = find_file(ld, node, "model", file, path, sizeof path, &id);
+    if (found != 0) {
+        *index = 0;                 /* never drawn: the load fails at its end */
+        return found < 0 ? -1 : 0;
+    }
     ff_scene *s = ld->scene;
     const long seen = known(ld->mesh_ids, s->mesh_count, &id);
     if (seen >= 0) {
@@ -501,7 +561,11 @@ int ld_texture(loader *ld, const xmlNode *node, const char *file, long *index)
 {
     char path[4096];
     ld_file_id id;
-    if (find_file(ld, node, "texture", file, path, sizeof path, &id) != 0) return -1;
+    const int found = find_file(ld, node, "texture", file, path, sizeof path, &id);
+    if (found != 0) {
+        *index = -1;
+        return found < 0 ? -1 : 0;
+    }
     ff_scene *s = ld->scene;
     const long seen = known(ld->texture_ids, s->texture_count, &id);
     if (seen >= 0) {
@@ -673,6 +737,55 @@ static char *lenient_repair(loader *ld, const char *in, size_t n, size_t *out_n)
     return out;
 }
 
+/* The first error libxml2 raises (its structured error function is pointed
+** here while a scene is parsed; libxml2 keeps it per thread). */
+typedef struct first_error {
+    int seen, line, column;
+    char message[256];
+} first_error;
+
+static void keep_first_error(void *ctx, xmlErrorPtr e)
+{
+    first_error *f = ctx;
+    if (f->seen || !e || e->level < XML_ERR_ERROR) return;
+    f->seen = 1;
+    f->line = e->line;
+    f->column = e->int2;
+    snprintf(f->message, sizeof f->message, "%s", e->message ? e->message : "error");
+    size_t n = strlen(f->message);
+    while (n && (f->message[n - 1] == '\n' || f->message[n - 1] == ' ')) f->message[--n] = '\0';
+    /* libxml2's words for the commonest mistake, an element left open. */
+    char open[64], close[64];
+    int line;
+    if (sscanf(f->message, "Opening and ending tag mismatch: %63s line %d and %63s", open, &line,
+               close) == 3)
+        snprintf(f->message, sizeof f->message, "<%s> (line %d) is not closed before </%s>", open,
+                 line, close);
+}
+
+/* What --lenient would do about the error on `line`: a typographic quote
+** or an attribute value without quotes there is named; else the general
+** hint. */
+static const char *lenient_hint(const char *data, size_t size, int line)
+{
+    const char *p = data, *end = data + size;
+    for (int l = 1; l < line && p < end; l++) {
+        const char *nl = memchr(p, '\n', (size_t)(end - p));
+        p = nl ? nl + 1 : end;
+    }
+    const char *e = memchr(p, '\n', (size_t)(end - p));
+    if (!e) e = end;
+    for (const char *c = p; c + 2 < e; c++)
+        if ((unsigned char)c[0] == 0xE2 && (unsigned char)c[1] == 0x80 &&
+            ((unsigned char)c[2] == 0x9C || (unsigned char)c[2] == 0x9D ||
+             (unsigned char)c[2] == 0x98 || (unsigned char)c[2] == 0x99))
+            return " (a typographic quote where XML needs \" or '; --lenient repairs it)";
+    for (const char *c = p; c + 1 < e; c++)
+        if (c[0] == '=' && c[1] != '"' && c[1] != '\'' && c[1] != ' ')
+            return " (an attribute value without quotes; --lenient repairs it)";
+    return " (--lenient tries to recover)";
+}
+
 static int load_buffer(ff_scene *s, const char *data, size_t size, const char *path,
                          const ff_load_options *opt, ff_error *err)
 {
@@ -680,7 +793,7 @@ static int load_buffer(ff_scene *s, const char *data, size_t size, const char *p
     s->axes = -1;
     s->skybox_texture = -1;
     s->path = strdup(path);
-    loader ld = { s, path, NULL, opt, err, 0, 0, NULL, NULL, 0, 0 };
+    loader ld = { .scene = s, .path = path, .opt = opt, .err = err };
     const char *slash = strrchr(path, '/');
     ld.dir = slash ? strndup(path, (size_t)(slash - path)) : strdup("");
     if (!s->path || !ld.dir) {
@@ -716,12 +829,17 @@ static int load_buffer(ff_scene *s, const char *data, size_t size, const char *p
         data = repaired;
     }
     generic_errors generic = {{0}, 0, 0};
+    first_error first = { 0, 0, 0, {0} };
     xmlGenericErrorFunc saved_func = xmlGenericError;
     void *saved_ctx = xmlGenericErrorContext;
+    xmlStructuredErrorFunc saved_sfunc = xmlStructuredError;
+    void *saved_sctx = xmlStructuredErrorContext;
     xmlSetGenericErrorFunc(&generic, collect_generic_error);
+    xmlSetStructuredErrorFunc(&first, keep_first_error);
     xmlParserCtxtPtr ctxt = xmlNewParserCtxt();
     xmlDocPtr doc = ctxt ? xmlCtxtReadMemory(ctxt, data, (int)size, path, NULL, options) : NULL;
     xmlSetGenericErrorFunc(saved_ctx, saved_func);
+    xmlSetStructuredErrorFunc(saved_sctx, saved_sfunc);
     const xmlError *xe = ctxt ? xmlCtxtGetLastError(ctxt) : NULL;
     int rc = -1;
     if (!doc || (xe && xe->level >= XML_ERR_ERROR && !(opt && opt->lenient))) {
@@ -738,6 +856,15 @@ static int load_buffer(ff_scene *s, const char *data, size_t size, const char *p
                 /* The generic message says what went wrong (bad bytes for the
                 ** declared encoding); the context's is only the consequence. */
                 ff_fail(err, "%s:%d: cannot read the XML: %s", path, xe->line, generic.first);
+            else if (first.seen && first.line == 0)
+                /* No line: the bytes could not be read as the encoding says. */
+                ff_fail(err, "%s:%d: cannot read the XML: %s", path, xe->line, first.message);
+            else if (first.seen)
+                /* The first error, where the file goes wrong: the later ones
+                ** (and the last, "Premature end of data") follow from it. */
+                ff_fail(err, "%s:%d:%d: not well-formed XML: %s%s", path, first.line, first.column,
+                        first.message, opt && opt->lenient ? ""
+                                       : lenient_hint(data, size, first.line));
             else
                 ff_fail(err, "%s:%d: not well-formed XML: %s%s", path, xe->line, msg,
                         opt && opt->lenient ? "" : " (--lenient tries to recover)");
@@ -771,6 +898,14 @@ static int load_buffer(ff_scene *s, const char *data, size_t size, const char *p
         rc = ff_load_scene(&ld, root);
     } else {
         ld_fail(&ld, root, "the root element must be <world> or <scene>");
+    }
+    if (rc == 0 && ld.missing_count == 1) {
+        ff_fail(err, "%s", ld.first_missing);
+        rc = -1;
+    } else if (rc == 0 && ld.missing_count > 1) {
+        ff_fail(err, "%s: %zu files the scene names are missing (%s): %s", path, ld.missing_count,
+                ld.looked, ld.missing_list);
+        rc = -1;
     }
 done:
     free(repaired);

@@ -27,6 +27,8 @@ typedef struct loader {
     int depth;                      /* of the group being read */
     ld_file_id *mesh_ids, *texture_ids;     /* beside the scene's meshes and textures */
     uint64_t texels, vertices;      /* held so far, against the options' budget */
+    size_t missing_count;           /* files named that are not there, all reported at the end */
+    char first_missing[1024], looked[1024], missing_list[1024];
 } loader;
 
 /* Groups may nest this deep: each level is a glPushMatrix, and the matrix

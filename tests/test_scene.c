@@ -167,11 +167,69 @@ static void test_warnings(void **state)
     };
     for (size_t i = 0; i < sizeof cameras / sizeof cameras[0]; i++) {
         if (load(cameras[i][0], &s, &err)) fail_msg("%s", err.msg);
-        assert_int_equal(s.warning_count, 1);
+        /* The camera's warning, then that the scene draws nothing. */
+        assert_int_equal(s.warning_count, 2);
         snprintf(expect, sizeof expect, "%s/s.xml:1: <camera>: %s", dir, cameras[i][1]);
+        assert_string_equal(s.warnings[0], expect);
+        snprintf(expect, sizeof expect, "%s/s.xml:1: <world>: the scene has no <model>: the frame is "
+                 "only the background", dir);
+        assert_string_equal(s.warnings[1], expect);
+        ff_scene_free(&s);
+    }
+
+    /* The likely mistakes, each a warning with its line. */
+    static const char *mistakes[][2] = {
+        { "<world><group><transform><rotate x='0' y='1' z='0'/></transform><models><model "
+          "file='m.3d'/></models></group></world>",
+          "<rotate>: a <rotate> with neither 'angle' nor 'time' turns by 0 degrees" },
+        { "<world><group><models><model file='m.3d'><color><diffuse R='0.8' G='0.2' B='0.2'/>"
+          "</color></model></models></group></world>",
+          "<diffuse>: R, G and B are 0 to 255 in <world> files; 0.8 0.2 0.2 reads as almost black "
+          "(a colour written 0 to 1?)" },
+        { "<world><group><models><model file='m.3d'><color><diffuse R='300' G='0' B='0'/>"
+          "</color></model></models></group></world>",
+          "<diffuse>: R=\"300\" is outside 0 to 255 (GL clamps it)" },
+        { "<world><group><transform><rotate angel='30' y='1'/></transform><models><model "
+          "file='m.3d'/></models></group></world>",
+          "<rotate>: unknown attribute 'angel' ignored; did you mean 'angle'?" },
+    };
+    for (size_t i = 0; i < sizeof mistakes / sizeof mistakes[0]; i++) {
+        if (load(mistakes[i][0], &s, &err)) fail_msg("%s", err.msg);
+        assert_true(s.warning_count >= 1);
+        snprintf(expect, sizeof expect, "%s/s.xml:1: %s", dir, mistakes[i][1]);
         assert_string_equal(s.warnings[0], expect);
         ff_scene_free(&s);
     }
+}
+
+/* Two transforms of one kind in a group: GL's meaning, each in document
+** order, with a note that the assignment asks for one of each. */
+static void test_transforms_in_order(void **state)
+{
+    (void)state;
+    ff_scene s;
+    ff_error err;
+    char expect[512];
+    const char *world = "<world><group><transform><translate x='1'/><rotate angle='90' y='1'/>"
+                        "<translate x='2'/></transform><models><model file='m.3d'/></models>"
+                        "</group></world>";
+    if (load(world, &s, &err)) fail_msg("%s", err.msg);
+    const ff_group *g = &s.root.children[0];
+    assert_int_equal(g->transform_count, 3);
+    assert_true(g->transforms[0].kind == FF_XF_TRANSLATE && g->transforms[0].v[0] == 1);
+    assert_true(g->transforms[1].kind == FF_XF_ROTATE);
+    assert_true(g->transforms[2].kind == FF_XF_TRANSLATE && g->transforms[2].v[0] == 2);
+    assert_int_equal(s.warning_count, 1);
+    snprintf(expect, sizeof expect, "%s/s.xml:1: <translate>: a second <translate> in one group; "
+             "applied in document order (the assignment asks for one transform of each kind)", dir);
+    assert_string_equal(s.warnings[0], expect);
+    ff_scene_free(&s);
+    const char *scene = "<scene><group><rotate angle='1' axisY='1'/><rotate angle='2' axisY='1'/>"
+                        "<model file='m.3d'/></group></scene>";
+    if (load(scene, &s, &err)) fail_msg("%s", err.msg);
+    assert_int_equal(s.root.children[0].transform_count, 2);
+    assert_int_equal(s.warning_count, 1);
+    ff_scene_free(&s);
 }
 
 typedef struct bad_case {
@@ -184,13 +242,9 @@ static void test_rejections(void **state)
     (void)state;
     static const bad_case cases[] = {
         { "<scenery/>", "1: <scenery>: the root element must be <world> or <scene>" },
-        { "<world><group><transfrom/></group></world>", "1: <transfrom>: unexpected element inside <group>" },
+        { "<world><group><transfrom/></group></world>", "1: <transfrom>: unexpected element inside <group>; did you mean <transform>?" },
         { "<world><group><models><model file='m.3d'/></models></group><camera/></world>",
           "1: <camera>: missing <position>" },
-        { "<world>\n<group>\n<transform><translate x='1'/><translate y='2'/></transform></group></world>",
-          "3: <translate>: a second <translate> in one group; the dialect allows one transform of each kind" },
-        { "<scene><group><scale X='1'/>\n<scale X='2'/></group></scene>",
-          "2: <scale>: a second <scale> in one group; the dialect allows one transform of each kind" },
         { "<world><group><transform><rotate angle='x' y='1'/></transform></group></world>",
           "1: <rotate>: attribute 'angle' is not a number: 'x'" },
         { "<world><group><transform><rotate angle='1e999' y='1'/></transform></group></world>",
@@ -387,6 +441,7 @@ int main(void)
         cmocka_unit_test(test_lenient),
         cmocka_unit_test(test_search_folder),
         cmocka_unit_test(test_files_and_budget),
+        cmocka_unit_test(test_transforms_in_order),
         cmocka_unit_test(test_sandbox),
     };
     return cmocka_run_group_tests_name("scene", tests, setup, teardown);

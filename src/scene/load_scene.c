@@ -88,14 +88,14 @@ static int read_model(loader *ld, const xmlNode *node, ff_group *g)
         ld_warn(ld, node, "shininess %g is outside 0 to 128; GL ignores it (kept 0)", sh);
     else
         mat->shininess = (float)sh;
-    LD_EACH(ld, c, node) return ld_fail(ld, c, "unexpected element inside <model>");
+    LD_EACH(ld, c, node) return ld_unexpected(ld, c, "model");
     return 0;
 }
 
 static int read_models(loader *ld, const xmlNode *node, ff_group *g)
 {
     LD_EACH(ld, m, node) {
-        if (!ld_is(m, "model")) return ld_fail(ld, m, "unexpected element inside <models>");
+        if (!ld_is(m, "model")) return ld_unexpected(ld, m, "models");
         if (read_model(ld, m, g)) return -1;
     }
     return 0;
@@ -136,7 +136,7 @@ static int read_light(loader *ld, const xmlNode *node, ff_light_desc *l)
 static int read_lights(loader *ld, const xmlNode *node, ff_light_desc **list, size_t *count)
 {
     LD_EACH(ld, l, node) {
-        if (!ld_is(l, "light")) return ld_fail(ld, l, "unexpected element inside <lights>");
+        if (!ld_is(l, "light")) return ld_unexpected(ld, l, "lights");
         if (ld_light_slot(ld, l)) return -1;
         ff_light_desc *d = ld_push(ld, (void **)list, count, sizeof *d);
         if (!d || read_light(ld, l, d)) return -1;
@@ -201,7 +201,7 @@ static int read_group(loader *ld, const xmlNode *node, ff_group *g)
             rc = child && !ld_enter_group(ld, c) ? read_group(ld, c, child) : -1;
             if (rc == 0) ld->depth--;
         } else {
-            return ld_fail(ld, c, "unexpected element inside <group>");
+            return ld_unexpected(ld, c, "group");
         }
         if (rc) return -1;
     }
@@ -225,7 +225,7 @@ int ff_load_scene(loader *ld, const xmlNode *root)
         } else if (ld_is(c, "models")) {
             rc = read_models(ld, c, &s->root);
         } else {
-            return ld_fail(ld, c, "unexpected element inside <scene>");
+            return ld_unexpected(ld, c, "scene");
         }
         if (rc) return -1;
     }

@@ -21,14 +21,25 @@
 #include <stdlib.h>
 #include <string.h>
 
+/* A colour of the <world> dialect: R, G, B from 0 to 255. Values outside
+** are GL's to clamp (and are, as glMaterial's are); the two likely mistakes
+** are warned about: a value over 255, and a colour written from 0 to 1 (all
+** of it at most 1, not all 0: almost black here). */
 static int rgb255(loader *ld, const xmlNode *node, float out[4])
 {
     const char *const names[3] = { "R", "G", "B" };
+    double v[3];
+    int fractions = 0;
     for (int k = 0; k < 3; k++) {
-        double v;
-        if (ld_number1(ld, node, names[k], 0, 0, &v)) return -1;
-        out[k] = (float)(v / 255.0);
+        if (ld_number1(ld, node, names[k], 0, 0, &v[k])) return -1;
+        if (v[k] > 255 || v[k] < 0)
+            ld_warn(ld, node, "%s=\"%g\" is outside 0 to 255 (GL clamps it)", names[k], v[k]);
+        fractions += v[k] > 0 && v[k] <= 1 && v[k] != (int)v[k];
+        out[k] = (float)(v[k] / 255.0);
     }
+    if (fractions && v[0] <= 1 && v[1] <= 1 && v[2] <= 1)
+        ld_warn(ld, node, "R, G and B are 0 to 255 in <world> files; %g %g %g reads as almost "
+                "black (a colour written 0 to 1?)", v[0], v[1], v[2]);
     out[3] = 1;
     return 0;
 }
@@ -52,7 +63,7 @@ static int read_color(loader *ld, const xmlNode *node, ff_material_desc *m)
                 return ld_fail(ld, c, "shininess must be from 0 to 128, got %g", v);
             m->shininess = (float)v;
         } else {
-            return ld_fail(ld, c, "unexpected element inside <color>");
+            return ld_unexpected(ld, c, "color");
         }
     }
     return 0;
@@ -91,7 +102,7 @@ static int read_model(loader *ld, const xmlNode *node, ff_group *g)
             if (colors++) return ld_fail(ld, c, "a second <color> in one model");
             if (read_color(ld, c, &m->material)) return -1;
         } else {
-            return ld_fail(ld, c, "unexpected element inside <model>");
+            return ld_unexpected(ld, c, "model");
         }
     }
     return 0;
@@ -118,7 +129,7 @@ static int read_transform(loader *ld, const xmlNode *node, ff_group *g)
             rc = ld_scale(ld, c, t);
         } else {
             g->transform_count--;
-            return ld_fail(ld, c, "unexpected element inside <transform>");
+            return ld_unexpected(ld, c, "transform");
         }
         if (rc) return -1;
     }
@@ -145,7 +156,7 @@ static int read_group(loader *ld, const xmlNode *node, ff_group *g)
             if (read_transform(ld, c, g)) return -1;
         } else if (ld_is(c, "models")) {
             LD_EACH(ld, m, c) {
-                if (!ld_is(m, "model")) return ld_fail(ld, m, "unexpected element inside <models>");
+                if (!ld_is(m, "model")) return ld_unexpected(ld, m, "models");
                 if (read_model(ld, m, g)) return -1;
             }
         } else if (ld_is(c, "group")) {
@@ -153,7 +164,7 @@ static int read_group(loader *ld, const xmlNode *node, ff_group *g)
             if (!child || ld_enter_group(ld, c) || read_group(ld, c, child)) return -1;
             ld->depth--;
         } else {
-            return ld_fail(ld, c, "unexpected element inside <group>");
+            return ld_unexpected(ld, c, "group");
         }
     }
     return 0;
@@ -193,7 +204,7 @@ static int read_camera(loader *ld, const xmlNode *node)
                 return ld_fail(ld, c, "need 0 < near < far, got near %g, far %g", cam->znear,
                                cam->zfar);
         } else {
-            return ld_fail(ld, c, "unexpected element inside <camera>");
+            return ld_unexpected(ld, c, "camera");
         }
     }
     if (!have_pos) return ld_fail(ld, node, "missing <position>");
@@ -276,7 +287,7 @@ int ff_load_world(loader *ld, const xmlNode *root)
             if (read_camera(ld, c)) return -1;
         } else if (ld_is(c, "lights")) {
             LD_EACH(ld, l, c) {
-                if (!ld_is(l, "light")) return ld_fail(ld, l, "unexpected element inside <lights>");
+                if (!ld_is(l, "light")) return ld_unexpected(ld, l, "lights");
                 if (ld_light_slot(ld, l)) return -1;
                 ff_light_desc *d = ld_push(ld, (void **)&s->lights, &s->light_count, sizeof *d);
                 if (!d || read_light(ld, l, d)) return -1;
@@ -297,7 +308,7 @@ int ff_load_world(loader *ld, const xmlNode *root)
             xmlFree(tf);
             if (rc) return -1;
         } else {
-            return ld_fail(ld, c, "unexpected element inside <world>");
+            return ld_unexpected(ld, c, "world");
         }
     }
     return 0;

@@ -26,6 +26,7 @@
 #include "ff_image.h"
 #include "../io/c_locale.h"
 #include "prescan.h"
+#include "../io/suggest.h"
 
 /* ---- messages ----------------------------------------------------------- */
 
@@ -52,6 +53,16 @@ int ld_fail(loader *ld, const xmlNode *node, const char *fmt, ...)
     return ff_fail(ld->err, "%s", buf);
 }
 
+void ld_note(loader *ld, const char *message)
+{
+    ff_scene *s = ld->scene;
+    char **w = realloc(s->warnings, (s->warning_count + 1) * sizeof *w);
+    if (!w) return;
+    s->warnings = w;
+    s->warnings[s->warning_count] = strdup(message);
+    if (s->warnings[s->warning_count]) s->warning_count++;
+}
+
 void ld_warn(loader *ld, const xmlNode *node, const char *fmt, ...)
 {
     char buf[1024];
@@ -61,12 +72,7 @@ void ld_warn(loader *ld, const xmlNode *node, const char *fmt, ...)
     va_end(ap);
     ff_error line;
     ff_fail(&line, "%s", buf);
-    ff_scene *s = ld->scene;
-    char **w = realloc(s->warnings, (s->warning_count + 1) * sizeof *w);
-    if (!w) return;
-    s->warnings = w;
-    s->warnings[s->warning_count] = strdup(line.msg);
-    if (s->warnings[s->warning_count]) s->warning_count++;
+    ld_note(ld, line.msg);
 }
 
 /* ---- elements and attributes --------------------------------------------- */
@@ -160,12 +166,37 @@ int ld_bool(loader *ld, const xmlNode *node, const char *name, int def, int *out
 
 void ld_known_attrs(loader *ld, const xmlNode *node, const char *const *known)
 {
+    size_t n = 0;
+    while (known[n]) n++;
     for (const xmlAttr *a = node->properties; a; a = a->next) {
         int ok = 0;
         for (int i = 0; known[i] && !ok; i++)
             ok = xmlStrcasecmp(a->name, (const xmlChar *)known[i]) == 0;
-        if (!ok) ld_warn(ld, node, "unknown attribute '%s' ignored", (const char *)a->name);
+        if (ok) continue;
+        const char *near = ff__suggest((const char *)a->name, known, n);
+        if (near)
+            ld_warn(ld, node, "unknown attribute '%s' ignored; did you mean '%s'?",
+                    (const char *)a->name, near);
+        else
+            ld_warn(ld, node, "unknown attribute '%s' ignored", (const char *)a->name);
     }
+}
+
+/* Every element name of both dialects, for "did you mean". */
+static const char *const element_names[] = {
+    "world", "scene", "window", "camera", "position", "lookAt", "up", "projection", "group",
+    "transform", "translate", "rotate", "scale", "point", "models", "model", "texture", "color",
+    "colour", "diffuse", "ambient", "specular", "emissive", "shininess", "lights", "light",
+    "eixos", "axes", "skybox",
+};
+
+int ld_unexpected(loader *ld, const xmlNode *node, const char *parent)
+{
+    const char *near = ff__suggest((const char *)node->name, element_names,
+                                   sizeof element_names / sizeof element_names[0]);
+    if (near && xmlStrcasecmp(node->name, (const xmlChar *)near))
+        return ld_fail(ld, node, "unexpected element inside <%s>; did you mean <%s>?", parent, near);
+    return ld_fail(ld, node, "unexpected element inside <%s>", parent);
 }
 
 void *ld_push(loader *ld, void **array, size_t *count, size_t sz)
@@ -262,6 +293,8 @@ int ld_rotate(loader *ld, const xmlNode *node, const char *const axis[3], ff_tra
     }
     double angle;
     if (ld_number1(ld, node, "angle", 0, 0, &angle)) return -1;
+    if (!ld_has(node, "angle"))
+        ld_warn(ld, node, "a <rotate> with neither 'angle' nor 'time' turns by 0 degrees");
     t->kind = FF_XF_ROTATE;
     t->v[0] = (float)angle;
     return 0;
@@ -291,7 +324,7 @@ int ld_translate(loader *ld, const xmlNode *node, ff_transform *t)
         ld_warn(ld, node, "x, y and z are ignored on a timed translate (the points define it)");
     size_t n = 0;
     LD_EACH(ld, c, node) {
-        if (!ld_is(c, "point")) return ld_fail(ld, c, "unexpected element inside <translate>");
+        if (!ld_is(c, "point")) return ld_unexpected(ld, c, "translate");
         n++;
     }
     if (n < 4)
@@ -332,10 +365,16 @@ int ld_one_of_each(loader *ld, const ff_group *g)
         const ff_xf_kind k = g->transforms[i].kind;
         const int slot = k == FF_XF_TRANSLATE || k == FF_XF_CURVE ? 0
                        : k == FF_XF_ROTATE || k == FF_XF_TIMED_ROTATE ? 1 : 2;
-        if (seen[slot]++)
-            return ff_fail_at(ld->err, ld->path, g->transforms[i].line,
-                              "<%s>: a second <%s> in one group; the dialect allows one "
-                              "transform of each kind", names[k], names[k]);
+        /* GL's meaning is plain: each in document order, as the render
+        ** contract says. The assignment's statement asks for one of each,
+        ** so it is a warning (an error with --strict). */
+        if (seen[slot]++ == 1) {
+            ff_error note;
+            ff_fail_at(&note, ld->path, g->transforms[i].line,
+                       "<%s>: a second <%s> in one group; applied in document order (the "
+                       "assignment asks for one transform of each kind)", names[k], names[k]);
+            ld_note(ld, note.msg);
+        }
     }
     return 0;
 }
@@ -898,6 +937,11 @@ static int load_buffer(ff_scene *s, const char *data, size_t size, const char *p
         rc = ff_load_scene(&ld, root);
     } else {
         ld_fail(&ld, root, "the root element must be <world> or <scene>");
+    }
+    if (rc == 0 && ld.missing_count == 0) {
+        size_t models, triangles;
+        ff_scene_count(s, &models, &triangles);
+        if (models == 0) ld_warn(&ld, root, "the scene has no <model>: the frame is only the background");
     }
     if (rc == 0 && ld.missing_count == 1) {
         ff_fail(err, "%s", ld.first_missing);

@@ -42,6 +42,8 @@ int ld_fail(loader *ld, const xmlNode *node, const char *fmt, ...)
     __attribute__((format(printf, 3, 4)));
 void ld_warn(loader *ld, const xmlNode *node, const char *fmt, ...)
     __attribute__((format(printf, 3, 4)));
+/* Adds a warning already formatted (one line). */
+void ld_note(loader *ld, const char *message);
 
 /* Is node an element called name (any case)? */
 int ld_is(const xmlNode *node, const char *name);
@@ -67,7 +69,12 @@ int ld_number1(loader *ld, const xmlNode *node, const char *name, int required, 
 /* A yes/no attribute: true/false, yes/no, 1/0, any case. */
 int ld_bool(loader *ld, const xmlNode *node, const char *name, int def, int *out);
 
-/* Warns about each attribute of node not in the NULL-terminated list. */
+/* Fails on an element that has no place inside <parent>, suggesting the
+** element name it is closest to. */
+int ld_unexpected(loader *ld, const xmlNode *node, const char *parent);
+
+/* Warns about each attribute of node not in the NULL-terminated list
+** (suggesting the closest one). */
 void ld_known_attrs(loader *ld, const xmlNode *node, const char *const *known);
 
 /* Loads (once) the model or texture that `file` names, resolved against the

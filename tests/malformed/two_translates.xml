@@ -1,1 +1,0 @@
-<world><group><transform><translate x="1"/><translate x="2"/></transform></group></world>

@@ -380,8 +380,8 @@ demo: $(BUILD)/generator $(BUILD)/render-frame models
 	$(BUILD)/generator torus 1 0.3 24 12 $(BUILD)/demo/torus_1_0.3_24_12.3d
 	$(BUILD)/generator ring 1.2 2 64 $(BUILD)/demo/ring_1.2_2_64.3d
 	$(BUILD)/generator patch scenes/teapot.patch 10 $(BUILD)/demo/teapot_10.3d
-	$(BUILD)/render-frame scenes/solar_system.xml --time 12 -o $(BUILD)/demo/solar_system.png
-	@echo "demo: the Solar System at t = 12 s is in $(BUILD)/demo/solar_system.png"
+	$(BUILD)/render-frame scenes/solar_system.xml --time 20 -o $(BUILD)/demo/solar_system.png
+	@echo "demo: the Solar System at t = 20 s is in $(BUILD)/demo/solar_system.png"
 	@echo "demo: (and every primitive, as .3d models, in $(BUILD)/demo/)"
 
 # ---- install, clean --------------------------------------------------------

@@ -4,10 +4,10 @@
 <world>
     <window width="960" height="540" />
     <camera>
-        <position x="0" y="20" z="31" />
+        <position x="0" y="30" z="36" />
         <lookAt x="0" y="-3" z="0" />
         <up x="0" y="1" z="0" />
-        <projection fov="55" near="1" far="200" />
+        <projection fov="45" near="1" far="200" />
     </camera>
     <lights>
         <light type="point" posx="0" posy="0" posz="0" /> <!-- inside the Sun -->
@@ -185,7 +185,7 @@
                 <group>
                     <transform> <scale x="1.6" y="1.6" z="1.6" /> </transform>
                     <models>
-                        <model file="models/ring.3d"> <texture file="../textures/ring.png" /> <color> <diffuse R="204" G="204" B="204" /> <ambient R="51" G="51" B="51" /> </color> </model>
+                        <model file="models/ring.3d"> <texture file="../textures/ring.png" /> <color> <diffuse R="204" G="204" B="204" /> <ambient R="51" G="51" B="51" /> <emissive R="60" G="54" B="44" /> </color> </model>
                     </models>
                 </group>
             </group>
@@ -238,10 +238,10 @@
                     <point x="14" y="-3" z="-12" />
                 </translate>
                 <rotate angle="-90" x="1" y="0" z="0" />
-                <scale x="0.3" y="0.3" z="0.3" />
+                <scale x="0.5" y="0.5" z="0.5" />
             </transform>
             <models>
-                <model file="models/teapot.3d"> <texture file="../textures/comet.png" /> <color> <diffuse R="204" G="204" B="204" /> <ambient R="51" G="51" B="51" /> <specular R="128" G="128" B="128" /> <shininess value="32" /> </color> </model>
+                <model file="models/teapot.3d"> <texture file="../textures/comet.png" /> <color> <diffuse R="204" G="204" B="204" /> <ambient R="51" G="51" B="51" /> <specular R="128" G="128" B="128" /> <emissive R="70" G="80" B="100" /> <shininess value="32" /> </color> </model>
             </models>
         </group>
     </group>

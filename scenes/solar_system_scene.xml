@@ -132,7 +132,7 @@
                 </group>
                 <group>
                     <scale X="1.6" Y="1.6" Z="1.6" />
-                    <models> <model file="models/ring.3d" texture="../textures/ring.png" /> </models>
+                    <models> <model file="models/ring.3d" texture="../textures/ring.png" emiR="0.23529411764705882" emiG="0.21176470588235294" emiB="0.17254901960784313" /> </models>
                 </group>
             </group>
             </group>
@@ -175,8 +175,8 @@
                 <point X="14" Y="-3" Z="-12" />
             </translate>
             <rotate angle="-90" axisX="1" axisY="0" axisZ="0" />
-            <scale X="0.3" Y="0.3" Z="0.3" />
-            <models> <model file="models/teapot.3d" texture="../textures/comet.png" specR="0.50196078431372549" specG="0.50196078431372549" specB="0.50196078431372549" shininess="32" /> </models>
+            <scale X="0.5" Y="0.5" Z="0.5" />
+            <models> <model file="models/teapot.3d" texture="../textures/comet.png" specR="0.50196078431372549" specG="0.50196078431372549" specB="0.50196078431372549" emiR="0.27450980392156865" emiG="0.31372549019607843" emiB="0.39215686274509803" shininess="32" /> </models>
         </group>
     </group>
 </scene>

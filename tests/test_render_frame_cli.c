@@ -446,6 +446,71 @@ static void test_no_clobber(void **state)
     assert_int_equal(file_size("scenes/models/sphere.3d"), model);
 }
 
+/* GNU options: --opt=value, bundled short options, -oFILE, --, unambiguous
+** abbreviations, repeated --search; options with no effect are errors. */
+static void test_gnu_options(void **state)
+{
+    (void)state;
+    char e[4096], args[2048], path[256];
+    snprintf(args, sizeof args, "--size=24x16 -qv -o%s/g1.png --wire --thr=0 -- scenes/lights.xml", dir);
+    assert_int_equal(run(args, e, sizeof e), 0);
+    assert_non_null(strstr(e, "frame 0: t = 0.0000 s"));
+    snprintf(path, sizeof path, "%s/g1.png", dir);
+    assert_true(tu_file_exists(path));
+    assert_int_equal(run("scenes/lights.xml --s 8x8", e, sizeof e), 2);
+    assert_non_null(strstr(e, "option '--s' is ambiguous: --size, --start, --step"));
+    assert_int_equal(run("scenes/lights.xml --szie 8x8", e, sizeof e), 2);
+    assert_string_equal(e, "render-frame: unknown option '--szie'; did you mean '--size'? (try --help)\n");
+    assert_int_equal(run("scenes/lights.xml --fps 30", e, sizeof e), 2);
+    assert_non_null(strstr(e, "--fps has no effect on a single frame"));
+    snprintf(args, sizeof args, "scenes/lights.xml --quality 50 -o %s/q.png", dir);
+    assert_int_equal(run(args, e, sizeof e), 2);
+    assert_non_null(strstr(e, "--quality is for JPEG output"));
+    snprintf(args, sizeof args, "scenes/lights.xml -o %s/q.gif", dir);
+    assert_int_equal(run(args, e, sizeof e), 2);
+    assert_non_null(strstr(e, "unknown image type"));
+    /* Every format the name asks for, by its bytes. */
+    static const struct { const char *ext; const char *magic; size_t n; } formats[] = {
+        { "png", "\x89PNG", 4 }, { "PPM", "P6", 2 }, { "jpg", "\xff\xd8\xff", 3 },
+        { "jpeg", "\xff\xd8\xff", 3 }, { "bmp", "BM", 2 }, { "pnm", "P6", 2 },
+    };
+    for (size_t i = 0; i < sizeof formats / sizeof formats[0]; i++) {
+        snprintf(args, sizeof args, "scenes/lights.xml --size 16x8 -o %s/f.%s%s", dir, formats[i].ext,
+                 formats[i].magic[1] == '\xd8' ? " --quality 80" : "");
+        assert_int_equal(run(args, e, sizeof e), 0);
+        snprintf(path, sizeof path, "%s/f.%s", dir, formats[i].ext);
+        FILE *fp = fopen(path, "rb");
+        char head[8] = "";
+        assert_non_null(fp);
+        assert_true(fread(head, 1, formats[i].n, fp) == formats[i].n);
+        fclose(fp);
+        assert_memory_equal(head, formats[i].magic, formats[i].n);
+    }
+    /* --search twice: the model is found in the second folder. */
+    char sub[128], cmd[8192];
+    snprintf(sub, sizeof sub, "%s/s2", dir);
+    snprintf(cmd, sizeof cmd, "mkdir -p %s && %s/%s sphere 1 8 8 %s/only.3d && printf '<world><group>"
+             "<models><model file=\"only.3d\"/></models></group></world>' > %s/find.xml", sub, cwd,
+             tu_build("generator"), sub, dir);
+    assert_int_equal(system(cmd), 0);
+    snprintf(args, sizeof args, "%s/find.xml --size 8x8 --search /nonexistent -I %s -o %s/found.png",
+             dir, sub, dir);
+    assert_int_equal(run(args, e, sizeof e), 0);
+    /* --strict: a warning is an error. */
+    snprintf(cmd, sizeof cmd, "printf '<world><group colour=\"red\"><models><model file=\"%s/"
+             "scenes/models/box.3d\"/></models></group></world>' > %s/warn.xml", cwd, dir);
+    assert_int_equal(system(cmd), 0);
+    snprintf(args, sizeof args, "%s/warn.xml --size 8x8 -o %s/w.png", dir, dir);
+    assert_int_equal(run(args, e, sizeof e), 0);
+    snprintf(args, sizeof args, "%s/warn.xml --size 8x8 --strict -o %s/w2.png", dir, dir);
+    assert_int_equal(run(args, e, sizeof e), 1);
+    assert_non_null(strstr(e, "render-frame: error (--strict): "));
+    assert_non_null(strstr(e, "unknown attribute 'colour' ignored"));
+    snprintf(path, sizeof path, "%s/w2.png", dir);
+    assert_false(tu_file_exists(path));
+    assert_int_equal(run("scenes/lights.xml --strict --lenient", e, sizeof e), 2);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -459,6 +524,7 @@ int main(void)
         cmocka_unit_test(test_camera_override),
         cmocka_unit_test(test_fifos),
         cmocka_unit_test(test_no_clobber),
+        cmocka_unit_test(test_gnu_options),
     };
     return cmocka_run_group_tests_name("render_frame_cli", tests, setup, teardown);
 }

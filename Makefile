@@ -177,6 +177,10 @@ test check: $(TEST_BIN) $(BUILD)/generator $(BUILD)/render-frame $(CONFORMANCE) 
 	tail -n 2 $(BUILD)/texture-bytes.log; \
 	echo "== golden frames"; \
 	sh tests/golden.sh $(BUILD) || failed=$$((failed + 1)); \
+	echo "== options: --help, man pages and README agree (tests/options.sh)"; \
+	sh tests/options.sh $(BUILD) || failed=$$((failed + 1)); \
+	echo "== frame sequences and shards (tests/frames.sh)"; \
+	sh tests/frames.sh $(BUILD) || failed=$$((failed + 1)); \
 	echo "== grading (scripts/ffgrade, ffcompare)"; \
 	sh tests/grade.sh $(BUILD) || failed=$$((failed + 1)); \
 	$(MAKE) -s check-vertex-cache || failed=$$((failed + 1)); \
@@ -388,7 +392,7 @@ demo: $(BUILD)/generator $(BUILD)/render-frame models
 install: all
 	install -d $(DESTDIR)$(PREFIX)/bin $(DESTDIR)$(PREFIX)/share/man/man1
 	install -m 755 $(PROGRAMS) scripts/ffgrade $(DESTDIR)$(PREFIX)/bin/
-	install -m 644 doc/render-frame.1 doc/ffcompare.1 doc/ffgrade.1 $(DESTDIR)$(PREFIX)/share/man/man1/
+	install -m 644 doc/render-frame.1 doc/generator.1 doc/ffcompare.1 doc/ffgrade.1 $(DESTDIR)$(PREFIX)/share/man/man1/
 
 clean:
 	rm -rf $(BUILD) scenes/models

@@ -1,0 +1,39 @@
+#!/bin/sh
+# options.sh BUILD: each program's long options are the same in its --help,
+# its man page (doc/PROGRAM.1) and the README's table of them. Prints a
+# line per program and list, and "N passed, N failed".
+set -u
+build=$1
+work=$build/options-test
+rm -rf "$work"
+mkdir -p "$work"
+pass=0
+fail=0
+# The README's section of a program: from its "## " heading (or, for
+# ffcompare, the grading section) to the next "## ".
+readme_section() {
+    awk -v h="$1" 'index($0, "## ") == 1 { on = index($0, h) > 0; next } on' README.md
+}
+longs() { grep -o -- '--[a-z][a-z0-9-]*' | grep -v -- '--$' | sort -u; }
+for prog in render-frame generator ffcompare; do
+    "$build/$prog" --help | longs > "$work/$prog.help"
+    sed 's/\\-/-/g' "doc/$prog.1" | longs > "$work/$prog.man"
+    lists="help man"
+    if [ "$prog" != ffcompare ]; then
+        readme_section "$prog" | grep '^| `' | longs > "$work/$prog.readme"
+        lists="help man readme"
+    fi
+    for l in $lists; do
+        [ "$l" = help ] && continue
+        if diff "$work/$prog.help" "$work/$prog.$l" > "$work/$prog.$l.diff"; then
+            echo "options: $prog: --help and the $l name the same $(wc -l < "$work/$prog.help") long options"
+            pass=$((pass + 1))
+        else
+            echo "options: FAIL $prog: --help (<) and the $l (>) differ:"
+            cat "$work/$prog.$l.diff"
+            fail=$((fail + 1))
+        fi
+    done
+done
+echo "$pass passed, $fail failed"
+[ "$fail" -eq 0 ]

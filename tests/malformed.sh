@@ -3,7 +3,8 @@
 # message in the .expected file beside it: scenes (*.xml, which also point
 # at the broken models and textures there) by render-frame, patch files by
 # the generator. Each must exit 1 within 10 s, write no output file and
-# leave no temporary file behind. Prints "N passed, N failed".
+# leave no temporary file behind. strict_*.xml are scenes that render, with
+# warnings, and are refused with --strict. Prints "N passed, N failed".
 set -u
 build=$1
 out=$build/malformed-out
@@ -14,7 +15,10 @@ fail=0
 for input in tests/malformed/*.xml tests/malformed/*.patch; do
     base=$(basename "$input")
     want=$(cat "${input%.*}.expected")
-    case $input in
+    case $base in
+        # strict_*.xml render as they are; --strict refuses them.
+        strict_*.xml) msg=$(timeout 10 "$build/render-frame" "$input" --strict --size 8x8 -q -o "$out/$base.png" 2>&1)
+               rc=$?; msg=$(printf '%s\n' "$msg" | head -n 1 | sed 's/^render-frame: //') ;;
         *.xml) msg=$(timeout 10 "$build/render-frame" "$input" --size 8x8 -q -o "$out/$base.png" 2>&1)
                rc=$?; msg=$(printf '%s\n' "$msg" | head -n 1 | sed 's/^render-frame: //') ;;
         *)     msg=$(timeout 10 "$build/generator" patch "$input" 3 "$out/$base.3d" 2>&1)

@@ -1,0 +1,1 @@
+<world><group><models><model file="ok.3d" fiel="x"/></models></group></world>

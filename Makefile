@@ -301,7 +301,8 @@ check-valgrind: $(TEST_BIN) $(BUILD)/render-frame models
 	        || { echo "valgrind: render-frame $$s"; exit 1; }; \
 	done
 	@for f in tests/malformed/*.xml; do \
-	    $(VALGRIND) ./$(BUILD)/render-frame $$f --size 8x8 -q -o $(BUILD)/vg.png 2>/dev/null; \
+	    strict=; case $$f in */strict_*) strict=--strict ;; esac; \
+	    $(VALGRIND) ./$(BUILD)/render-frame $$f $$strict --size 8x8 -q -o $(BUILD)/vg.png 2>/dev/null; \
 	    [ $$? -eq 1 ] || { echo "valgrind: render-frame $$f"; exit 1; }; \
 	done
 	@echo "check-valgrind: no memory error and no leak"

@@ -48,11 +48,11 @@ deps: $(BUILD)/config.mk
 LIB_SRC := src/version.c $(wildcard src/math/*.c src/pipeline/*.c src/scene/*.c src/shapes/*.c src/io/*.c)
 LIB_OBJ := $(LIB_SRC:%.c=$(BUILD)/%.o)
 LIB     := $(BUILD)/libffraster.a
-LIB_LIBS = $(XML_LIBS) $(STB_LIBS) $(LDLIBS)
+LIB_LIBS = $(XML_LIBS) $(STB_LIBS) $(DEFLATE_LIBS) $(LDLIBS)
 
 $(BUILD)/%.o: %.c | $(BUILD)/config.mk
 	@mkdir -p $(dir $@)
-	$(CC) $(ALL_CFLAGS) $(XML_CFLAGS) $(STB_CFLAGS) -MMD -MP -c $< -o $@
+	$(CC) $(ALL_CFLAGS) $(XML_CFLAGS) $(STB_CFLAGS) $(DEFLATE_CFLAGS) -MMD -MP -c $< -o $@
 
 # The stages that run per vertex, triangle and block gain 6 to 9 % on the
 # many and dense benchmarks at -O3 (more inlining and unrolling; the same
@@ -74,7 +74,8 @@ $(LIB): $(LIB_OBJ)
 $(BUILD)/generator: $(BUILD)/src/cli/generator.o $(BUILD)/src/cli/interrupt.o $(LIB)
 	$(CC) $(ALL_CFLAGS) $^ $(LIB_LIBS) -o $@
 
-$(BUILD)/render-frame: $(BUILD)/src/cli/render_frame.o $(BUILD)/src/cli/frames.o $(BUILD)/src/cli/interrupt.o $(LIB)
+$(BUILD)/render-frame: $(BUILD)/src/cli/render_frame.o $(BUILD)/src/cli/frames.o $(BUILD)/src/cli/writer.o \
+                       $(BUILD)/src/cli/interrupt.o $(LIB)
 	$(CC) $(ALL_CFLAGS) $^ $(LIB_LIBS) -o $@
 
 $(BUILD)/ffcompare: $(BUILD)/src/cli/ffcompare.o $(LIB)
@@ -317,7 +318,7 @@ FUZZ_SECONDS ?= 60
 FUZZ_SEED    ?= 1
 FUZZ_DIR     := $(BUILD)/fuzz
 FUZZ_FLAGS    = -std=c11 -O1 -g -fsanitize=address,undefined -fno-sanitize-recover=undefined \
-                -ffp-contract=off -Iinclude $(XML_CFLAGS) $(STB_CFLAGS)
+                -ffp-contract=off -Iinclude $(XML_CFLAGS) $(STB_CFLAGS) $(DEFLATE_CFLAGS)
 FUZZ_TARGETS := mesh3d patch scene texture
 FUZZ_LIB_OBJ := $(LIB_SRC:%.c=$(FUZZ_DIR)/obj/%.o)
 

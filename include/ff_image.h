@@ -46,8 +46,11 @@ int ff_image_format_of(const char *path);
 
 #define FF_IMAGE_JPEG_QUALITY 90
 
+#define FF_IMAGE_PNG_LEVEL 6
+
 typedef struct ff_image_write_options {
     int jpeg_quality;               /* 1 to 100; 0: FF_IMAGE_JPEG_QUALITY */
+    int png_level;                  /* deflate level, 1 (fastest) to 12; 0: FF_IMAGE_PNG_LEVEL */
 } ff_image_write_options;
 
 /* Writes rows top to bottom, in the format of the name (an unknown

@@ -25,6 +25,7 @@
 #include "../io/suggest.h"
 #include "frames.h"
 #include "interrupt.h"
+#include "writer.h"
 
 /* In two parts: C compilers need only take string literals of 4095 bytes. */
 static const char usage[] =
@@ -41,6 +42,8 @@ static const char usage[] =
     "                       may be a file the scene is read from; missing folders\n"
     "                       are made\n"
     "      --quality Q      JPEG quality, 1 to 100 (default 90)\n"
+    "      --png-level N    PNG deflate level, 1 (fastest) to 12 (smallest; default 6);\n"
+    "                       the bytes are the same on every run for a given level\n"
     "      --size WxH       image size (default: the file's <window>, else 800x800)\n"
     "time (frame N is at time OFFSET + N / FPS; names hold N: %d, %04d or ####):\n"
     "  -t, --time T         the time of a single frame, or of the first of --frames\n"
@@ -110,10 +113,12 @@ enum {
     OPT_OFFSET, OPT_SHARD, OPT_CONTIGUOUS, OPT_SKIP, OPT_MANIFEST, OPT_QUALITY, OPT_EYE, OPT_AT,
     OPT_UP, OPT_FOV, OPT_NEAR, OPT_FAR, OPT_AXES, OPT_NO_AXES, OPT_WIREFRAME, OPT_BACKGROUND,
     OPT_THREADS, OPT_LENIENT, OPT_STRICT, OPT_SANDBOX, OPT_MAX_TEXELS, OPT_MAX_VERTICES, OPT_CHECK,
+    OPT_PNG_LEVEL,
 };
 
 static const struct option long_options[] = {
     { "output", required_argument, NULL, 'o' },      { "quality", required_argument, NULL, OPT_QUALITY },
+    { "png-level", required_argument, NULL, OPT_PNG_LEVEL },
     { "size", required_argument, NULL, OPT_SIZE },   { "time", required_argument, NULL, 't' },
     { "frames", required_argument, NULL, OPT_FRAMES }, { "start", required_argument, NULL, OPT_START },
     { "end", required_argument, NULL, OPT_END },     { "step", required_argument, NULL, OPT_STEP },
@@ -143,7 +148,7 @@ typedef struct options {
     const char *scene, *output, *check, *manifest;
     const char **search;
     size_t search_count;
-    int width, height, quality, lenient, strict, sandbox, quiet, verbose, axes, wireframe;
+    int width, height, quality, png_level, lenient, strict, sandbox, quiet, verbose, axes, wireframe;
     int threads, threads_set, contiguous, skip_existing;
     unsigned long long max_texels, max_vertices;
     double time, fps, offset, range[3];
@@ -207,6 +212,10 @@ static int take_option(options *o, int c, const char *v)
     case OPT_QUALITY:
         if (parse_long(v, 1, 100, &n)) return usage_error("--quality '%s' must be from 1 to 100", v);
         o->quality = (int)n;
+        break;
+    case OPT_PNG_LEVEL:
+        if (parse_long(v, 1, 12, &n)) return usage_error("--png-level '%s' must be from 1 to 12", v);
+        o->png_level = (int)n;
         break;
     case OPT_SIZE: {
         char *x;
@@ -610,10 +619,17 @@ typedef struct run {
     int tex_loaded;
     uint8_t *rgb, *ref;
     ff_out manifest;
+    frame_writer *writer;
 } run;
 
 static int finish(run *r, int rc)
 {
+    char why[1024];
+    if (r->writer && writer_finish(r->writer, why, sizeof why) != 0 && rc == 0) {
+        fprintf(stderr, "render-frame: %s\n", why);
+        rc = 1;
+    }
+    r->writer = NULL;
     if (r->manifest.fp) ff_out_abort(&r->manifest);
     free(r->rgb);
     free(r->ref);
@@ -657,6 +673,8 @@ static int check_outputs(run *r, const char *pattern, int numbered, unsigned cha
     }
     if (o->quality && ff_image_format_of(pattern) != FF_IMAGE_JPEG)
         return usage_error("%s", "--quality is for JPEG output (a name ending in .jpg or .jpeg)");
+    if (o->png_level && ff_image_format_of(pattern) != FF_IMAGE_PNG)
+        return usage_error("%s", "--png-level is for PNG output");
     return 0;
 }
 
@@ -751,13 +769,18 @@ int main(int argc, char **argv)
         return finish(&r, 1);
     }
     r.tex_loaded = 1;
-    r.rgb = malloc((size_t)W * (size_t)H * 3);
-    if (!r.rgb) {
+    const ff_image_write_options wo = { .jpeg_quality = o->quality, .png_level = o->png_level };
+    /* Frames to files are encoded and written on a thread of their own
+    ** (writer.h), while the next one renders. */
+    const int to_files = output && !to_stdout;
+    const int drawing = o->threads_set ? o->threads : (int)(cores > 0 ? (cores < 64 ? cores : 64) : 1);
+    if (to_files) r.writer = writer_start(W, H, drawing > 0 ? drawing : 1, &wo, r.manifest.fp);
+    r.rgb = to_files ? NULL : malloc((size_t)W * (size_t)H * 3);
+    if (to_files ? !r.writer : !r.rgb) {
         fprintf(stderr, "render-frame: out of memory for a %dx%d frame\n", W, H);
         free(skip);
         return finish(&r, 1);
     }
-    const ff_image_write_options wo = { .jpeg_quality = o->quality };
     const int show_progress = r.plan.count > 1 && !o->quiet && isatty(STDERR_FILENO);
     size_t models, tris;
     ff_scene_count(&r.scene, &models, &tris);
@@ -770,13 +793,10 @@ int main(int argc, char **argv)
         const double t = time_of(&r.plan, number);
         if (skip[i]) {
             /* Already there, and so complete (files are written whole). */
-            char sha[65] = "";
-            if (r.manifest.fp && ff__sha256_file(name, sha) != 0) {
-                fprintf(stderr, "render-frame: %s: cannot read it for the manifest\n", name);
+            if (writer_skip(r.writer, name, number, t) != 0) {
                 rc = 1;
                 break;
             }
-            if (r.manifest.fp) fprintf(r.manifest.fp, "%ld\t%.6f\t%s\t%s\tskipped\n", number, t, name, sha);
             skipped++;
             continue;
         }
@@ -801,16 +821,17 @@ int main(int argc, char **argv)
             rc = 2;
             break;
         }
+        uint8_t *rgb = to_files ? writer_buffer(r.writer) : r.rgb;
         const double t0 = now();
         ff_scene_draw(&r.scene, &gl, &r.tex, &f);
-        ff_read_rgb(r.ctx, r.rgb);
+        ff_read_rgb(r.ctx, rgb);
         const double t1 = now();
         if (cli_interrupted()) break;       /* an interrupted frame is not written */
-        if (r.ref) rc = check_frame(o, r.rgb, W, H, r.ref, ref_w, ref_h);
+        if (r.ref) rc = check_frame(o, rgb, W, H, r.ref, ref_w, ref_h);
         if (!output) {
             /* --check without -o: nothing to write. */
         } else if (to_stdout) {
-            if (ff_image_write_ppm_stream(stdout, r.rgb, W, H) != 0 || fflush(stdout) != 0) {
+            if (ff_image_write_ppm_stream(stdout, rgb, W, H) != 0 || fflush(stdout) != 0) {
                 fprintf(stderr, "render-frame: standard output: write error\n");
                 rc = 1;
                 break;
@@ -821,20 +842,9 @@ int main(int argc, char **argv)
                 rc = 1;
                 break;
             }
-            if (ff_image_write_with(name, r.rgb, W, H, &wo, &err) != 0) {
-                fprintf(stderr, "render-frame: %s\n", err.msg);
-                rc = 1;
+            if (writer_submit(r.writer, name, number, t, 1000 * (t1 - t0)) != 0) {
+                rc = 1;             /* an earlier frame failed: finish says which */
                 break;
-            }
-            if (r.manifest.fp) {
-                char sha[65];
-                if (ff__sha256_file(name, sha) != 0) {
-                    fprintf(stderr, "render-frame: %s: cannot read it back for the manifest\n", name);
-                    rc = 1;
-                    break;
-                }
-                fprintf(r.manifest.fp, "%ld\t%.6f\t%s\t%s\t%.1f\n", number, t, name, sha,
-                        1000 * (t1 - t0));
             }
         }
         done++;
@@ -851,7 +861,14 @@ int main(int argc, char **argv)
     }
     if (o->verbose && skipped)
         fprintf(stderr, "render-frame: %ld frames already there, skipped\n", skipped);
-    /* The manifest is written whole, for what this run did, when it ends. */
+    /* Every frame handed over written, then the manifest, whole, for what
+    ** this run did. */
+    char why_w[1024];
+    if (r.writer && writer_finish(r.writer, why_w, sizeof why_w) != 0) {
+        fprintf(stderr, "render-frame: %s\n", why_w);
+        if (rc == 0 || rc == 3 || rc >= 128) rc = rc >= 128 ? rc : 1;
+    }
+    r.writer = NULL;
     if (r.manifest.fp && (rc == 0 || rc == 3) && ff_out_commit(&r.manifest, &err) != 0) {
         fprintf(stderr, "render-frame: %s\n", err.msg);
         rc = 1;

@@ -5,6 +5,7 @@
 #define _POSIX_C_SOURCE 200809L
 #include "ff_image.h"
 #include "ff_file.h"
+#include "png.h"
 
 #include <stdlib.h>
 #include <string.h>
@@ -358,7 +359,16 @@ int ff_image_write_with(const char *path, const uint8_t *rgb, int width, int hei
     int ok = 1;
     switch ((ff_image_format)format) {
     case FF_IMAGE_PPM: ff_image_write_ppm_stream(out.fp, rgb, width, height); break;
-    case FF_IMAGE_PNG: ok = stbi_write_png_to_func(to_file, out.fp, width, height, 3, rgb, width * 3); break;
+    case FF_IMAGE_PNG: {
+        uint8_t *png;
+        int n;
+        ok = ff__png_encode(rgb, width, height, opt ? opt->png_level : 0, &png, &n) == 0;
+        if (ok) {
+            to_file(out.fp, png, n);
+            free(png);
+        }
+        break;
+    }
     case FF_IMAGE_JPEG: ok = stbi_write_jpg_to_func(to_file, out.fp, width, height, 3, rgb, quality); break;
     case FF_IMAGE_BMP: ok = stbi_write_bmp_to_func(to_file, out.fp, width, height, 3, rgb); break;
     case FF_IMAGE_TGA: ok = stbi_write_tga_to_func(to_file, out.fp, width, height, 3, rgb); break;

@@ -1,0 +1,64 @@
+/*
+** png.c: PNG encoding (see png.h).
+*/
+#define _POSIX_C_SOURCE 200809L
+#include "png.h"
+
+#include <pthread.h>
+#include <stdlib.h>
+#include <libdeflate.h>
+
+/* The level of the encoding this thread is doing: stb passes the
+** compressor its own global level, which is one for the whole program. */
+static _Thread_local int deflate_level = FF__PNG_LEVEL_DEFAULT;
+
+/* stb_image_write's compressor hook: a zlib stream of data, malloc'd. */
+static unsigned char *deflate_zlib(unsigned char *data, int n, int *out_len, int quality)
+{
+    (void)quality;
+    *out_len = 0;
+    struct libdeflate_compressor *c = libdeflate_alloc_compressor(deflate_level);
+    if (!c) return NULL;
+    const size_t bound = libdeflate_zlib_compress_bound(c, (size_t)n);
+    unsigned char *out = malloc(bound);
+    const size_t got = out ? libdeflate_zlib_compress(c, data, (size_t)n, out, bound) : 0;
+    libdeflate_free_compressor(c);
+    if (!got) {
+        free(out);
+        return NULL;
+    }
+    *out_len = (int)got;
+    return out;
+}
+
+#define STBIW_ZLIB_COMPRESS deflate_zlib
+#define STB_IMAGE_WRITE_STATIC
+#define STB_IMAGE_WRITE_IMPLEMENTATION
+#define STBI_WRITE_NO_STDIO
+/* For the rest of this file: the copy's functions this file does not call
+** are static and unused (the warning comes at the end of the file). */
+#if defined(__GNUC__)
+#pragma GCC diagnostic ignored "-Wunused-function"
+#endif
+#include <stb_image_write.h>
+
+/* The private copy's one setting that has no argument, set once before
+** any encoding (pthread_once orders it before every thread's read). */
+static pthread_once_t settings_once = PTHREAD_ONCE_INIT;
+static void settings(void)
+{
+    stbi_write_force_png_filter = 2;    /* Up */
+}
+
+int ff__png_encode(const uint8_t *rgb, int width, int height, int level, uint8_t **png, int *size)
+{
+    pthread_once(&settings_once, settings);
+    deflate_level = level < FF__PNG_LEVEL_MIN ? FF__PNG_LEVEL_DEFAULT
+                  : level > FF__PNG_LEVEL_MAX ? FF__PNG_LEVEL_MAX : level;
+    int len = 0;
+    unsigned char *out = stbi_write_png_to_mem(rgb, width * 3, width, height, 3, &len);
+    if (!out) return -1;
+    *png = out;
+    *size = len;
+    return 0;
+}

@@ -143,11 +143,13 @@ $(BUILD)/tests/bench/%.o: tests/bench/%.c | $(BUILD)/config.mk $(BUILD)/config-t
 $(BUILD)/bench: $(BENCH_OBJ) $(LIB)
 	$(CC) $(ALL_CFLAGS) $^ $(OSMESA_LIBS) $(LIB_LIBS) -o $@
 
-bench: $(BUILD)/bench models
+bench: $(BUILD)/bench $(BUILD)/render-frame models
 	@echo "bench: 1 thread"
 	./$(BUILD)/bench --threads 1
 	@echo "bench: $$(nproc) threads"
 	./$(BUILD)/bench --threads $$(nproc)
+	@echo "bench: frame sequences to files, by format (tests/bench/sequence.sh)"
+	sh tests/bench/sequence.sh $(BUILD)
 
 # A locale whose decimal separator is a comma, for test_locale and
 # tests/environment.sh (localedef from Debian's locales package, which the
@@ -182,6 +184,8 @@ test check: $(TEST_BIN) $(BUILD)/generator $(BUILD)/render-frame $(CONFORMANCE) 
 	sh tests/options.sh $(BUILD) || failed=$$((failed + 1)); \
 	echo "== frame sequences and shards (tests/frames.sh)"; \
 	sh tests/frames.sh $(BUILD) || failed=$$((failed + 1)); \
+	echo "== farm recipes (tests/farm.sh)"; \
+	sh tests/farm.sh $(BUILD) || failed=$$((failed + 1)); \
 	echo "== grading (scripts/ffgrade, ffcompare)"; \
 	sh tests/grade.sh $(BUILD) || failed=$$((failed + 1)); \
 	$(MAKE) -s check-vertex-cache || failed=$$((failed + 1)); \

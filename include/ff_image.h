@@ -46,11 +46,11 @@ int ff_image_format_of(const char *path);
 
 #define FF_IMAGE_JPEG_QUALITY 90
 
-#define FF_IMAGE_PNG_LEVEL 6
+#define FF_IMAGE_PNG_LEVEL 1
 
 typedef struct ff_image_write_options {
     int jpeg_quality;               /* 1 to 100; 0: FF_IMAGE_JPEG_QUALITY */
-    int png_level;                  /* deflate level, 1 (fastest) to 12; 0: FF_IMAGE_PNG_LEVEL */
+    int png_level;                  /* 1 (fastest: run lengths) to 9 (smallest); 0: FF_IMAGE_PNG_LEVEL */
 } ff_image_write_options;
 
 /* Writes rows top to bottom, in the format of the name (an unknown
@@ -60,5 +60,11 @@ int ff_image_write_with(const char *path, const uint8_t *rgb, int width, int hei
 int ff_image_write(const char *path, const uint8_t *rgb, int width, int height, ff_error *err);
 /* Appends one binary PPM to an open stream (a frame of a "-o -" sequence). */
 int ff_image_write_ppm_stream(FILE *fp, const uint8_t *rgb, int width, int height);
+
+/* A YUV4MPEG2 stream (4:4:4, BT.601 limited range, progressive, square
+** pixels) that carries its frame rate, for ffmpeg and other video tools:
+** the header once, then each frame. */
+int ff_image_write_y4m_header(FILE *fp, int width, int height, double fps);
+int ff_image_write_y4m_frame(FILE *fp, const uint8_t *rgb, int width, int height);
 
 #endif

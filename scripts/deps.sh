@@ -2,7 +2,7 @@
 # deps.sh: checks the Debian packages a part of the build needs and, for
 # the libraries, writes a makefile fragment with their flags.
 #
-#   deps.sh OUT            the programs' libraries (libxml2, stb, libdeflate): OUT
+#   deps.sh OUT            the programs' libraries (libxml2, stb, zlib): OUT
 #   deps.sh --test OUT     the tests' libraries (cmocka, OSMesa, GLU): OUT
 #   deps.sh --fuzz         clang with libFuzzer (the fuzzers, check-determinism)
 #   deps.sh --aarch64      the arm64 cross compiler, the arm64 libraries
@@ -44,14 +44,14 @@ case "${1:-}" in
     have() { command -v aarch64-linux-gnu-gcc >/dev/null 2>&1 && command -v qemu-aarch64 >/dev/null 2>&1 &&
         [ -f /usr/lib/aarch64-linux-gnu/pkgconfig/libxml-2.0.pc ] &&
         [ -f /usr/lib/aarch64-linux-gnu/pkgconfig/stb.pc ] &&
-        [ -f /usr/lib/aarch64-linux-gnu/pkgconfig/libdeflate.pc ] && [ -e /lib/ld-linux-aarch64.so.1 ]; }
+        [ -f /usr/lib/aarch64-linux-gnu/pkgconfig/zlib.pc ] && [ -e /lib/ld-linux-aarch64.so.1 ]; }
     have && exit 0
     if [ "$(id -u)" = 0 ] && ! dpkg --print-foreign-architectures | grep -qx arm64; then
         echo "deps: adding the arm64 architecture to dpkg (multiarch)" >&2
         dpkg --add-architecture arm64
     fi
     install "the aarch64 build" gcc-aarch64-linux-gnu qemu-user libc6:arm64 libxml2-dev:arm64 \
-        libstb-dev:arm64 libdeflate-dev:arm64
+        libstb-dev:arm64 zlib1g-dev:arm64
     have || { echo "deps: the aarch64 tools are still missing after installing" >&2; exit 1; }
     exit 0 ;;
 --test)
@@ -61,8 +61,8 @@ case "${1:-}" in
     why="the tests" ;;
 *)
     out=$1
-    modules="libxml-2.0 stb libdeflate"
-    packages="pkg-config libxml2-dev libstb-dev libdeflate-dev"
+    modules="libxml-2.0 stb zlib"
+    packages="pkg-config libxml2-dev libstb-dev zlib1g-dev"
     why="the programs" ;;
 esac
 
@@ -80,9 +80,13 @@ if [ -n "$(missing)" ]; then
     fi
 fi
 
-# The locale tests make a de_DE.UTF-8 locale with localedef from its source.
+# The locale tests make a de_DE.UTF-8 locale with localedef from its source;
+# the farm test runs GNU parallel.
 if [ "${1:-}" = --test ] && ! [ -f /usr/share/i18n/locales/de_DE ]; then
     install "the locale tests" locales
+fi
+if [ "${1:-}" = --test ] && ! command -v parallel >/dev/null 2>&1; then
+    install "the farm test" parallel
 fi
 
 mkdir -p "$(dirname "$out")"
@@ -102,8 +106,8 @@ mkdir -p "$(dirname "$out")"
         echo "XML_LIBS := $("$pkg_config" --libs libxml-2.0)"
         echo "STB_CFLAGS := $("$pkg_config" --cflags stb | sed 's/-I/-isystem /g')"
         echo "STB_LIBS := $("$pkg_config" --libs stb)"
-        echo "DEFLATE_CFLAGS := $("$pkg_config" --cflags libdeflate)"
-        echo "DEFLATE_LIBS := $("$pkg_config" --libs libdeflate)" ;;
+        echo "DEFLATE_CFLAGS := $("$pkg_config" --cflags zlib)"
+        echo "DEFLATE_LIBS := $("$pkg_config" --libs zlib)" ;;
     esac
 } > "$out.tmp"
 mv "$out.tmp" "$out"

@@ -42,8 +42,10 @@ static const char usage[] =
     "                       may be a file the scene is read from; missing folders\n"
     "                       are made\n"
     "      --quality Q      JPEG quality, 1 to 100 (default 90)\n"
-    "      --png-level N    PNG deflate level, 1 (fastest) to 12 (smallest; default 6);\n"
+    "      --png-level N    PNG compression, 1 (fastest, the default) to 9 (smallest);\n"
     "                       the bytes are the same on every run for a given level\n"
+    "      --y4m            with -o -: a YUV4MPEG2 video stream that carries the frame\n"
+    "                       rate (ffmpeg -i - out.mp4) instead of PPM frames\n"
     "      --size WxH       image size (default: the file's <window>, else 800x800)\n"
     "time (frame N is at time OFFSET + N / FPS; names hold N: %d, %04d or ####):\n"
     "  -t, --time T         the time of a single frame, or of the first of --frames\n"
@@ -113,12 +115,12 @@ enum {
     OPT_OFFSET, OPT_SHARD, OPT_CONTIGUOUS, OPT_SKIP, OPT_MANIFEST, OPT_QUALITY, OPT_EYE, OPT_AT,
     OPT_UP, OPT_FOV, OPT_NEAR, OPT_FAR, OPT_AXES, OPT_NO_AXES, OPT_WIREFRAME, OPT_BACKGROUND,
     OPT_THREADS, OPT_LENIENT, OPT_STRICT, OPT_SANDBOX, OPT_MAX_TEXELS, OPT_MAX_VERTICES, OPT_CHECK,
-    OPT_PNG_LEVEL,
+    OPT_PNG_LEVEL, OPT_Y4M,
 };
 
 static const struct option long_options[] = {
     { "output", required_argument, NULL, 'o' },      { "quality", required_argument, NULL, OPT_QUALITY },
-    { "png-level", required_argument, NULL, OPT_PNG_LEVEL },
+    { "png-level", required_argument, NULL, OPT_PNG_LEVEL }, { "y4m", no_argument, NULL, OPT_Y4M },
     { "size", required_argument, NULL, OPT_SIZE },   { "time", required_argument, NULL, 't' },
     { "frames", required_argument, NULL, OPT_FRAMES }, { "start", required_argument, NULL, OPT_START },
     { "end", required_argument, NULL, OPT_END },     { "step", required_argument, NULL, OPT_STEP },
@@ -149,7 +151,7 @@ typedef struct options {
     const char **search;
     size_t search_count;
     int width, height, quality, png_level, lenient, strict, sandbox, quiet, verbose, axes, wireframe;
-    int threads, threads_set, contiguous, skip_existing;
+    int threads, threads_set, contiguous, skip_existing, y4m;
     unsigned long long max_texels, max_vertices;
     double time, fps, offset, range[3];
     long frames, start, end, step, frame, shard_k, shard_n;
@@ -214,7 +216,7 @@ static int take_option(options *o, int c, const char *v)
         o->quality = (int)n;
         break;
     case OPT_PNG_LEVEL:
-        if (parse_long(v, 1, 12, &n)) return usage_error("--png-level '%s' must be from 1 to 12", v);
+        if (parse_long(v, 1, 9, &n)) return usage_error("--png-level '%s' must be from 1 to 9", v);
         o->png_level = (int)n;
         break;
     case OPT_SIZE: {
@@ -286,6 +288,7 @@ static int take_option(options *o, int c, const char *v)
         break;
     }
     case OPT_CONTIGUOUS: o->contiguous = 1; break;
+    case OPT_Y4M: o->y4m = 1; break;
     case OPT_SKIP: o->skip_existing = 1; break;
     case OPT_MANIFEST: o->manifest = v; break;
     case OPT_EYE: case OPT_AT: case OPT_UP: {
@@ -722,6 +725,8 @@ int main(int argc, char **argv)
         fprintf(stderr, "render-frame: -o - would write binary PPM to a terminal; redirect it\n");
         return finish(&r, 2);
     }
+    if (o->y4m && !to_stdout)
+        return finish(&r, usage_error("%s", "--y4m is a stream on standard output: give -o -"));
     if (o->manifest && (to_stdout || !output))
         return finish(&r, usage_error("%s", "--manifest lists frame files: give -o with a file name"));
 
@@ -746,6 +751,11 @@ int main(int argc, char **argv)
     if (output && !to_stdout && (rc = check_outputs(&r, output, numbered, skip)) != 0) {
         free(skip);
         return finish(&r, rc);
+    }
+    if (o->manifest && make_folders(o->manifest) != 0) {
+        fprintf(stderr, "render-frame: %s: cannot make its folder: %s\n", o->manifest, strerror(errno));
+        free(skip);
+        return finish(&r, 1);
     }
     if (o->manifest && ff_out_open(&r.manifest, o->manifest, &err) != 0) {
         fprintf(stderr, "render-frame: %s\n", err.msg);
@@ -831,7 +841,10 @@ int main(int argc, char **argv)
         if (!output) {
             /* --check without -o: nothing to write. */
         } else if (to_stdout) {
-            if (ff_image_write_ppm_stream(stdout, rgb, W, H) != 0 || fflush(stdout) != 0) {
+            const int bad = o->y4m ? (done == 0 && ff_image_write_y4m_header(stdout, W, H, r.plan.fps ? r.plan.fps : o->fps) != 0) ||
+                                         ff_image_write_y4m_frame(stdout, rgb, W, H) != 0
+                                   : ff_image_write_ppm_stream(stdout, rgb, W, H) != 0;
+            if (bad || fflush(stdout) != 0) {
                 fprintf(stderr, "render-frame: standard output: write error\n");
                 rc = 1;
                 break;

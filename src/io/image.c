@@ -7,6 +7,7 @@
 #include "ff_file.h"
 #include "png.h"
 
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 #include <strings.h>
@@ -320,6 +321,38 @@ int ff_image_write_ppm_stream(FILE *fp, const uint8_t *rgb, int width, int heigh
     if (fprintf(fp, "P6\n%d %d\n255\n", width, height) < 0) return -1;
     const size_t n = (size_t)width * (size_t)height * 3;
     return fwrite(rgb, 1, n, fp) == n ? 0 : -1;
+}
+
+int ff_image_write_y4m_header(FILE *fp, int width, int height, double fps)
+{
+    /* The rate as a fraction: thousandths of a frame a second are exact
+    ** for 23.976, 29.97 and every whole rate. */
+    long num = lround(fps * 1000), den = 1000;
+    for (long a = num, b = den; b;) {
+        const long t = a % b;
+        a = b;
+        b = t;
+        if (!b) { num /= a; den /= a; }
+    }
+    return fprintf(fp, "YUV4MPEG2 W%d H%d F%ld:%ld Ip A1:1 C444\n", width, height, num, den) < 0 ? -1 : 0;
+}
+
+int ff_image_write_y4m_frame(FILE *fp, const uint8_t *rgb, int width, int height)
+{
+    /* BT.601 in the limited range, as y4m readers (ffmpeg) take it by
+    ** default; integer arithmetic, so the bytes are the same everywhere. */
+    const size_t n = (size_t)width * (size_t)height;
+    uint8_t *planes = malloc(3 * n);
+    if (!planes) return -1;
+    for (size_t i = 0; i < n; i++) {
+        const int r = rgb[3 * i], g = rgb[3 * i + 1], b = rgb[3 * i + 2];
+        planes[i] = (uint8_t)(((66 * r + 129 * g + 25 * b + 128) >> 8) + 16);
+        planes[n + i] = (uint8_t)(((-38 * r - 74 * g + 112 * b + 128) >> 8) + 128);
+        planes[2 * n + i] = (uint8_t)(((112 * r - 94 * g - 18 * b + 128) >> 8) + 128);
+    }
+    const int ok = fputs("FRAME\n", fp) >= 0 && fwrite(planes, 1, 3 * n, fp) == 3 * n;
+    free(planes);
+    return ok ? 0 : -1;
 }
 
 static void to_file(void *context, void *data, int size)

@@ -11,17 +11,18 @@
 ** per-row filter search (each of five filters tried on every row) is
 ** replaced by the Up filter on every row: a third of the time for 4 %
 ** larger files on the Solar System. The bytes depend on the pixels, the
-** level and the libdeflate version only (doc/matching.md).
+** level and the zlib version only (doc/matching.md).
 */
 #ifndef FF_IO_PNG_H
 #define FF_IO_PNG_H
 
 #include <stdint.h>
 
-/* The compression levels libdeflate takes, and the default. */
+/* The compression levels: 1, zlib's run-length strategy (the fastest, and
+** the default), 2 to 9 zlib's levels. */
 #define FF__PNG_LEVEL_MIN 1
-#define FF__PNG_LEVEL_MAX 12
-#define FF__PNG_LEVEL_DEFAULT 6
+#define FF__PNG_LEVEL_MAX 9
+#define FF__PNG_LEVEL_DEFAULT 1
 
 /* Encodes a width x height RGB image, rows top to bottom, into a PNG in
 ** memory (*png, *size; free with free()). -1 when out of memory. Safe to

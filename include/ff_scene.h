@@ -116,6 +116,8 @@ typedef struct ff_scene {
 ** (4 bytes each: 1 GiB) and the vertices of all its models (up to 32 bytes
 ** each). A file named twice, under any spelling, is read and counted once. */
 #define FF_SCENE_MAX_TEXELS ((uint64_t)1 << 28)
+/* The largest scene file read: the largest real one is tens of KB. */
+#define FF_SCENE_MAX_FILE (64 << 20)
 #define FF_SCENE_MAX_VERTICES ((uint64_t)100000000)
 
 typedef struct ff_load_options {

@@ -840,10 +840,11 @@ static int load_buffer(ff_scene *s, const char *data, size_t size, const char *p
         ff_scene_free(s);
         return ff_fail(err, "%s: out of memory", path);
     }
-    if (size > (size_t)1 << 30) {
+    if (size > FF_SCENE_MAX_FILE) {
         free(ld.dir);
         ff_scene_free(s);
-        return ff_fail(err, "%s: scene file too large", path);
+        return ff_fail(err, "%s: a scene file of %zu bytes; the limit is %d MiB", path, size,
+                       FF_SCENE_MAX_FILE >> 20);
     }
 
     /* The bytes first (prescan.h): a DOCTYPE, a NUL byte, an element with
@@ -978,7 +979,7 @@ int ff_scene_load(ff_scene *s, const char *path, const ff_load_options *opt, ff_
     char *data;
     size_t size;
     memset(s, 0, sizeof *s);
-    if (ff_read_file(path, (size_t)1 << 30, &data, &size, err) != 0) return -1;
+    if (ff_read_file(path, FF_SCENE_MAX_FILE, &data, &size, err) != 0) return -1;
     int rc = ff_scene_load_buffer(s, data, size, path, opt, err);
     free(data);
     return rc;

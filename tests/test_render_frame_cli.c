@@ -388,6 +388,21 @@ static void test_fifos(void **state)
     snprintf(expect, sizeof expect, "render-frame: %s/out.png: cannot open output file: a FIFO that "
                                     "no process is reading\n", d);
     assert_string_equal(e, expect);
+    /* A FIFO whose reader reads nothing: the write waits, and Ctrl-C stops
+    ** it (130, the interruption), not an I/O error. */
+    char cmd2[16384];
+    snprintf(cmd2, sizeof cmd2, "cd '%s' && rm -f %s/held.ppm && mkfifo %s/held.ppm && "
+             "{ sleep 5 < %s/held.ppm & } && sleep 0.3 && { %s/%s scenes/lights.xml --size 800x600 "
+             "-o %s/held.ppm 2> %s/held.txt & pid=$!; sleep 1; kill -INT $pid; wait $pid; "
+             "echo $? > %s/held.rc; }", cwd, d, d, d, cwd, tu_build("render-frame"), d, d, d);
+    assert_int_equal(system(cmd2), 0);
+    snprintf(path, sizeof path, "%s/held.rc", d);
+    FILE *rcf = fopen(path, "r");
+    int held = -1;
+    assert_non_null(rcf);
+    assert_int_equal(fscanf(rcf, "%d", &held), 1);
+    fclose(rcf);
+    assert_int_equal(held, 130);
     /* A folder as the scene says so. */
     snprintf(args, sizeof args, "%s -o %s/x.png", d, d);
     assert_int_equal(run(args, e, sizeof e), 1);

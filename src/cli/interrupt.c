@@ -28,7 +28,10 @@ void cli_catch_signals(void)
     struct sigaction sa;
     memset(&sa, 0, sizeof sa);
     sa.sa_handler = note;
-    sa.sa_flags = SA_RESTART;
+    /* No SA_RESTART: a write blocked on a pipe or FIFO that nobody reads
+    ** returns (EINTR) instead of waiting on; the program then sees that it
+    ** was interrupted and stops (reads of files retry on EINTR). */
+    sa.sa_flags = 0;
     sigfillset(&sa.sa_mask);
     for (size_t i = 0; i < sizeof endings / sizeof endings[0]; i++)
         sigaction(endings[i].sig, &sa, NULL);

@@ -5,8 +5,9 @@
 ** middle of writing a frame, with its temporary file left beside the
 ** target. So every signal whose default is to end the process, and that
 ** can be caught, is caught instead: the handler only notes it (a second one
-** too, rather than killing), system calls carry on where they were
-** (SA_RESTART), and the program stops at its next safe point: it writes no
+** too, rather than killing), a system call it interrupts returns (a write
+** blocked on a pipe nobody reads included), and the program stops at its
+** next safe point: it writes no
 ** frame that was interrupted and leaves no temporary file, then exits with
 ** 128 + the signal's number (130 for Ctrl-C), as a shell reports a process
 ** a signal ended. SIGPIPE is ignored: a write to a closed pipe then fails

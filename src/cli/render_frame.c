@@ -782,7 +782,13 @@ int main(int argc, char **argv)
     const ff_image_write_options wo = { .jpeg_quality = o->quality, .png_level = o->png_level };
     /* Frames to files are encoded and written on a thread of their own
     ** (writer.h), while the next one renders. */
-    const int to_files = output && !to_stdout;
+    /* A FIFO or a device as the output is written on this thread: a signal
+    ** comes here (Linux gives a process's signal to its first thread), and
+    ** must be able to interrupt a write that a reader holds up. */
+    struct stat ost;
+    const int direct = output && !to_stdout && numbered == 0 && stat(output, &ost) == 0 &&
+                       !S_ISREG(ost.st_mode);
+    const int to_files = output && !to_stdout && !direct;
     const int drawing = o->threads_set ? o->threads : (int)(cores > 0 ? (cores < 64 ? cores : 64) : 1);
     if (to_files) r.writer = writer_start(W, H, drawing > 0 ? drawing : 1, &wo, r.manifest.fp);
     r.rgb = to_files ? NULL : malloc((size_t)W * (size_t)H * 3);
@@ -803,7 +809,7 @@ int main(int argc, char **argv)
         const double t = time_of(&r.plan, number);
         if (skip[i]) {
             /* Already there, and so complete (files are written whole). */
-            if (writer_skip(r.writer, name, number, t) != 0) {
+            if (r.writer && writer_skip(r.writer, name, number, t) != 0) {
                 rc = 1;
                 break;
             }
@@ -845,7 +851,13 @@ int main(int argc, char **argv)
                                          ff_image_write_y4m_frame(stdout, rgb, W, H) != 0
                                    : ff_image_write_ppm_stream(stdout, rgb, W, H) != 0;
             if (bad || fflush(stdout) != 0) {
-                fprintf(stderr, "render-frame: standard output: write error\n");
+                if (!cli_interrupted()) fprintf(stderr, "render-frame: standard output: write error\n");
+                rc = 1;
+                break;
+            }
+        } else if (direct) {
+            if (ff_image_write_with(name, rgb, W, H, &wo, &err) != 0) {
+                if (!cli_interrupted()) fprintf(stderr, "render-frame: %s\n", err.msg);
                 rc = 1;
                 break;
             }
@@ -867,21 +879,23 @@ int main(int argc, char **argv)
         if (show_progress) progress(done + skipped, r.plan.count, now() - start);
     }
     free(skip);
-    if (cli_interrupted() && (rc == 0 || rc == 3)) {
-        fprintf(stderr, "\nrender-frame: %s: stopped after %ld of %ld frames (those are "
-                        "complete)\n", cli_signal_name(cli_interrupted()), done + skipped, r.plan.count);
-        rc = 128 + cli_interrupted();
-    }
     if (o->verbose && skipped)
         fprintf(stderr, "render-frame: %ld frames already there, skipped\n", skipped);
     /* Every frame handed over written, then the manifest, whole, for what
     ** this run did. */
     char why_w[1024];
     if (r.writer && writer_finish(r.writer, why_w, sizeof why_w) != 0) {
-        fprintf(stderr, "render-frame: %s\n", why_w);
-        if (rc == 0 || rc == 3 || rc >= 128) rc = rc >= 128 ? rc : 1;
+        if (!cli_interrupted()) fprintf(stderr, "render-frame: %s\n", why_w);
+        rc = 1;
     }
     r.writer = NULL;
+    /* A signal ends the run however it ended: a write it interrupted failed
+    ** (and left nothing), the frames before it are complete. */
+    if (cli_interrupted()) {
+        fprintf(stderr, "\nrender-frame: %s: stopped after %ld of %ld frames (those are "
+                        "complete)\n", cli_signal_name(cli_interrupted()), done + skipped, r.plan.count);
+        rc = 128 + cli_interrupted();
+    }
     if (r.manifest.fp && (rc == 0 || rc == 3) && ff_out_commit(&r.manifest, &err) != 0) {
         fprintf(stderr, "render-frame: %s\n", err.msg);
         rc = 1;

@@ -291,7 +291,11 @@ check-tsan: models
 	done
 	for s in textures solar_system lights; do for n in 1 3; do \
 	    TSAN_OPTIONS=halt_on_error=1 $(BUILD)/tsan/render-frame scenes/$$s.xml --threads $$n --size 640x360 -q -o $(BUILD)/tsan/$$s-$$n.png || exit 1; \
-	done; done; echo "check-tsan: no data race reported"
+	done; done
+	@# A sequence: the frames encoded on the writer's threads while the next renders.
+	TSAN_OPTIONS=halt_on_error=1 $(BUILD)/tsan/render-frame scenes/animation.xml --threads 2 --size 320x180 --frames 6 \
+	    -q -o $(BUILD)/tsan/seq/f-%d.png --manifest $(BUILD)/tsan/seq/manifest.tsv
+	@echo "check-tsan: no data race reported"
 
 # valgrind's memcheck over the unit tests and render-frame, on scenes and on
 # every malformed input: no invalid access and no leak, normal or error path.

@@ -490,8 +490,8 @@ static void near_miss(loader *ld, const char *file, char *out, size_t size)
     if (!d) return;
     for (struct dirent *e; (e = readdir(d)) != NULL;)
         if (!strcasecmp(e->d_name, base) && strcmp(e->d_name, base)) {
-            snprintf(out, size, "; did you mean '%.*s%s'? (names are case-sensitive here)",
-                     slash ? (int)(slash - file + 1) : 0, file, e->d_name);
+            snprintf(out, size, "; did you mean '%.*s%.255s'? (names are case-sensitive here)",
+                     slash ? (int)(slash - file + 1 < 256 ? slash - file + 1 : 256) : 0, file, e->d_name);
             break;
         }
     closedir(d);
@@ -501,10 +501,11 @@ static void near_miss(loader *ld, const char *file, char *out, size_t size)
 ** that every missing file is reported at once (load_buffer ends it). */
 static int missing(loader *ld, const xmlNode *node, const char *what, const char *file)
 {
-    char hint[4200];
+    char hint[600];
     near_miss(ld, file, hint, sizeof hint);
-    char note[512];
-    snprintf(note, sizeof note, "%s '%s' (line %ld%s)", what, file, node ? (long)xmlGetLineNo(node) : 0L, hint);
+    char note[1024];
+    snprintf(note, sizeof note, "%s '%.300s' (line %ld%.600s)", what, file,
+             node ? (long)xmlGetLineNo(node) : 0L, hint);
     if (ld->missing_count == 0) {
         /* The first in full, as the message is when it is the only one. */
         char looked[1024];
@@ -513,9 +514,12 @@ static int missing(loader *ld, const xmlNode *node, const char *what, const char
         snprintf(ld->first_missing, sizeof ld->first_missing, "%s", ld->err ? ld->err->msg : file);
         snprintf(ld->looked, sizeof ld->looked, "%s", looked);
     }
-    const size_t used = strlen(ld->missing_list);
-    if (used + strlen(note) + 3 < sizeof ld->missing_list)
-        snprintf(ld->missing_list + used, sizeof ld->missing_list - used, "%s%s", used ? ", " : "", note);
+    /* As many as fit; the count says how many there are. */
+    const size_t used = strlen(ld->missing_list), len = strlen(note);
+    if (used + len + 3 < sizeof ld->missing_list) {
+        if (used) memcpy(ld->missing_list + used, ", ", 2);
+        memcpy(ld->missing_list + used + (used ? 2 : 0), note, len + 1);
+    }
     ld->missing_count++;
     return 1;
 }

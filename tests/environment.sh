@@ -10,10 +10,8 @@ work=$build/environment
 rm -rf "$work"
 mkdir -p "$work/elsewhere"
 top=$(pwd)
-pass=0
-fail=0
-ok() { echo "environment: ok: $1"; pass=$((pass + 1)); }
-bad() { echo "environment: FAIL: $1"; fail=$((fail + 1)); }
+name=environment
+. tests/report.sh
 
 render() { # OUT [env assignments...]: lights.xml and the Solar System at t = 7.5
     out=$1
@@ -60,5 +58,4 @@ for f in "$work/plain-lights.png" "$work/plain-solar.png" golden/*.png; do
     [ "$got" = "IHDR IDAT IEND " ] || bad "$f has the chunks $got"
 done
 ok "every PNG has only IHDR, IDAT and IEND chunks: no time, text or path"
-echo "$pass passed, $fail failed"
-[ "$fail" -eq 0 ]
+report_end

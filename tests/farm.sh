@@ -11,12 +11,8 @@ top=$(pwd)
 work=$build/farm-test
 rm -rf "$work"
 mkdir -p "$work"
-pass=0
-fail=0
-skip=0
-ok() { echo "farm: ok: $1"; pass=$((pass + 1)); }
-bad() { echo "farm: FAIL: $1"; fail=$((fail + 1)); }
-skipped() { echo "farm: skipped: $1"; skip=$((skip + 1)); }
+name=farm
+. tests/report.sh
 export RENDER_FRAME="$top/$build/render-frame"
 scene=scenes/solar_system.xml
 size=96x54
@@ -80,5 +76,4 @@ if command -v ffmpeg > /dev/null 2>&1 && command -v ffprobe > /dev/null 2>&1; th
 else
     skipped "ffmpeg is not installed: the video step is not run"
 fi
-echo "$pass passed, $fail failed, $skip skipped"
-[ "$fail" -eq 0 ]
+report_end

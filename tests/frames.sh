@@ -15,10 +15,8 @@ rf=$build/render-frame
 work=$build/frames-test
 rm -rf "$work"
 mkdir -p "$work"
-pass=0
-fail=0
-ok() { echo "frames: ok: $1"; pass=$((pass + 1)); }
-bad() { echo "frames: FAIL: $1"; fail=$((fail + 1)); }
+name=frames
+. tests/report.sh
 scene=scenes/solar_system.xml
 args="--size 96x54 --threads 1 -q"
 N=120
@@ -121,5 +119,4 @@ status=0
 "$rf" $scene $args -o "$work/x-%2147483648d.png" 2> "$work/err.txt" || status=$?
 [ $status -eq 2 ] && grep -q "is over 32" "$work/err.txt" && [ ! -e "$work/x-" ] &&
     ok "a field width of 2147483648 is refused before rendering" || bad "huge field width: $status"
-echo "$pass passed, $fail failed"
-[ "$fail" -eq 0 ]
+report_end

@@ -18,10 +18,8 @@ grade=scripts/ffgrade
 work=$build/grade-test
 rm -rf "$work"
 mkdir -p "$work"
-pass=0
-fail=0
-ok() { echo "grade: ok: $1"; pass=$((pass + 1)); }
-bad() { echo "grade: FAIL: $1"; fail=$((fail + 1)); }
+name=grade
+. tests/report.sh
 # check WHAT EXPECTED-STATUS EXPECTED-FILE ACTUAL-FILE STATUS
 check() {
     if [ "$5" -ne "$2" ]; then
@@ -143,5 +141,4 @@ if [ "$("$cmp" --identify "$work/heat.png")" = 160x100 ] &&
 else
     bad "--diff/--side-by-side sizes"
 fi
-echo "$pass passed, $fail failed"
-[ "$fail" -eq 0 ]
+report_end

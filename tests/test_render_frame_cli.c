@@ -51,6 +51,18 @@ static int teardown(void **state)
     return 0;
 }
 
+/* The whole number a shell command wrote into path (an exit status), or -1. */
+static int read_number(const char *path)
+{
+    FILE *fp = fopen(path, "r");
+    int n = -1;
+    if (fp) {
+        if (fscanf(fp, "%d", &n) != 1) n = -1;
+        fclose(fp);
+    }
+    return n;
+}
+
 static long file_size(const char *path)
 {
     struct stat st;
@@ -257,12 +269,7 @@ static void test_interrupted_sequence(void **state)
     assert_int_equal(system(cmd), 0);
     char path[256];
     snprintf(path, sizeof path, "%s/rc.txt", dir);
-    FILE *fp = fopen(path, "r");
-    int rc = -1;
-    assert_non_null(fp);
-    assert_int_equal(fscanf(fp, "%d", &rc), 1);
-    fclose(fp);
-    assert_int_equal(rc, 130);
+    assert_int_equal(read_number(path), 130);
     const int frames = complete_frames(seq, "f-");
     print_message("interrupted after %d complete frames\n", frames);
     assert_true(frames >= 1 && frames < 2000);
@@ -291,11 +298,7 @@ static void test_signals(void **state)
                  sigs[k].twice ? "sleep 0.05; kill -INT $pid;" : "", seq);
         assert_int_equal(system(cmd), 0);
         snprintf(path, sizeof path, "%s/rc.txt", seq);
-        FILE *fp = fopen(path, "r");
-        int rc = -1;
-        assert_non_null(fp);
-        assert_int_equal(fscanf(fp, "%d", &rc), 1);
-        fclose(fp);
+        const int rc = read_number(path);
         print_message("SIG%s%s: exit %d, %d complete frames\n", sigs[k].name,
                       sigs[k].twice ? " twice" : "", rc, complete_frames(seq, "f-"));
         /* 128 + N is also what a shell reports for a process the signal
@@ -303,7 +306,7 @@ static void test_signals(void **state)
         assert_int_equal(rc, 128 + sigs[k].number);
         char text[512] = "", want[128];
         snprintf(path, sizeof path, "%s/stderr.txt", seq);
-        fp = fopen(path, "r");
+        FILE *fp = fopen(path, "r");
         assert_non_null(fp);
         size_t got = fread(text, 1, sizeof text - 1, fp);
         text[got] = '\0';
@@ -397,12 +400,7 @@ static void test_fifos(void **state)
              "echo $? > %s/held.rc; }", cwd, d, d, d, cwd, tu_build("render-frame"), d, d, d);
     assert_int_equal(system(cmd2), 0);
     snprintf(path, sizeof path, "%s/held.rc", d);
-    FILE *rcf = fopen(path, "r");
-    int held = -1;
-    assert_non_null(rcf);
-    assert_int_equal(fscanf(rcf, "%d", &held), 1);
-    fclose(rcf);
-    assert_int_equal(held, 130);
+    assert_int_equal(read_number(path), 130);
     /* A folder as the scene says so. */
     snprintf(args, sizeof args, "%s -o %s/x.png", d, d);
     assert_int_equal(run(args, e, sizeof e), 1);

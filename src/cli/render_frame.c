@@ -7,6 +7,9 @@
 #define _POSIX_C_SOURCE 200809L
 #include <errno.h>
 #include <getopt.h>
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -684,6 +687,14 @@ static int check_outputs(run *r, const char *pattern, int numbered, unsigned cha
 int main(int argc, char **argv)
 {
     cli_catch_signals();
+#if defined(__GLIBC__)
+    /* Encoding a frame allocates and frees buffers of the frame's size
+    ** (stb_image_write's, zlib's); above glibc's default threshold each is
+    ** mapped and unmapped, and every page faulted in again, a frame after
+    ** a frame. Kept in the heap they are reused. */
+    mallopt(M_MMAP_THRESHOLD, 256 << 20);
+    mallopt(M_TRIM_THRESHOLD, 512 << 20);
+#endif
     run r;
     memset(&r, 0, sizeof r);
     options *o = &r.o;

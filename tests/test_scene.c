@@ -387,6 +387,12 @@ static void test_files_and_budget(void **state)
     assert_int_equal(ff_scene_load_buffer(&s, xml, strlen(xml), path, &lv, &err), -1);
     assert_non_null(strstr(err.msg, "over the limit of"));
     assert_non_null(strstr(err.msg, "(--max-vertices raises it)"));
+    /* An absolute name, from a scene in the current folder: found as given
+    ** (here a file that is no model, refused without its line repeated). */
+    const char *abs_xml = "<world><group><models><model file='/etc/passwd'/></models></group></world>";
+    assert_int_equal(ff_scene_load_buffer(&s, abs_xml, strlen(abs_xml), "s.xml", NULL, &err), -1);
+    assert_string_equal(err.msg, "s.xml:1: <model>: /etc/passwd:1: does not start like a .3d model "
+                                 "(its first line must be the vertex count, a whole number)");
     /* A name too long for a path is refused, not cut short to another file. */
     char longxml[6000];
     int n = snprintf(longxml, sizeof longxml, "<world><group><models><model file='");

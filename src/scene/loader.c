@@ -399,7 +399,8 @@ static int resolve(loader *ld, const char *file, char *out, size_t size, const c
 {
     const int sandbox = ld->opt && ld->opt->sandbox, relative = file[0] != '/';
     /* "" stands for the name as it is (from the current folder). */
-    const char *first[2] = { relative ? ld->dir : NULL, sandbox || !ld->dir[0] ? NULL : "" };
+    const char *first[2] = { relative ? ld->dir : NULL,
+                             sandbox || (relative && !ld->dir[0]) ? NULL : "" };
     for (size_t k = 0;; k++) {
         const char *base = k < 2 ? first[k] : relative ? search_at(ld, k - 2) : NULL;
         if (k >= 2 && !base) return 1;

@@ -245,13 +245,7 @@ static int temporaries(const char *d)
     (void)!system(cmd);
     char path[256];
     snprintf(path, sizeof path, "%s/count.txt", dir);
-    FILE *fp = fopen(path, "r");
-    int n = -1;
-    if (fp) {
-        if (fscanf(fp, "%d", &n) != 1) n = -1;
-        fclose(fp);
-    }
-    return n;
+    return read_number(path);
 }
 
 static void test_interrupted_sequence(void **state)

@@ -48,11 +48,11 @@ deps: $(BUILD)/config.mk
 LIB_SRC := src/version.c $(wildcard src/math/*.c src/pipeline/*.c src/scene/*.c src/shapes/*.c src/io/*.c)
 LIB_OBJ := $(LIB_SRC:%.c=$(BUILD)/%.o)
 LIB     := $(BUILD)/libffraster.a
-LIB_LIBS = $(XML_LIBS) $(STB_LIBS) $(DEFLATE_LIBS) $(LDLIBS)
+LIB_LIBS = $(XML_LIBS) $(STB_LIBS) $(ZLIB_LIBS) $(LDLIBS)
 
 $(BUILD)/%.o: %.c | $(BUILD)/config.mk
 	@mkdir -p $(dir $@)
-	$(CC) $(ALL_CFLAGS) $(XML_CFLAGS) $(STB_CFLAGS) $(DEFLATE_CFLAGS) -MMD -MP -c $< -o $@
+	$(CC) $(ALL_CFLAGS) $(XML_CFLAGS) $(STB_CFLAGS) $(ZLIB_CFLAGS) -MMD -MP -c $< -o $@
 
 # The stages that run per vertex, triangle and block gain 6 to 9 % on the
 # many and dense benchmarks at -O3 (more inlining and unrolling; the same
@@ -239,8 +239,8 @@ same_models = mkdir -p $(1)/models && \
         cmp -s $(1)/models/$(m).3d scenes/models/$(m).3d || { echo "$(1): $(m).3d differs"; exit 1; } &&) \
     echo "$(1): every model identical"
 
-# gcc and clang, each at -O0, -O2 and -O3 (with -O2 the hot files are built
-# at -O3, as in the default build; the other levels are used throughout).
+# gcc and clang, each at -O0, -O2 and -O3, the level used throughout (the
+# default build, -O2 with the hot files at -O3, is the one make test checks).
 DET_BUILDS := gcc-O0 gcc-O2 gcc-O3 clang-O0 clang-O2 clang-O3
 check-determinism: models fuzz-deps
 	@for b in $(DET_BUILDS); do \
@@ -326,7 +326,7 @@ FUZZ_SECONDS ?= 60
 FUZZ_SEED    ?= 1
 FUZZ_DIR     := $(BUILD)/fuzz
 FUZZ_FLAGS    = -std=c11 -O1 -g -fsanitize=address,undefined -fno-sanitize-recover=undefined \
-                -ffp-contract=off -Iinclude $(XML_CFLAGS) $(STB_CFLAGS) $(DEFLATE_CFLAGS)
+                -ffp-contract=off -Iinclude $(XML_CFLAGS) $(STB_CFLAGS) $(ZLIB_CFLAGS)
 FUZZ_TARGETS := mesh3d patch scene texture
 FUZZ_LIB_OBJ := $(LIB_SRC:%.c=$(FUZZ_DIR)/obj/%.o)
 

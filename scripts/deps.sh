@@ -106,8 +106,8 @@ mkdir -p "$(dirname "$out")"
         echo "XML_LIBS := $("$pkg_config" --libs libxml-2.0)"
         echo "STB_CFLAGS := $("$pkg_config" --cflags stb | sed 's/-I/-isystem /g')"
         echo "STB_LIBS := $("$pkg_config" --libs stb)"
-        echo "DEFLATE_CFLAGS := $("$pkg_config" --cflags zlib)"
-        echo "DEFLATE_LIBS := $("$pkg_config" --libs zlib)" ;;
+        echo "ZLIB_CFLAGS := $("$pkg_config" --cflags zlib)"
+        echo "ZLIB_LIBS := $("$pkg_config" --libs zlib)" ;;
     esac
 } > "$out.tmp"
 mv "$out.tmp" "$out"

@@ -24,7 +24,6 @@
 #include "ff_gl.h"
 #include "ff_image.h"
 #include "ff_scene.h"
-#include "../io/sha256.h"
 #include "../io/suggest.h"
 #include "frames.h"
 #include "interrupt.h"
@@ -524,28 +523,37 @@ static void default_output(const char *scene, int sequence, char *out, size_t si
     snprintf(out, size, sequence ? "%.*s-####.png" : "%.*s.png", len, base);
 }
 
-/* Whether path names a file the scene was read from (the same file by
-** device and inode, however it is spelt): its kind, or NULL. */
-static const char *input_kind(const ff_scene *scene, const char *path)
+/* The files the scene was read from, by device and inode (however their
+** names are spelt), each with what it is; stat'ed once for all frames. */
+typedef struct input_file {
+    dev_t dev;
+    ino_t ino;
+    const char *kind;
+} input_file;
+
+static input_file *scene_inputs(const ff_scene *scene, size_t *count)
 {
-    struct stat out, in;
-    if (stat(path, &out) != 0) return NULL;
-    if (stat(scene->path, &in) == 0 && in.st_dev == out.st_dev && in.st_ino == out.st_ino)
-        return "the scene";
+    input_file *in = malloc((1 + scene->mesh_count + scene->texture_count) * sizeof *in);
+    size_t n = 0;
+    struct stat st;
+    if (!in) return NULL;
+    if (stat(scene->path, &st) == 0) in[n++] = (input_file){ st.st_dev, st.st_ino, "the scene" };
     for (size_t i = 0; i < scene->mesh_count; i++)
-        if (stat(scene->mesh_paths[i], &in) == 0 && in.st_dev == out.st_dev && in.st_ino == out.st_ino)
-            return "a model of the scene";
+        if (stat(scene->mesh_paths[i], &st) == 0)
+            in[n++] = (input_file){ st.st_dev, st.st_ino, "a model of the scene" };
     for (size_t i = 0; i < scene->texture_count; i++)
-        if (scene->textures[i].path && stat(scene->textures[i].path, &in) == 0 &&
-            in.st_dev == out.st_dev && in.st_ino == out.st_ino)
-            return "a texture of the scene";
-    return NULL;
+        if (scene->textures[i].path && stat(scene->textures[i].path, &st) == 0)
+            in[n++] = (input_file){ st.st_dev, st.st_ino, "a texture of the scene" };
+    *count = n;
+    return in;
 }
 
-static int exists(const char *path)
+/* What the existing file st is among the inputs, or NULL. */
+static const char *input_kind(const input_file *in, size_t n, const struct stat *st)
 {
-    struct stat st;
-    return stat(path, &st) == 0;
+    for (size_t i = 0; i < n; i++)
+        if (in[i].dev == st->st_dev && in[i].ino == st->st_ino) return in[i].kind;
+    return NULL;
 }
 
 /* Makes the folders above a file, as mkdir -p. */
@@ -652,26 +660,37 @@ static int finish(run *r, int rc)
 static int check_outputs(run *r, const char *pattern, int numbered, unsigned char *skip)
 {
     const options *o = &r->o;
-    for (long i = 0; i < r->plan.count; i++) {
+    size_t inputs_n = 0;
+    input_file *inputs = scene_inputs(&r->scene, &inputs_n);
+    if (!inputs) {
+        fprintf(stderr, "render-frame: out of memory\n");
+        return 1;
+    }
+    int rc = 0;
+    for (long i = 0; i < r->plan.count && rc == 0; i++) {
         char name[4096];
+        struct stat st;
         if (frames_name(pattern, r->plan.numbers[i], name, sizeof name) != 0) {
             fprintf(stderr, "render-frame: -o %s: the file name is too long\n", pattern);
-            return 2;
+            rc = 2;
+            break;
         }
-        const char *kind = input_kind(&r->scene, name);
+        const int there = stat(name, &st) == 0;
+        const char *kind = there ? input_kind(inputs, inputs_n, &st) : NULL;
+        skip[i] = o->skip_existing && there;
         if (kind) {
             fprintf(stderr, "render-frame: %s is %s; not writing an image over it (choose "
                             "another name with -o)\n", name, kind);
-            return 1;
-        }
-        skip[i] = o->skip_existing && exists(name);
-        if (!o->output && !skip[i] && exists(name)) {
+            rc = 1;
+        } else if (!o->output && !skip[i] && there) {
             fprintf(stderr, "render-frame: %s exists; not replacing it without -o (give -o %s "
                             "to replace it, or -o another name)\n", name, name);
-            return 1;
+            rc = 1;
         }
         if (!numbered) break;
     }
+    free(inputs);
+    if (rc) return rc;
     if (ff_image_format_of(pattern) < 0) {
         fprintf(stderr, "render-frame: -o %s: unknown image type (names end in .png, .ppm, .pnm, "
                         ".jpg, .jpeg, .bmp or .tga)\n", pattern);

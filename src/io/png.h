@@ -1,7 +1,7 @@
 /*
 ** png.h: PNG encoding fast enough for frame sequences (internal to the
-** library): stb_image_write's PNG writer, given libdeflate as its
-** compressor and one fixed row filter.
+** library): stb_image_write's PNG writer, given zlib as its compressor
+** and one fixed row filter.
 **
 ** stb_image_write's own deflate is slow (about 140 ms for a 1920x1080
 ** frame here, ten times the frame) and makes files about twice zlib's

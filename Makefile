@@ -60,7 +60,7 @@ $(BUILD)/%.o: %.c | $(BUILD)/config.mk
 # -O3 its four-pixel filter takes the texel numbers out of the registers
 # again, 2 % slower on fill. Only with the default CFLAGS: a level the user
 # chose is never overridden.
-HOT_OBJ := $(addprefix $(BUILD)/src/pipeline/,context.o raster.o fragment.o setup.o light.o \
+HOT_OBJ := $(BUILD)/src/io/png.o $(addprefix $(BUILD)/src/pipeline/,context.o raster.o fragment.o setup.o light.o \
              vertex.o clip.o bin.o)
 ifeq ($(origin CFLAGS),file)
 $(HOT_OBJ): ALL_CFLAGS += -O3
@@ -114,7 +114,7 @@ TEST_HELP := $(BUILD)/tests/testutil.o
 
 $(BUILD)/tests/%.o: tests/%.c | $(BUILD)/config.mk $(BUILD)/config-test.mk
 	@mkdir -p $(dir $@)
-	$(CC) $(ALL_CFLAGS) -Isrc $(CMOCKA_CFLAGS) $(STB_CFLAGS) -MMD -MP -c $< -o $@
+	$(CC) $(ALL_CFLAGS) -Isrc $(CMOCKA_CFLAGS) $(STB_CFLAGS) $(ZLIB_CFLAGS) -MMD -MP -c $< -o $@
 
 $(BUILD)/tests/test_%: $(BUILD)/tests/test_%.o $(TEST_HELP) $(LIB)
 	$(CC) $(ALL_CFLAGS) $^ $(CMOCKA_LIBS) $(LIB_LIBS) -o $@

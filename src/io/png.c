@@ -4,6 +4,8 @@
 #define _POSIX_C_SOURCE 200809L
 #include "png.h"
 
+#include "deflate.h"
+
 #include <pthread.h>
 #include <stdlib.h>
 #include <string.h>
@@ -14,17 +16,23 @@
 static _Thread_local int deflate_level = FF__PNG_LEVEL_DEFAULT;
 
 /* stb_image_write's compressor hook: a zlib stream of data, malloc'd.
-** Level 1 is zlib's run-length strategy: a rendered frame's rows, Up
+** Level 1 is the run coder of deflate.h: a rendered frame's rows, Up
 ** filtered, are mostly runs of zeros (98 % of the Solar System's bytes),
-** which it codes at several hundred MB/s; 2 to 9 are zlib's levels. */
+** which it codes at memory speed; 2 to 9 are zlib's levels. */
 static unsigned char *deflate_zlib(unsigned char *data, int n, int *out_len, int quality)
 {
     (void)quality;
     *out_len = 0;
+    const int level = deflate_level;
+    if (level == 1) {
+        unsigned char *out = malloc(FF__DEFLATE_RUNS_BOUND((size_t)n));
+        if (!out) return NULL;
+        *out_len = (int)ff__deflate_runs(data, (size_t)n, out);
+        return out;
+    }
     z_stream z;
     memset(&z, 0, sizeof z);
-    const int level = deflate_level;
-    if (deflateInit2(&z, level, Z_DEFLATED, 15, 8, level == 1 ? Z_RLE : Z_DEFAULT_STRATEGY) != Z_OK)
+    if (deflateInit2(&z, level, Z_DEFLATED, 15, 8, Z_DEFAULT_STRATEGY) != Z_OK)
         return NULL;
     const uLong bound = deflateBound(&z, (uLong)n);
     unsigned char *out = malloc(bound);
@@ -47,7 +55,15 @@ static unsigned char *deflate_zlib(unsigned char *data, int n, int *out_len, int
     return out;
 }
 
+/* The chunks' CRC-32 from zlib, several bytes a step (stb's own takes
+** one); the same polynomial, so the same value. */
+static unsigned int chunk_crc(unsigned char *data, int n)
+{
+    return (unsigned int)crc32(crc32(0, Z_NULL, 0), data, (uInt)n);
+}
+
 #define STBIW_ZLIB_COMPRESS deflate_zlib
+#define STBIW_CRC32 chunk_crc
 #define STB_IMAGE_WRITE_STATIC
 #define STB_IMAGE_WRITE_IMPLEMENTATION
 #define STBI_WRITE_NO_STDIO

@@ -10,16 +10,18 @@
 ** copy of it (every function static: no clash with Debian's libstb). Its
 ** per-row filter search (each of five filters tried on every row) is
 ** replaced by the Up filter on every row: a third of the time for 4 %
-** larger files on the Solar System. The bytes depend on the pixels, the
-** level and the zlib version only (doc/matching.md).
+** larger files on the Solar System. Level 1 (the default) is the run
+** coder of deflate.h, whose bytes depend on the pixels only; levels 2 to
+** 9 are zlib's, whose bytes depend on the zlib version too
+** (doc/matching.md).
 */
 #ifndef FF_IO_PNG_H
 #define FF_IO_PNG_H
 
 #include <stdint.h>
 
-/* The compression levels: 1, zlib's run-length strategy (the fastest, and
-** the default), 2 to 9 zlib's levels. */
+/* The compression levels: 1, the run coder (the fastest, and the
+** default), 2 to 9 zlib's levels. */
 #define FF__PNG_LEVEL_MIN 1
 #define FF__PNG_LEVEL_MAX 9
 #define FF__PNG_LEVEL_DEFAULT 1

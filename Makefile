@@ -60,7 +60,8 @@ $(BUILD)/%.o: %.c | $(BUILD)/config.mk
 # -O3 its four-pixel filter takes the texel numbers out of the registers
 # again, 2 % slower on fill. Only with the default CFLAGS: a level the user
 # chose is never overridden.
-HOT_OBJ := $(BUILD)/src/io/png.o $(addprefix $(BUILD)/src/pipeline/,context.o raster.o fragment.o setup.o light.o \
+HOT_OBJ := $(BUILD)/src/io/png.o $(addprefix $(BUILD)/src/pipeline/,vertex_cache.o batch.o draw.o \
+             readback.o raster.o fragment.o setup.o light.o \
              vertex.o clip.o bin.o)
 ifeq ($(origin CFLAGS),file)
 $(HOT_OBJ): ALL_CFLAGS += -O3
@@ -223,7 +224,7 @@ check-portable: models
 
 # The golden frames again with the fragment stage one quad at a time
 # (FF_SIMD=sse2): on a processor with AVX2, test draws two at a time
-# (internal.h, FF_WIDE), and both must give the same bytes.
+# (texture.h, FF_WIDE), and both must give the same bytes.
 check-narrow: $(BUILD)/render-frame $(BUILD)/ffcompare models
 	FF_SIMD=sse2 sh tests/golden.sh $(BUILD)
 

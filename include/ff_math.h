@@ -13,6 +13,9 @@
 #ifndef FF_MATH_H
 #define FF_MATH_H
 
+/* pi in double, for the degrees GL takes and the circles the shapes make. */
+#define FF_PI 3.14159265358979323846
+
 typedef struct ff_mat4 {
     float m[16];
 } ff_mat4;

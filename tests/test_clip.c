@@ -9,7 +9,7 @@
 #include <string.h>
 #include <cmocka.h>
 
-#include "pipeline/internal.h"
+#include "pipeline/clip.h"
 
 static ff_clipvert vert(float x, float y, float z, float w, float r)
 {

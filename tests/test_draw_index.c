@@ -18,7 +18,11 @@
 #include "ff.h"
 #include "ff_mesh.h"
 #include "ff_shapes.h"
-#include "pipeline/internal.h"
+#include "pipeline/context.h"
+#include "pipeline/clip.h"
+#include "pipeline/fragment.h"
+#include "pipeline/raster.h"
+#include "pipeline/setup.h"
 
 static ff_mesh sphere;          /* 12 x 8: 168 triangles */
 

@@ -10,7 +10,11 @@
 #include <stdint.h>
 #include <cmocka.h>
 
-#include "pipeline/internal.h"
+#include "pipeline/context.h"
+#include "pipeline/clip.h"
+#include "pipeline/fragment.h"
+#include "pipeline/raster.h"
+#include "pipeline/setup.h"
 
 #define assert_near(a, b) assert_true(fabs((double)(a) - (double)(b)) <= 1e-6)
 
@@ -41,8 +45,8 @@ static int teardown(void **state)
 static void shade(const float V[3], const float n[3], float out[4])
 {
     ff_vertex_state vs;
-    ff_vertex_begin(ctx, &vs);
-    ff_light_vertex(&vs, V, n, out);
+    ff_state_snapshot(ctx, &vs);
+    ff_light_vertex(&vs.lit, V, n, out);
 }
 
 static const float up[3] = { 0, 0, 1 }, origin[3] = { 0, 0, 0 };

@@ -13,7 +13,12 @@
 #include <string.h>
 #include <cmocka.h>
 
-#include "pipeline/internal.h"
+#include "pipeline/context.h"
+#include "pipeline/clip.h"
+#include "pipeline/fragment.h"
+#include "pipeline/raster.h"
+#include "pipeline/setup.h"
+#include "pipeline/depth_bound.h"
 
 enum { W = 32, H = 32 };
 
@@ -62,7 +67,7 @@ static int raster(float x0, float y0, float x1, float y1, float x2, float y2)
     ff_clipvert a = at(x0, y0), b = at(x1, y1), c = at(x2, y2);
     ff_tri tri;
     ff_vertex_state vs;
-    ff_vertex_begin(ctx, &vs);
+    ff_state_snapshot(ctx, &vs);
     if (!ff_setup_triangle(&vs.raster, &a, &b, &c, &tri)) return 0;
     int before = 0, after = 0;
     for (int i = 0; i < W * H; i++) before += counts[i];
@@ -169,7 +174,7 @@ static void test_tiles_cover_the_same(void **state)
     ff_clipvert a = at(-3.3f, 2.1f), b = at(29.7f, 5.9f), c = at(7.1f, 31.4f);
     ff_tri tri;
     ff_vertex_state vs;
-    ff_vertex_begin(ctx, &vs);
+    ff_state_snapshot(ctx, &vs);
     assert_int_equal(ff_setup_triangle(&vs.raster, &a, &b, &c, &tri), 1);
     memset(counts, 0, sizeof counts);
     ff_rect all = { 0, 0, W, H };
@@ -446,13 +451,20 @@ static void test_lazy_clear(void **state)
     }
 }
 
+/* Every pixel's colour and depth made to be in the buffers (bin.h). */
+static void settle(ff_context *c)
+{
+    ff_batch_flush(&c->batch);
+    ff_bins_settle(&c->bins);
+}
+
 /* Small triangles of random colours and depths, depth-tested, after a
 ** clear to `background`: done lazily, or (eager) at once, all the buffers. */
 static void small_triangles(ff_context *c, uint32_t seed, int count, float background, int eager)
 {
     ff_clear_color(c, background, 0.5f, 1 - background, 1);
     ff_clear(c);
-    if (eager) ff_bins_settle(c);
+    if (eager) settle(c);
     for (int i = 0; i < count; i++) {
         const float cx = (float)(lcg(&seed) % 2000) / 1000 - 1;
         const float cy = (float)(lcg(&seed) % 2000) / 1000 - 1;
@@ -471,7 +483,7 @@ static void small_triangles(ff_context *c, uint32_t seed, int count, float backg
 static void band_and_behind(ff_context *c, int w, int eager)
 {
     ff_clear(c);
-    if (eager) ff_bins_settle(c);
+    if (eager) settle(c);
     const float e = -1 + 2 * 56.0f / (float)w;
     const float band[] = { -1, -1, 0, e, -1, 0, -1, 1, 0, e, -1, 0, e, 1, 0, -1, 1, 0 };
     ff_color(c, 0, 0, 0, 1);
@@ -506,7 +518,7 @@ static void test_cell_clear(void **state)
         small_triangles(b, 5, 300, 0.2f, 0);
         ff_read_rgb(b, over);
         assert_memory_equal(over, fresh, sizeof fresh);
-        ff_bins_settle(b);
+        settle(b);
         ff_read_rgb(b, settled);
         assert_memory_equal(settled, fresh, sizeof fresh);
         /* The depth bound of a tile with stale cells: their depth is 1. */
@@ -901,7 +913,7 @@ static void test_random_calls(void **state)
 }
 
 /* The vertex stage's chunk buffers are used in turn, two sets, and a set
-** is reused only once the flush that refers to it is drawn (context.c,
+** is reused only once the flush that refers to it is drawn (batch.c,
 ** next_sinks): here a group of triangles slow to draw (large ones last), then a
 ** group wholly culled (no flush, so nothing waits), then a group that
 ** reuses the first group's buffers while that group may still be drawing.

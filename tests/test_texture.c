@@ -14,7 +14,11 @@
 #include <cmocka.h>
 
 #include "ff_image.h"
-#include "pipeline/internal.h"
+#include "pipeline/context.h"
+#include "pipeline/clip.h"
+#include "pipeline/fragment.h"
+#include "pipeline/raster.h"
+#include "pipeline/setup.h"
 
 /* A texture whose red channel is given, rows bottom to top. */
 static void make(ff_texture *t, int w, int h, const int *red)
@@ -99,7 +103,7 @@ static void test_chain_sizes(void **state)
 static int sample(const ff_texture *t, float s)
 {
     const v4f S = { s, s, s, s }, T = { 0.5f, 0.5f, 0.5f, 0.5f };
-    const v4u out = ff_texture_sample_quad(t, S, T, 0xF);
+    const v4u out = ff_texture_sample_quad((const ff_sampler[]){ ff_sampler_of(t) }, S, T, 0xF);
     return (int)(out[0] & 0xFF);     /* red */
 }
 
@@ -137,7 +141,7 @@ static int sample_lod(const ff_texture *t, float ds_x, float dt_x, float ds_y, f
     const float s0 = 0.3f, t0 = 0.6f;
     const v4f S = { s0, s0 + ds_x, s0 + ds_y, s0 + ds_x + ds_y };
     const v4f T = { t0, t0 + dt_x, t0 + dt_y, t0 + dt_x + dt_y };
-    const v4u out = ff_texture_sample_quad(t, S, T, 0x1);
+    const v4u out = ff_texture_sample_quad((const ff_sampler[]){ ff_sampler_of(t) }, S, T, 0x1);
     assert_int_equal(out[1] | out[2] | out[3], 0);      /* pixels not in the mask */
     return (int)(out[0] & 0xFF);     /* red */
 }
@@ -229,9 +233,9 @@ static void test_quad_filter_matches_pixel_filter(void **state)
                 const float dt = ldexpf(r[3] - 0.5f, (int)(r[5] * 13) - 12);
                 const v4f S = { s0, s0 + ds, s0 + dt, s0 + ds + dt };
                 const v4f T = { t0, t0 - dt, t0 + ds, t0 + ds - dt };
-                const v4u quad = ff_texture_sample_quad(&t, S, T, 0xF);
+                const v4u quad = ff_texture_sample_quad((const ff_sampler[]){ ff_sampler_of(&t) }, S, T, 0xF);
                 for (int lane = 0; lane < 4; lane++) {
-                    const v4u one = ff_texture_sample_quad(&t, S, T, 1u << lane);
+                    const v4u one = ff_texture_sample_quad((const ff_sampler[]){ ff_sampler_of(&t) }, S, T, 1u << lane);
                     assert_int_equal(quad[lane], one[lane]);
                 }
             }
@@ -240,7 +244,7 @@ static void test_quad_filter_matches_pixel_filter(void **state)
     }
 }
 
-/* The two-quad path (AVX2, internal.h: FF_WIDE) gives what the quads give
+/* The two-quad path (AVX2, texture.h: FF_WIDE) gives what the quads give
 ** one by one: random pairs of quads, magnified and minified by different
 ** amounts (so that they choose the same levels or not), with random masks
 ** (some of one pixel), on power-of-two and other levels, REPEAT and CLAMP,
@@ -289,12 +293,12 @@ static void test_two_quads_match_one_by_one(void **state)
                     if (n % 3 == 0) mask[q] = 0xF;
                 }
                 uint32_t both[8];
-                ff_texture_sample_quads2(&t, S, T, mask[0], mask[1], both);
+                ff_texture_sample_quads2((const ff_sampler[]){ ff_sampler_of(&t) }, S, T, mask[0], mask[1], both);
                 for (int q = 0; q < 2; q++) {
                     v4f qs, qt;
                     memcpy(&qs, S + 4 * q, sizeof qs);
                     memcpy(&qt, T + 4 * q, sizeof qt);
-                    const v4u one = ff_texture_sample_quad(&t, qs, qt, mask[q]);
+                    const v4u one = ff_texture_sample_quad((const ff_sampler[]){ ff_sampler_of(&t) }, qs, qt, mask[q]);
                     for (int lane = 0; lane < 4; lane++)
                         if (mask[q] >> lane & 1) assert_int_equal(both[4 * q + lane], one[lane]);
                 }

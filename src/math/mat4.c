@@ -12,7 +12,6 @@
 #include <math.h>
 #include <string.h>
 
-#define PI_D 3.14159265358979323846
 
 void ff_mat4_identity(ff_mat4 *a)
 {
@@ -56,7 +55,7 @@ void ff_mat4_scale(ff_mat4 *a, float x, float y, float z)
 void ff_mat4_rotate(ff_mat4 *a, float degrees, float x, float y, float z)
 {
     /* Mesa passes angle * M_PI / 180.0 (a double expression) to sinf. */
-    const float rad = (float)((double)degrees * PI_D / 180.0);
+    const float rad = (float)((double)degrees * FF_PI / 180.0);
     const float s0 = (float)sin((double)rad), c = (float)cos((double)rad);
     ff_mat4 r;
     ff_mat4_identity(&r);
@@ -91,7 +90,7 @@ void ff_mat4_rotate(ff_mat4 *a, float degrees, float x, float y, float z)
 void ff_mat4_perspective(ff_mat4 *a, double fovy, double aspect, double znear, double zfar)
 {
     /* gluPerspective: in double, handed to GL as doubles, stored as floats. */
-    const double radians = fovy / 2 * PI_D / 180;
+    const double radians = fovy / 2 * FF_PI / 180;
     const double dz = zfar - znear, sine = sin(radians);
     if (dz == 0 || sine == 0 || aspect == 0) return;
     const double cot = cos(radians) / sine;

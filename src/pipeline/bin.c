@@ -3,7 +3,7 @@
 ** are rasterised (at the latest before a clear, a read-back or a line).
 ** A clear marks every cell (8 x 8 pixels) of every tile stale; a flush
 ** clears a stale cell only when it draws in it, and the read-back makes the
-** pixels of one never drawn in from the clear colour (internal.h, ff_bins).
+** pixels of one never drawn in from the clear colour (bin.h, ff_bins).
 **
 ** Every tile keeps pointers to the triangles that touch it, in the order
 ** they were drawn: to the queue's own records, or (ff_bins_queue_ref) to
@@ -28,14 +28,17 @@
 ** The waiting triangles are bounded (FF_BIN_CAPACITY a set, a few
 ** megabytes): a full set is flushed, so memory does not grow with the scene.
 */
-#include "internal.h"
+#include "bin.h"
+#include "depth_bound.h"
+#include "fragment.h"
+#include "raster.h"
 #include "workers.h"
 
 #include <stdlib.h>
 #include <string.h>
 
 typedef struct ff_flush_job {
-    const ff_context *ctx;
+    const ff_bins *bins;
     const ff_bin_set *set;
     ff_fragment_target target;
     uint32_t *depth_max, *blocks_written;   /* ff_bins's, per tile */
@@ -59,11 +62,13 @@ static void set_free(ff_bin_set *s, size_t tiles)
     free(s->tris);
 }
 
-int ff_bins_init(ff_bins *b, int width, int height)
+int ff_bins_init(ff_bins *b, ff_framebuffer fb, int wide)
 {
     memset(b, 0, sizeof *b);
-    b->tiles_x = (width + FF_TILE - 1) / FF_TILE;
-    b->tiles_y = (height + FF_TILE - 1) / FF_TILE;
+    b->fb = fb;
+    b->wide = wide;
+    b->tiles_x = (fb.width + FF_TILE - 1) / FF_TILE;
+    b->tiles_y = (fb.height + FF_TILE - 1) / FF_TILE;
     const size_t tiles = (size_t)b->tiles_x * (size_t)b->tiles_y;
     b->job = calloc(2, sizeof *b->job);
     b->stale = calloc(tiles, sizeof *b->stale);
@@ -73,7 +78,7 @@ int ff_bins_init(ff_bins *b, int width, int height)
     if (set_init(&b->set[0], tiles) != 0 || set_init(&b->set[1], tiles) != 0 || !b->job ||
         !b->stale || !b->depth_max || !b->blocks_written || !b->rows_in_flight)
         return -1;
-    for (size_t i = 0; i < tiles; i++) b->depth_max[i] = 0xFFFFFFu;
+    for (size_t i = 0; i < tiles; i++) b->depth_max[i] = FF_DEPTH_FAR;
     return 0;
 }
 
@@ -96,16 +101,15 @@ static int compare_u64(const void *a, const void *b)
     return x < y ? -1 : x > y;
 }
 
-static ff_fragment_target target_of(const ff_context *ctx)
+static ff_fragment_target target_of(const ff_bins *b)
 {
-    return (ff_fragment_target){ ctx->width, ctx->height, ctx->color, ctx->depth, 0, 0, 0,
-                                 ctx->bins.clear_rgba, 0, ctx->wide };
+    return (ff_fragment_target){ b->fb.width, b->fb.height, b->fb.color, b->fb.depth, 0, 0, 0,
+                                 b->clear_rgba, 0, b->wide };
 }
 
-static flush_job job_of(const ff_context *ctx, const ff_bin_set *set)
+static flush_job job_of(const ff_bins *b, const ff_bin_set *set)
 {
-    return (flush_job){ ctx, set, target_of(ctx), ctx->bins.depth_max, ctx->bins.blocks_written,
-                        ctx->bins.stale };
+    return (flush_job){ b, set, target_of(b), b->depth_max, b->blocks_written, b->stale };
 }
 
 /* A tile's number in the list of a set's flush (its count is the key). */
@@ -115,12 +119,12 @@ static int used_tile(const ff_bin_set *s, int item)
 }
 
 /* The rectangle of tile t, cut at the framebuffer's edges. */
-static ff_rect tile_rect(const ff_context *ctx, int t)
+static ff_rect tile_rect(const ff_bins *b, int t)
 {
-    const int tx = t % ctx->bins.tiles_x, ty = t / ctx->bins.tiles_x;
+    const int tx = t % b->tiles_x, ty = t / b->tiles_x;
     ff_rect r = { tx * FF_TILE, ty * FF_TILE, (tx + 1) * FF_TILE, (ty + 1) * FF_TILE };
-    if (r.x1 > ctx->width) r.x1 = ctx->width;
-    if (r.y1 > ctx->height) r.y1 = ctx->height;
+    if (r.x1 > b->fb.width) r.x1 = b->fb.width;
+    if (r.y1 > b->fb.height) r.y1 = b->fb.height;
     return r;
 }
 
@@ -137,9 +141,9 @@ static ff_fragment_target tile_target(const flush_job *job, int t, const ff_rect
 
 /* The cells of tile t inside the framebuffer: all 64 but at its right and
 ** bottom edges. */
-static uint64_t cells_in(const ff_context *ctx, int t)
+static uint64_t cells_in(const ff_bins *b, int t)
 {
-    const ff_rect r = tile_rect(ctx, t);
+    const ff_rect r = tile_rect(b, t);
     const int across = (r.x1 - r.x0 + FF_CELL - 1) / FF_CELL, down = (r.y1 - r.y0 + FF_CELL - 1) / FF_CELL;
     const uint64_t row = (1u << across) - 1;
     uint64_t cells = 0;
@@ -147,53 +151,17 @@ static uint64_t cells_in(const ff_context *ctx, int t)
     return cells;
 }
 
-/* A stale cell is cleared by the thread about to draw in it, only there:
-** its pixels are then in that processor's cache for the triangles that
-** follow, not written to memory and read back (-10 % on fill at 2 threads
-** against clearing all the tiles drawn in first, in long runs of rows), and
-** the cells of a tile no triangle reaches are never written at all (most of
-** those a planet's tiles hold). */
-void ff_bins_clear_cells(ff_fragment_target *t, uint64_t cells)
-{
-    const size_t w = (size_t)t->width;
-    const uint32_t rgba = t->clear_rgba;
-    for (uint64_t left = t->stale & cells; left; left &= left - 1) {
-        const int cell = __builtin_ctzll(left);
-        const int px0 = t->tile_x0 + FF_CELL * (cell % FF_CELLS_X);
-        const int py0 = t->tile_y0 + FF_CELL * (cell / FF_CELLS_X);
-        const int py1 = py0 + FF_CELL < t->height ? py0 + FF_CELL : t->height;
-        if (px0 + FF_CELL <= t->width) {
-            /* A whole row of the cell: a fixed count, a few vector stores. */
-            for (int y = py0; y < py1; y++) {
-                uint32_t *color = t->color + (size_t)y * w + px0, *depth = t->depth + (size_t)y * w + px0;
-                for (int x = 0; x < FF_CELL; x++) color[x] = rgba;
-                for (int x = 0; x < FF_CELL; x++) depth[x] = 0xFFFFFFu;     /* depth 1.0 */
-            }
-        } else {
-            /* At the framebuffer's right edge; the bound in a local, or the
-            ** stores might alias it. */
-            const int px1 = t->width;
-            for (int y = py0; y < py1; y++) {
-                uint32_t *color = t->color + (size_t)y * w, *depth = t->depth + (size_t)y * w;
-                for (int x = px0; x < px1; x++) color[x] = rgba;
-                for (int x = px0; x < px1; x++) depth[x] = 0xFFFFFFu;
-            }
-        }
-    }
-    t->stale &= ~cells;
-}
-
 /* The stale cells of the tiles of tile row `item` cleared (ff_bins_settle);
 ** one tile row per item, on all threads. */
 static void clear_tile_row(void *arg, int item)
 {
     const flush_job *job = arg;
-    const int tiles_x = job->ctx->bins.tiles_x;
+    const int tiles_x = job->bins->tiles_x;
     for (int tile = item * tiles_x; tile < (item + 1) * tiles_x; tile++) {
         if (!job->stale[tile]) continue;
-        const ff_rect r = tile_rect(job->ctx, tile);
+        const ff_rect r = tile_rect(job->bins, tile);
         ff_fragment_target target = tile_target(job, tile, &r);
-        ff_bins_clear_cells(&target, ~(uint64_t)0);
+        ff_fragment_clear_cells(&target, ~(uint64_t)0);
         job->stale[tile] = 0;
     }
 }
@@ -208,7 +176,7 @@ static void clear_tile_row(void *arg, int item)
 static int hidden_in_tile(const ff_tri *tri, const ff_rect *r, uint32_t *depth_max,
                           ff_fragment_target *t)
 {
-    if (*depth_max >= 0xFFFFFFu && t->blocks_written < REBOUND_BLOCKS) return 0;
+    if (*depth_max >= FF_DEPTH_FAR && t->blocks_written < REBOUND_BLOCKS) return 0;
     const int x0 = tri->x0 > r->x0 ? tri->x0 : r->x0, y0 = tri->y0 > r->y0 ? tri->y0 : r->y0;
     const int x1 = tri->x1 < r->x1 ? tri->x1 : r->x1, y1 = tri->y1 < r->y1 ? tri->y1 : r->y1;
     if (x0 >= x1 || y0 >= y1) return 1;             /* not in the tile at all */
@@ -225,7 +193,7 @@ static int hidden_in_tile(const ff_tri *tri, const ff_rect *r, uint32_t *depth_m
 static void raster_tile(const flush_job *job, int item)
 {
     const int tile = used_tile(job->set, item);
-    const ff_rect rect = tile_rect(job->ctx, tile);
+    const ff_rect rect = tile_rect(job->bins, tile);
     const ff_tile_list *list = &job->set->tiles[tile];
     /* This tile's own copy of the target: it counts the blocks written and
     ** clears the stale cells drawn in. */
@@ -254,10 +222,8 @@ static void raster_tiles(void *arg, int item)
     for (int i = item * TILES_PER_ITEM; i < end; i++) raster_tile(job, i);
 }
 
-void ff_bins_flush(ff_context *ctx)
+void ff_bins_flush(ff_bins *b)
 {
-    ff_draws_flush(ctx);        /* draw calls still waiting come first */
-    ff_bins *b = &ctx->bins;
     ff_bin_set *s = &b->set[b->filling];
     if (s->count == 0) return;
     int used = 0;
@@ -266,12 +232,12 @@ void ff_bins_flush(ff_context *ctx)
     /* The busiest tiles first: a thread that finishes early takes the next
     ** one, so the big ones must not come last (a few tiles often hold most of
     ** the work). The order of tiles never changes a pixel. */
-    if (ctx->workers) qsort(s->used, (size_t)used, sizeof *s->used, compare_u64);
+    if (b->workers) qsort(s->used, (size_t)used, sizeof *s->used, compare_u64);
     s->used_count = used;
     flush_job *job = &b->job[b->filling];
-    *job = job_of(ctx, s);
+    *job = job_of(b, s);
     /* Waits for the other set's flush, then draws this one behind the caller. */
-    ff_workers_start(ctx->workers, raster_tiles, job, (used + TILES_PER_ITEM - 1) / TILES_PER_ITEM);
+    ff_workers_start(b->workers, raster_tiles, job, (used + TILES_PER_ITEM - 1) / TILES_PER_ITEM);
     b->started++;
     /* The other set, drawn, is emptied to take what comes next. */
     b->filling = !b->filling;
@@ -281,43 +247,46 @@ void ff_bins_flush(ff_context *ctx)
     next->count = next->own = 0;
 }
 
-void ff_bins_finish(ff_context *ctx)
+void ff_bins_finish(ff_bins *b)
 {
-    ff_bins_flush(ctx);
-    ff_workers_wait(ctx->workers);
+    ff_bins_flush(b);
+    ff_workers_wait(b->workers);
 }
 
-const unsigned char *ff_bins_rows_in_flight(ff_context *ctx)
+void ff_bins_use_workers(ff_bins *b, struct ff_workers *workers)
+{
+    ff_bins_finish(b);
+    b->workers = workers;
+}
+
+const unsigned char *ff_bins_rows_in_flight(ff_bins *b)
 {
     /* The set last started is the one not filling; its list of tiles stays
     ** until the flush after next empties it. */
-    ff_bins *b = &ctx->bins;
     const ff_bin_set *s = &b->set[!b->filling];
     memset(b->rows_in_flight, 0, (size_t)b->tiles_y);
     for (int i = 0; i < s->used_count; i++) b->rows_in_flight[used_tile(s, i) / b->tiles_x] = 1;
     return b->rows_in_flight;
 }
 
-void ff_bins_clear(ff_context *ctx, uint32_t rgba)
+void ff_bins_clear(ff_bins *b, uint32_t rgba)
 {
-    ff_bins_finish(ctx);        /* what was drawn before the clear */
-    ff_bins *b = &ctx->bins;
+    ff_bins_finish(b);          /* what was drawn before the clear */
     for (int t = 0; t < b->tiles_x * b->tiles_y; t++) {
-        b->stale[t] = cells_in(ctx, t);
-        b->depth_max[t] = 0xFFFFFFu;
+        b->stale[t] = cells_in(b, t);
+        b->depth_max[t] = FF_DEPTH_FAR;
         b->blocks_written[t] = 0;
     }
     b->any_stale = 1;
     b->clear_rgba = rgba;
 }
 
-void ff_bins_settle(ff_context *ctx)
+void ff_bins_settle(ff_bins *b)
 {
-    ff_bins_finish(ctx);
-    ff_bins *b = &ctx->bins;
+    ff_bins_finish(b);
     if (!b->any_stale) return;
-    flush_job job = job_of(ctx, NULL);
-    ff_workers_run(ctx->workers, clear_tile_row, &job, b->tiles_y);
+    flush_job job = job_of(b, NULL);
+    ff_workers_run(b->workers, clear_tile_row, &job, b->tiles_y);
     b->any_stale = 0;
 }
 
@@ -334,18 +303,16 @@ static int push_tri(ff_tile_list *list, const ff_tri *tri)
     return 0;
 }
 
-ff_tri *ff_bins_next(ff_context *ctx)
+ff_tri *ff_bins_next(ff_bins *b)
 {
-    ff_bins *b = &ctx->bins;
-    if (b->set[b->filling].count == FF_BIN_CAPACITY) ff_bins_flush(ctx);
+    if (b->set[b->filling].count == FF_BIN_CAPACITY) ff_bins_flush(b);
     ff_bin_set *s = &b->set[b->filling];
     return &s->tris[s->own];
 }
 
 /* Adds tri to the lists of the tiles it touches. */
-static void queue(ff_context *ctx, const ff_tri *tri)
+static void queue(ff_bins *b, const ff_tri *tri)
 {
-    ff_bins *b = &ctx->bins;
     ff_bin_set *s = &b->set[b->filling];
     s->count++;
     const int tx0 = tri->x0 / FF_TILE, tx1 = (tri->x1 - 1) / FF_TILE;
@@ -362,22 +329,22 @@ static void queue(ff_context *ctx, const ff_tri *tri)
                         ff_tile_list *l = &s->tiles[y * b->tiles_x + x];
                         if (l->count && l->tri[l->count - 1] == tri) l->count--;
                     }
-                ff_bins_settle(ctx);
-                ff_fragment_target target = target_of(ctx);
-                ff_rect all = { 0, 0, ctx->width, ctx->height };
+                ff_bins_settle(b);
+                ff_fragment_target target = target_of(b);
+                ff_rect all = { 0, 0, b->fb.width, b->fb.height };
                 ff_raster_triangle(&copy, &all, ff_fragment_block, &target);
                 return;
             }
 }
 
-void ff_bins_queue(ff_context *ctx)
+void ff_bins_queue(ff_bins *b)
 {
-    ff_bin_set *s = &ctx->bins.set[ctx->bins.filling];
-    queue(ctx, &s->tris[s->own++]);
+    ff_bin_set *s = &b->set[b->filling];
+    queue(b, &s->tris[s->own++]);
 }
 
-void ff_bins_queue_ref(ff_context *ctx, const ff_tri *tri)
+void ff_bins_queue_ref(ff_bins *b, const ff_tri *tri)
 {
-    if (ctx->bins.set[ctx->bins.filling].count == FF_BIN_CAPACITY) ff_bins_flush(ctx);
-    queue(ctx, tri);
+    if (b->set[b->filling].count == FF_BIN_CAPACITY) ff_bins_flush(b);
+    queue(b, tri);
 }

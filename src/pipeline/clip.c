@@ -16,7 +16,8 @@
 ** The near plane also removes every point with w <= 0 (at the near plane
 ** w = znear > 0), so nothing behind the eye survives to the division.
 */
-#include "internal.h"
+#include "clip.h"
+#include "vec4.h"
 
 #include <string.h>
 

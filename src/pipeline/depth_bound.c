@@ -18,14 +18,17 @@
 ** largest stored value) only after enough whole blocks were written since
 ** the last time to lower it, and only when a triangle could use it.
 */
-#include "internal.h"
+#include "depth_bound.h"
 
 #include <math.h>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 uint32_t ff_depth_lower_bound(const ff_plane *z, int x0, int y0, int x1, int y1)
 {
     /* The pixels are (x, y) with x0 <= x < x1, y0 <= y < y1 (centres at the
-    ** integer coordinates the planes are written in, internal.h). A plane's
+    ** integer coordinates the planes are written in, stages.h). A plane's
     ** smallest value over a rectangle is at a corner. */
     const double v0 = z->v0, dx = z->dx, dy = z->dy;
     const double xa = x0, xb = x1 - 1, ya = y0, yb = y1 - 1;
@@ -40,7 +43,7 @@ uint32_t ff_depth_lower_bound(const ff_plane *z, int x0, int y0, int x1, int y1)
     if (!isfinite(zmin) || zmin <= 0.0) return 0;    /* NaN depths are stored as 0 */
     /* depth24 = rint(clamp(z) * (2^24 - 1)) in float: at least
     ** floor(z (2^24 - 1)) - 1; one more for this double arithmetic. */
-    const double scaled = floor((zmin < 1.0 ? zmin : 1.0) * 16777215.0) - 2.0;
+    const double scaled = floor((zmin < 1.0 ? zmin : 1.0) * (double)FF_DEPTH_SCALE) - 2.0;
     return scaled > 0.0 ? (uint32_t)scaled : 0;
 }
 

@@ -5,7 +5,7 @@
 ** A scene often draws the same small model many times, under a different
 ** modelview each time: ten thousand spheres from one array, a moon's sphere
 ** for every moon. The arrays are a triangle soup, so each distinct vertex
-** comes several times, and the vertex cache (context.c) finds it again by
+** comes several times, and the vertex cache (vertex_cache.c) finds it again by
 ** hashing and comparing its eight words, for every vertex of every draw.
 ** Here that work is done once per content: the draw call's vertices are
 ** reduced to the distinct ones (equal in every bit of position, normal and
@@ -19,7 +19,7 @@
 ** most FF_VERTEX_CACHE_SIZE distinct ones, are indexed: a distinct vertex's
 ** number is its slot in the vertex cache.
 */
-#include "internal.h"
+#include "draw_index.h"
 
 #include <stdlib.h>
 #include <string.h>

@@ -17,7 +17,9 @@
 ** each in one half of 256-bit registers, by the same operations lane for
 ** lane: a frame is the same bytes on any x86-64 (make check-narrow).
 */
-#include "internal.h"
+#include "fragment.h"
+#include "raster.h"
+#include "texture.h"
 #include "vec4.h"
 
 #include <string.h>
@@ -72,7 +74,7 @@ static inline int no_slope(const ff_plane *p)
 ** rounded to nearest even (FF §5). */
 static inline v4i depth24(v4f z)
 {
-    return v4_rint_to_int(v4_clamp(z, 1.0f) * V4F(16777215.0f));
+    return v4_rint_to_int(v4_clamp(z, 1.0f) * V4F(FF_DEPTH_SCALE));
 }
 
 /* The lanes of a quad whose bits are set in mask, as a comparison gives them. */
@@ -189,11 +191,11 @@ static void shade(const ff_fragment_target *t, const ff_tri *tri, const quad_pla
         r = eval4(&qp->color[0], qx, qy) / q, g = eval4(&qp->color[1], qx, qy) / q;
         b = eval4(&qp->color[2], qx, qy) / q, a = eval4(&qp->color[3], qx, qy) / q;
     }
-    if (tri->texture) {
+    if (tri->sampler.image) {
         /* Texture coordinates at all four pixels: the level of detail needs them. */
         const v4f s = eval4(&qp->s, qx, qy) / q;
         const v4f tt = eval4(&qp->t, qx, qy) / q;
-        const v4u texels = ff_texture_sample_quad(tri->texture, s, tt, mask);
+        const v4u texels = ff_texture_sample_quad(&tri->sampler, s, tt, mask);
         const v4f tr = texel_channel(texels, 0), tg = texel_channel(texels, 1);
         const v4f tb = texel_channel(texels, 2), ta = texel_channel(texels, 3);
         if (tri->tex_env == FF_REPLACE) {       /* GL_REPLACE: C = Ct */
@@ -259,7 +261,7 @@ static void shade2(const ff_fragment_target *t, const ff_tri *tri, const quad_pl
     memcpy(sv, &s, sizeof sv);
     memcpy(tv, &tt, sizeof tv);
     v8u texels;
-    ff_texture_sample_quads2(tri->texture, sv, tv, mask_a, mask_b, (uint32_t *)&texels);
+    ff_texture_sample_quads2(&tri->sampler, sv, tv, mask_a, mask_b, (uint32_t *)&texels);
     const v8f tr = texel_channel8(texels, 0), tg = texel_channel8(texels, 1);
     const v8f tb = texel_channel8(texels, 2), ta = texel_channel8(texels, 3);
     if (tri->tex_env == FF_REPLACE) {
@@ -321,7 +323,43 @@ static uint64_t depth_test_block(const ff_fragment_target *t, const quad_plane *
     return passed;
 }
 
-/* The cells of the tile (ff_bins) that the block at (bx, by) reaches: the
+/* A stale cell is cleared by the thread about to draw in it, only there:
+** its pixels are then in that processor's cache for the triangles that
+** follow, not written to memory and read back (-10 % on fill at 2 threads
+** against clearing all the tiles drawn in first, in long runs of rows), and
+** the cells of a tile no triangle reaches are never written at all (most of
+** those a planet's tiles hold). */
+void ff_fragment_clear_cells(ff_fragment_target *t, uint64_t cells)
+{
+    const size_t w = (size_t)t->width;
+    const uint32_t rgba = t->clear_rgba;
+    for (uint64_t left = t->stale & cells; left; left &= left - 1) {
+        const int cell = __builtin_ctzll(left);
+        const int px0 = t->tile_x0 + FF_CELL * (cell % FF_CELLS_X);
+        const int py0 = t->tile_y0 + FF_CELL * (cell / FF_CELLS_X);
+        const int py1 = py0 + FF_CELL < t->height ? py0 + FF_CELL : t->height;
+        if (px0 + FF_CELL <= t->width) {
+            /* A whole row of the cell: a fixed count, a few vector stores. */
+            for (int y = py0; y < py1; y++) {
+                uint32_t *color = t->color + (size_t)y * w + px0, *depth = t->depth + (size_t)y * w + px0;
+                for (int x = 0; x < FF_CELL; x++) color[x] = rgba;
+                for (int x = 0; x < FF_CELL; x++) depth[x] = FF_DEPTH_FAR;
+            }
+        } else {
+            /* At the framebuffer's right edge; the bound in a local, or the
+            ** stores might alias it. */
+            const int px1 = t->width;
+            for (int y = py0; y < py1; y++) {
+                uint32_t *color = t->color + (size_t)y * w, *depth = t->depth + (size_t)y * w;
+                for (int x = px0; x < px1; x++) color[x] = rgba;
+                for (int x = px0; x < px1; x++) depth[x] = FF_DEPTH_FAR;
+            }
+        }
+    }
+    t->stale &= ~cells;
+}
+
+/* The cells of the tile (bin.h) that the block at (bx, by) reaches: the
 ** block starts in the tile, at an even pixel, and may reach into the cells
 ** right of and below its own. */
 static inline uint64_t cells_under(const ff_fragment_target *t, int bx, int by)
@@ -338,7 +376,7 @@ void ff_fragment_block(void *target, const ff_tri *tri, int bx, int by, uint64_t
     ff_fragment_target *t = target;
     if (t->stale) {
         const uint64_t cells = cells_under(t, bx, by);
-        if (t->stale & cells) ff_bins_clear_cells(t, cells);
+        if (t->stale & cells) ff_fragment_clear_cells(t, cells);
     }
     quad_planes qp;
     qp.z = quad_plane_of(&tri->z);
@@ -365,7 +403,7 @@ void ff_fragment_block(void *target, const ff_tri *tri, int bx, int by, uint64_t
     ** pixels to shade, and the others as they come, each waiting for the
     ** next. Each quad's values come from its own position alone, so the
     ** pairing changes no bit. */
-    const int paired = t->wide && tri->texture != NULL;
+    const int paired = t->wide && tri->sampler.image != NULL;
     quad_at waiting = { 0, 0, 0, 0 };
 #endif
     /* Every quad of the block in the buffer (so in the tile drawn). */

@@ -15,7 +15,8 @@
 ** spot or is attenuated (its ffvertex_prog.c), so such highlights are up to
 ** 20 % brighter here than in Mesa (FF §2 "Mesa quirk").
 */
-#include "internal.h"
+#include "light.h"
+#include "ff_math.h"
 
 #include <string.h>
 
@@ -52,15 +53,16 @@ static float power(float x, float y)
     return (float)pow((double)x, (double)y);
 }
 
-void ff_light_begin(const ff_context *ctx, ff_vertex_state *vs)
+void ff_light_prepare(const ff_light_state lights[FF_MAX_LIGHTS], const ff_material_state *material,
+                      const float model_ambient[4], ff_lighting *lit)
 {
-    vs->material = ctx->material;
-    memcpy(vs->light_model_ambient, ctx->light_model_ambient, sizeof vs->light_model_ambient);
-    vs->light_count = 0;
+    lit->material = *material;
+    memcpy(lit->light_model_ambient, model_ambient, sizeof lit->light_model_ambient);
+    lit->light_count = 0;
     for (int i = 0; i < FF_MAX_LIGHTS; i++) {
-        const ff_light_state *l = &ctx->light[i];
+        const ff_light_state *l = &lights[i];
         if (!l->enabled) continue;
-        ff_light_prep *p = &vs->light[vs->light_count++];
+        ff_light_prep *p = &lit->light[lit->light_count++];
         memset(p, 0, sizeof *p);
         p->positional = l->position[3] != 0.0f;
         if (p->positional)
@@ -71,7 +73,7 @@ void ff_light_begin(const ff_context *ctx, ff_vertex_state *vs)
         if (p->spot) {
             normalize3(l->spot_direction, p->spot_dir);
             /* The cutoff's cosine in double, rounded once. */
-            p->cos_cutoff = (float)cos((double)l->spot_cutoff * 3.14159265358979323846 / 180.0);
+            p->cos_cutoff = (float)cos((double)l->spot_cutoff * FF_PI / 180.0);
             p->spot_exponent = l->spot_exponent;
         }
         memcpy(p->attenuation, l->attenuation, sizeof p->attenuation);
@@ -79,18 +81,18 @@ void ff_light_begin(const ff_context *ctx, ff_vertex_state *vs)
         memcpy(p->diffuse, l->diffuse, sizeof p->diffuse);
         memcpy(p->specular, l->specular, sizeof p->specular);
         for (int ch = 0; ch < 3; ch++)
-            if (ctx->material.specular[ch] * l->specular[ch] != 0.0f) p->specular_lit = 1;
+            if (material->specular[ch] * l->specular[ch] != 0.0f) p->specular_lit = 1;
     }
 }
 
-void ff_light_vertex(const ff_vertex_state *vs, const float V[3], const float n[3], float rgba[4])
+void ff_light_vertex(const ff_lighting *lit, const float V[3], const float n[3], float rgba[4])
 {
-    const ff_material_state *m = &vs->material;
+    const ff_material_state *m = &lit->material;
     float c[3];
-    for (int k = 0; k < 3; k++) c[k] = m->emission[k] + m->ambient[k] * vs->light_model_ambient[k];
+    for (int k = 0; k < 3; k++) c[k] = m->emission[k] + m->ambient[k] * lit->light_model_ambient[k];
 
-    for (int i = 0; i < vs->light_count; i++) {
-        const ff_light_prep *l = &vs->light[i];
+    for (int i = 0; i < lit->light_count; i++) {
+        const ff_light_prep *l = &lit->light[i];
         float L[3], att = 1.0f;
         if (l->positional) {
             /* Positional: from the vertex to the light, with attenuation. */

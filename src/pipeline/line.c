@@ -17,29 +17,31 @@
 ** pixels but not at every endpoint: llvmpipe draws a line as a thin
 ** parallelogram with its own endpoint rules (lp_setup_line.c).
 */
-#include "internal.h"
+#include "line.h"
+#include "setup.h"
 
 #include <math.h>
 
-static void plot(const ff_context *ctx, int fx, int fy, float z, const float c[4])
+static void plot(const ff_framebuffer *fb, int depth_test, int fx, int fy, float z, const float c[4])
 {
-    if (fx < 0 || fy < 0 || fx >= ctx->width || fy >= ctx->height) return;
-    const size_t idx = (size_t)fy * (size_t)ctx->width + (size_t)fx;
+    if (fx < 0 || fy < 0 || fx >= fb->width || fy >= fb->height) return;
+    const size_t idx = (size_t)fy * (size_t)fb->width + (size_t)fx;
     z = z > 0.0f ? (z < 1.0f ? z : 1.0f) : 0.0f;
-    const uint32_t Z = (uint32_t)rintf(z * 16777215.0f);
-    if (ctx->depth_test) {
-        if (!(Z < ctx->depth[idx])) return;
-        ctx->depth[idx] = Z;
+    const uint32_t Z = (uint32_t)rintf(z * FF_DEPTH_SCALE);
+    if (depth_test) {
+        if (!(Z < fb->depth[idx])) return;
+        fb->depth[idx] = Z;
     }
-    ctx->color[idx] = ff_unorm8(c[0]) | ff_unorm8(c[1]) << 8 | ff_unorm8(c[2]) << 16 |
+    fb->color[idx] = ff_unorm8(c[0]) | ff_unorm8(c[1]) << 8 | ff_unorm8(c[2]) << 16 |
                       ff_unorm8(c[3]) << 24;
 }
 
-void ff_line_draw(const ff_context *ctx, const ff_clipvert *a, const ff_clipvert *b)
+void ff_line_draw(const ff_framebuffer *fb, int depth_test, const ff_clipvert *a,
+                  const ff_clipvert *b)
 {
     float pa[3], pb[3];
-    ff_framebuffer_position(ctx->width, ctx->height, a, pa);
-    ff_framebuffer_position(ctx->width, ctx->height, b, pb);
+    ff_framebuffer_position(fb->width, fb->height, a, pa);
+    ff_framebuffer_position(fb->width, fb->height, b, pb);
     /* Clipping keeps both ends in the view in exact arithmetic; in float a
     ** huge coordinate can still overflow (a fuzzed scene found a NaN here):
     ** such a segment is not drawn. */
@@ -57,7 +59,7 @@ void ff_line_draw(const ff_context *ctx, const ff_clipvert *a, const ff_clipvert
     const float start = xmajor ? pa[0] : pa[1], end = xmajor ? pb[0] : pb[1];
     const float lo = start < end ? start : end, hi = start < end ? end : start;
     /* Columns (or rows) whose centre lies in [lo, hi), within the framebuffer. */
-    const int size = xmajor ? ctx->width : ctx->height;
+    const int size = xmajor ? fb->width : fb->height;
     int first = (int)ceilf(lo - 0.5f), last = (int)ceilf(hi - 0.5f) - 1;
     if (first < 0) first = 0;
     if (last > size - 1) last = size - 1;
@@ -73,7 +75,7 @@ void ff_line_draw(const ff_context *ctx, const ff_clipvert *a, const ff_clipvert
         const float z = pa[2] + t * (pb[2] - pa[2]);
         float c[4];
         for (int ch = 0; ch < 4; ch++) c[ch] = a->color[ch] + t * (b->color[ch] - a->color[ch]);
-        if (xmajor) plot(ctx, m, n, z, c);
-        else plot(ctx, n, m, z, c);
+        if (xmajor) plot(fb, depth_test, m, n, z, c);
+        else plot(fb, depth_test, n, m, z, c);
     }
 }

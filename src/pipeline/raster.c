@@ -11,7 +11,7 @@
 ** are covered whatever the rectangle, its origin or the order of the walk,
 ** and so whatever the tiling or thread count (FF §8).
 */
-#include "internal.h"
+#include "raster.h"
 #if defined(__SSE2__)
 #include <emmintrin.h>
 #endif

@@ -20,7 +20,7 @@
 **    llvmpipe builds them: for perspective correction, planes of q = 1/w and
 **    of a * q for each attribute; depth is screen-linear.
 */
-#include "internal.h"
+#include "setup.h"
 #include "vec4.h"
 
 #include <math.h>
@@ -175,7 +175,7 @@ int ff_setup_coverage(const ff_raster_state *rs, const ff_window_vertex *w0,
     tri->attr[FF_ATTR_Q] = qz[0];
     tri->z = qz[1];
 
-    tri->texture = rs->texture;
+    tri->sampler = rs->sampler;
     tri->tex_env = rs->tex_env;
     tri->depth_test = rs->depth_test;
     return 1;

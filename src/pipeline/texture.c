@@ -18,7 +18,7 @@
 ** lambda = fastlog2(rho^2) / 2 with fastlog2(m 2^e) = e + m - 1 (exact at
 ** powers of two, up to 0.043 off between them).
 */
-#include "internal.h"
+#include "texture.h"
 #include "vec4.h"
 #include "filter.h"
 
@@ -213,10 +213,10 @@ static v4u linear4_repeat_pow2(const ff_mip_level *l, v4i i0, v4i j0, v4u wu, v4
 
 /* Level `level` has sides that are powers of two, and the texture wraps with
 ** GL_REPEAT both ways: the four-pixel filters' case. */
-static inline int repeat_pow2(const ff_texture *tex, int level)
+static inline int repeat_pow2(const ff_sampler *smp, int level)
 {
-    const ff_mip_level *l = &tex->level[level];
-    return tex->wrap_s == FF_REPEAT && tex->wrap_t == FF_REPEAT && !(l->width & (l->width - 1)) &&
+    const ff_mip_level *l = &smp->image->level[level];
+    return smp->wrap_s == FF_REPEAT && smp->wrap_t == FF_REPEAT && !(l->width & (l->width - 1)) &&
            !(l->height & (l->height - 1));
 }
 
@@ -227,11 +227,11 @@ static inline int repeat_pow2(const ff_texture *tex, int level)
 ** vector, they would stall the processor (store forwarding). Inlined by
 ** force into its two calls: as a call, its register saves cost 2 % of fill. */
 __attribute__((always_inline))
-static inline v4u sample_level4(const ff_texture *tex, int level, int linear, v4f s, v4f t,
+static inline v4u sample_level4(const ff_sampler *smp, int level, int linear, v4f s, v4f t,
                                 unsigned mask)
 {
-    const ff_mip_level *l = &tex->level[level];
-    const ff_wrap ws = tex->wrap_s, wt = tex->wrap_t;
+    const ff_mip_level *l = &smp->image->level[level];
+    const ff_wrap ws = smp->wrap_s, wt = smp->wrap_t;
     const v4f u = s * V4F((float)l->width), v = t * V4F((float)l->height);
     if (!linear) {
         /* GL §3.8.8: the texel containing (u, v). */
@@ -247,7 +247,7 @@ static inline v4u sample_level4(const ff_texture *tex, int level, int linear, v4
     const v4i i0 = u8 >> 8, j0 = v8 >> 8;      /* arithmetic: floor for negatives */
     const v4u wu = (v4u)(u8 & 255), wv = (v4u)(v8 & 255);
 #if defined(__SSE2__)
-    if (repeat_pow2(tex, level) && (mask & (mask - 1))) return linear4_repeat_pow2(l, i0, j0, wu, wv);
+    if (repeat_pow2(smp, level) && (mask & (mask - 1))) return linear4_repeat_pow2(l, i0, j0, wu, wv);
 #endif
     const v4u r = { mask & 1 ? linear_lane(l, ws, wt, i0[0], j0[0], wu[0], wv[0]) : 0,
                     mask & 2 ? linear_lane(l, ws, wt, i0[1], j0[1], wu[1], wv[1]) : 0,
@@ -265,9 +265,9 @@ typedef struct level_choice {
 
 /* rho^2 of the quad with s and t at its four pixels (lanes in quad order):
 ** derivatives in texel units, in image orientation (x = TR - TL, y = BL - TL). */
-static inline float quad_rho2(const ff_texture *tex, const float s[4], const float t[4])
+static inline float quad_rho2(const ff_sampler *smp, const float s[4], const float t[4])
 {
-    const float w0 = (float)tex->level[0].width, h0 = (float)tex->level[0].height;
+    const float w0 = (float)smp->image->level[0].width, h0 = (float)smp->image->level[0].height;
     const float ux = (s[1] - s[0]) * w0, vx = (t[1] - t[0]) * h0;
     const float uy = (s[2] - s[0]) * w0, vy = (t[2] - t[0]) * h0;
     const float rx = ux * ux + vx * vx, ry = uy * uy + vy * vy;
@@ -277,9 +277,9 @@ static inline float quad_rho2(const ff_texture *tex, const float s[4], const flo
 /* What a quad of that rho^2 samples. (Inlined by force: a call per quad
 ** costs 5 % of fill.) */
 __attribute__((always_inline))
-static inline level_choice choose_levels(const ff_texture *tex, float rho2)
+static inline level_choice choose_levels(const ff_sampler *smp, float rho2)
 {
-    level_choice c = { 0, -1, 0, tex->mag_filter == FF_LINEAR };
+    level_choice c = { 0, -1, 0, smp->mag_filter == FF_LINEAR };
     /* Magnification (lambda <= 0, c = 0): level 0 with the magnification
     ** filter. lambda > 0 exactly when rho^2 > 1 (fastlog2 is positive above
     ** 1 and nowhere else; NaN is neither), so no logarithm is needed here. */
@@ -287,8 +287,8 @@ static inline level_choice choose_levels(const ff_texture *tex, float rho2)
 
     /* Minification. */
     const float lambda = 0.5f * fast_log2(rho2);
-    const int qmax = tex->level_count - 1;
-    const ff_filter f = tex->min_filter;
+    const int qmax = smp->image->level_count - 1;
+    const ff_filter f = smp->min_filter;
     c.linear = f == FF_LINEAR || f == FF_LINEAR_MIPMAP_NEAREST || f == FF_LINEAR_MIPMAP_LINEAR;
     if (f == FF_NEAREST_MIPMAP_NEAREST || f == FF_LINEAR_MIPMAP_NEAREST) {
         /* GL §3.8.8: d = ceil(lambda + 1/2) - 1, clamped to the chain. */
@@ -308,20 +308,20 @@ static inline level_choice choose_levels(const ff_texture *tex, float rho2)
 }
 
 /* The quad sampled at the levels c chose for it. */
-static v4u sample_chosen(const ff_texture *tex, level_choice c, v4f s, v4f t, unsigned mask)
+static v4u sample_chosen(const ff_sampler *smp, level_choice c, v4f s, v4f t, unsigned mask)
 {
-    const v4f ws = wrap4(s, tex->wrap_s), wt = wrap4(t, tex->wrap_t);
-    const v4u a = sample_level4(tex, c.level_a, c.linear, ws, wt, mask);
+    const v4f ws = wrap4(s, smp->wrap_s), wt = wrap4(t, smp->wrap_t);
+    const v4u a = sample_level4(smp, c.level_a, c.linear, ws, wt, mask);
     if (c.level_b < 0 || c.blend == 0) return a;
-    return ff_lerp_rgba4(a, sample_level4(tex, c.level_b, c.linear, ws, wt, mask), (unsigned)c.blend);
+    return ff_lerp_rgba4(a, sample_level4(smp, c.level_b, c.linear, ws, wt, mask), (unsigned)c.blend);
 }
 
-v4u ff_texture_sample_quad(const ff_texture *tex, v4f s, v4f t, unsigned mask)
+v4u ff_texture_sample_quad(const ff_sampler *smp, v4f s, v4f t, unsigned mask)
 {
     float sv[4], tv[4];
     memcpy(sv, &s, sizeof sv);
     memcpy(tv, &t, sizeof tv);
-    return sample_chosen(tex, choose_levels(tex, quad_rho2(tex, sv, tv)), s, t, mask);
+    return sample_chosen(smp, choose_levels(smp, quad_rho2(smp, sv, tv)), s, t, mask);
 }
 
 #if FF_WIDE
@@ -426,12 +426,12 @@ static inline int linear8_repeat_pow2(const ff_mip_level *l, __m256 s, __m256 t,
 /* The two quads at once, when they sample the same levels, bilinear, on
 ** power-of-two GL_REPEAT levels; 0 otherwise. */
 __attribute__((target("avx2")))
-static int sample_both(const ff_texture *tex, const level_choice c[2], const float s[8],
+static int sample_both(const ff_sampler *smp, const level_choice c[2], const float s[8],
                        const float t[8], uint32_t out[8])
 {
     const level_choice ca = c[0], cb = c[1];
     if (!ca.linear || !cb.linear || ca.level_a != cb.level_a || ca.level_b != cb.level_b ||
-        !repeat_pow2(tex, ca.level_a) || (ca.level_b >= 0 && !repeat_pow2(tex, ca.level_b)))
+        !repeat_pow2(smp, ca.level_a) || (ca.level_b >= 0 && !repeat_pow2(smp, ca.level_b)))
         return 0;
     /* wrap4 (GL_REPEAT): s - floor(s), floor by rounding down (roundps, floorf exactly). */
     const __m256 s8 = _mm256_loadu_ps(s), t8 = _mm256_loadu_ps(t);
@@ -440,9 +440,9 @@ static int sample_both(const ff_texture *tex, const level_choice c[2], const flo
     const __m256 wt = _mm256_sub_ps(t8, _mm256_round_ps(t8, DOWN));
 #undef DOWN
     __m256i a, b;
-    if (!linear8_repeat_pow2(&tex->level[ca.level_a], ws, wt, &a)) return 0;
+    if (!linear8_repeat_pow2(&smp->image->level[ca.level_a], ws, wt, &a)) return 0;
     if (ca.level_b >= 0 && (ca.blend || cb.blend)) {
-        if (!linear8_repeat_pow2(&tex->level[ca.level_b], ws, wt, &b)) return 0;
+        if (!linear8_repeat_pow2(&smp->image->level[ca.level_b], ws, wt, &b)) return 0;
         /* ff_lerp_rgba4 of each quad with its own weight (a weight of 0
         ** gives a exactly, as leaving the lerp out does). */
         const short wa = (short)ca.blend, wb = (short)cb.blend;
@@ -458,7 +458,7 @@ static int sample_both(const ff_texture *tex, const level_choice c[2], const flo
 }
 
 /* The two quads one by one, at the levels chosen. */
-static void sample_each(const ff_texture *tex, const level_choice c[2], const float s[8],
+static void sample_each(const ff_sampler *smp, const level_choice c[2], const float s[8],
                         const float t[8], unsigned mask_a, unsigned mask_b, uint32_t out[8])
 {
     v4f sa, ta, sb, tb;
@@ -466,8 +466,8 @@ static void sample_each(const ff_texture *tex, const level_choice c[2], const fl
     memcpy(&ta, t, sizeof ta);
     memcpy(&sb, s + 4, sizeof sb);
     memcpy(&tb, t + 4, sizeof tb);
-    const v4u a = sample_chosen(tex, c[0], sa, ta, mask_a);
-    const v4u b = sample_chosen(tex, c[1], sb, tb, mask_b);
+    const v4u a = sample_chosen(smp, c[0], sa, ta, mask_a);
+    const v4u b = sample_chosen(smp, c[1], sb, tb, mask_b);
     memcpy(out, &a, sizeof a);
     memcpy(out + 4, &b, sizeof b);
 }
@@ -476,11 +476,11 @@ static void sample_each(const ff_texture *tex, const level_choice c[2], const fl
 ** each by the same operations as there, and the greater of x and y as its
 ** `rx > ry ? rx : ry`, which is maxps. */
 __attribute__((target("avx2")))
-static inline void quad_rho2_both(const ff_texture *tex, const float s[8], const float t[8],
+static inline void quad_rho2_both(const ff_sampler *smp, const float s[8], const float t[8],
                                   float *rho2_a, float *rho2_b)
 {
-    const __m128 w0 = _mm_set1_ps((float)tex->level[0].width);
-    const __m128 h0 = _mm_set1_ps((float)tex->level[0].height);
+    const __m128 w0 = _mm_set1_ps((float)smp->image->level[0].width);
+    const __m128 h0 = _mm_set1_ps((float)smp->image->level[0].height);
     const __m128 s1 = _mm_setr_ps(s[1], s[2], s[5], s[6]), s0 = _mm_setr_ps(s[0], s[0], s[4], s[4]);
     const __m128 t1 = _mm_setr_ps(t[1], t[2], t[5], t[6]), t0 = _mm_setr_ps(t[0], t[0], t[4], t[4]);
     const __m128 u = _mm_mul_ps(_mm_sub_ps(s1, s0), w0), v = _mm_mul_ps(_mm_sub_ps(t1, t0), h0);
@@ -491,21 +491,21 @@ static inline void quad_rho2_both(const ff_texture *tex, const float s[8], const
 }
 
 __attribute__((target("avx2")))
-void ff_texture_sample_quads2(const ff_texture *tex, const float s[8], const float t[8],
+void ff_texture_sample_quads2(const ff_sampler *smp, const float s[8], const float t[8],
                               unsigned mask_a, unsigned mask_b, uint32_t out[8])
 {
     float rho2_a, rho2_b;
-    quad_rho2_both(tex, s, t, &rho2_a, &rho2_b);
+    quad_rho2_both(smp, s, t, &rho2_a, &rho2_b);
     level_choice c[2];
     if (!(rho2_a > 1.0f) && !(rho2_b > 1.0f)) {
         /* Both magnified (the common case of a near surface): level 0, as
         ** choose_levels gives; settled once for both, 0.7 % of fill. */
-        c[0] = c[1] = (level_choice){ 0, -1, 0, tex->mag_filter == FF_LINEAR };
+        c[0] = c[1] = (level_choice){ 0, -1, 0, smp->mag_filter == FF_LINEAR };
     } else {
-        c[0] = choose_levels(tex, rho2_a);
-        c[1] = choose_levels(tex, rho2_b);
+        c[0] = choose_levels(smp, rho2_a);
+        c[1] = choose_levels(smp, rho2_b);
     }
-    if (!sample_both(tex, c, s, t, out)) sample_each(tex, c, s, t, mask_a, mask_b, out);
+    if (!sample_both(smp, c, s, t, out)) sample_each(smp, c, s, t, mask_a, mask_b, out);
 }
 #endif
 

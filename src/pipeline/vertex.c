@@ -6,28 +6,15 @@
 ** and transforms positions by it; lighting uses the eye-space position
 ** modelview * v. We do the same, so clip coordinates round as Mesa's do.
 */
-#include "internal.h"
+#include "vertex.h"
 
 #include <string.h>
 
-void ff_vertex_begin(const ff_context *ctx, ff_vertex_state *vs)
+void ff_vertex_prepare(ff_vertex_state *vs, const ff_mat4 *modelview, const ff_mat4 *projection)
 {
-    ff_raster_state *rs = &vs->raster;
-    rs->width = ctx->width;
-    rs->height = ctx->height;
-    rs->cull_face = ctx->cull_face;
-    rs->depth_test = ctx->depth_test;
-    rs->texture = ctx->texture_2d && ctx->bound_texture ? ctx->textures[ctx->bound_texture - 1] : NULL;
-    rs->tex_env = ctx->tex_env;
-    vs->modelview = *ff_get_matrix(ctx, FF_MODELVIEW);
-    ff_mat4_mul(&vs->mvp, ff_get_matrix(ctx, FF_PROJECTION), &vs->modelview);
-    vs->lighting = ctx->lighting;
-    vs->normalize = ctx->normalize;
-    memcpy(vs->current_color, ctx->current_color, sizeof vs->current_color);
-    if (vs->lighting) {
-        ff_mat4_normal_matrix(&vs->modelview, vs->normal_matrix);
-        ff_light_begin(ctx, vs);
-    }
+    vs->modelview = *modelview;
+    ff_mat4_mul(&vs->mvp, projection, &vs->modelview);
+    if (vs->lighting) ff_mat4_normal_matrix(&vs->modelview, vs->normal_matrix);
 }
 
 void ff_vertex_position(const ff_vertex_state *vs, const float pos[3], float clip[4])
@@ -63,7 +50,7 @@ void ff_vertex_shade(const ff_vertex_state *vs, const float pos[3], const float 
     float v[3] = { eye[0], eye[1], eye[2] };
     if (eye[3] != 1.0f && eye[3] != 0.0f)
         for (int r = 0; r < 3; r++) v[r] = eye[r] / eye[3];
-    ff_light_vertex(vs, v, ne, out->color);
+    ff_light_vertex(&vs->lit, v, ne, out->color);
 }
 
 void ff_vertex_run(const ff_vertex_state *vs, const float pos[3], const float *nrm,

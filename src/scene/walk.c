@@ -377,7 +377,7 @@ void ff_scene_default_camera(const ff_scene *scene, double t, double aspect, ff_
     /* A three-quarter view from above, far enough for the bounding sphere
     ** to fit the narrower of the two fields of view. */
     const double fov = 60;
-    double half = fov * 0.5 * 3.14159265358979323846 / 180;
+    double half = fov * 0.5 * FF_PI / 180;
     if (aspect < 1) half = atan(tan(half) * aspect);
     const double dist = radius / sin(half) * 1.05;
     const double dir[3] = { 0.5773502691896258, 0.4618802153517006, 0.6735753140545634 };

@@ -2,6 +2,7 @@
 ** grid.c: parametric surfaces to triangle lists (see grid.h).
 */
 #include "grid.h"
+#include "ff_math.h"
 
 #include <math.h>
 #include "ff_shapes.h"
@@ -80,7 +81,7 @@ void shape_turn(double turns, double *s, double *c)
         *c = qc[k];
         return;
     }
-    double a = 2.0 * 3.14159265358979323846 * f;
+    double a = 2.0 * FF_PI * f;
     *s = sin(a);
     *c = cos(a);
 }

@@ -1,0 +1,36 @@
+/*
+** fragment.h: the fragment stage: the covered pixels of a block shaded
+** (colour, texels), depth-tested and written (fragment.c; FF §5, §6, §7).
+*/
+#ifndef FF_PIPELINE_FRAGMENT_H
+#define FF_PIPELINE_FRAGMENT_H
+
+#include "stages.h"
+
+/* Where, and how, one thread draws one tile. */
+typedef struct ff_fragment_target {
+    int width, height;
+    uint32_t *color, *depth;
+    /* The tile drawn: its stale cells (bin.c; 0 when none can be), a copy
+    ** kept here while the tile is drawn and stored back after (the masks
+    ** of neighbouring tiles, drawn by other threads, share a cache line),
+    ** and its top-left pixel. */
+    uint64_t stale;
+    int tile_x0, tile_y0;
+    uint32_t clear_rgba;
+    /* Whole 8x8 blocks depth-tested at once with some pixel written:
+    ** counted for the tile's depth bound (depth_bound.c). */
+    uint32_t blocks_written;
+    int wide;                   /* shade two quads at once (AVX2; FF_WIDE in texture.h) */
+} ff_fragment_target;
+
+/* The ff_block_fn (raster.h) that shades and writes pixels into an
+** ff_fragment_target. */
+void ff_fragment_block(void *target, const ff_tri *tri, int bx, int by, uint64_t covered);
+
+/* Clears those of `cells` (bits as in the target's stale) of t's tile that
+** are stale, to the clear colour and FF_DEPTH_FAR, and marks them clean:
+** by the thread drawing the tile, just before it draws there. */
+void ff_fragment_clear_cells(ff_fragment_target *t, uint64_t cells);
+
+#endif

@@ -181,6 +181,8 @@ test check: $(TEST_BIN) $(BUILD)/generator $(BUILD)/render-frame $(CONFORMANCE) 
 	tail -n 2 $(BUILD)/texture-bytes.log; \
 	echo "== golden frames"; \
 	sh tests/golden.sh $(BUILD) || failed=$$((failed + 1)); \
+	echo "== the pipeline's structure: no circles (tests/structure.sh)"; \
+	sh tests/structure.sh $(BUILD) || failed=$$((failed + 1)); \
 	echo "== options: --help, man pages and README agree (tests/options.sh)"; \
 	sh tests/options.sh $(BUILD) || failed=$$((failed + 1)); \
 	echo "== frame sequences and shards (tests/frames.sh)"; \

@@ -768,7 +768,8 @@ static ff_context *textured_context(int w, int h, int threads, const uint8_t *te
 }
 
 /* Triangles queued before a texture's filter changes are drawn with the
-** filter they were queued with: as if each draw call were drawn at once. */
+** filter they were queued with, as if each draw call were drawn at once:
+** each draw call takes a copy of the sampler state (stages.h, ff_sampler). */
 static void test_texture_change_waits(void **state)
 {
     (void)state;

@@ -24,7 +24,8 @@
 ** no two files call each other. state.c holds the context's GL state and
 ** is read only at a draw call, through one snapshot (ff_vertex_state), so
 ** a draw call can be processed later, on any thread, with nothing that
-** refers back to the context.
+** refers back to the context. tests/structure.sh (make test) reads the
+** objects' symbols and the includes and fails on any circle.
 */
 #ifndef FF_PIPELINE_STAGES_H
 #define FF_PIPELINE_STAGES_H

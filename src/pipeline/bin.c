@@ -66,7 +66,7 @@ int ff_bins_init(ff_bins *b, ff_framebuffer fb, int wide)
 {
     memset(b, 0, sizeof *b);
     b->fb = fb;
-    b->wide = wide;
+    b->block = ff_fragment_kernel(wide);
     b->tiles_x = (fb.width + FF_TILE - 1) / FF_TILE;
     b->tiles_y = (fb.height + FF_TILE - 1) / FF_TILE;
     const size_t tiles = (size_t)b->tiles_x * (size_t)b->tiles_y;
@@ -104,7 +104,7 @@ static int compare_u64(const void *a, const void *b)
 static ff_fragment_target target_of(const ff_bins *b)
 {
     return (ff_fragment_target){ b->fb.width, b->fb.height, b->fb.color, b->fb.depth, 0, 0, 0,
-                                 b->clear_rgba, 0, b->wide };
+                                 b->clear_rgba, 0 };
 }
 
 static flush_job job_of(const ff_bins *b, const ff_bin_set *set)
@@ -203,7 +203,7 @@ static void raster_tile(const flush_job *job, int item)
         const ff_tri *tri = list->tri[i];
         if (tri->depth_test && hidden_in_tile(tri, &rect, &job->depth_max[tile], &target))
             continue;
-        ff_raster_triangle(tri, &rect, ff_fragment_block, &target);
+        ff_raster_triangle(tri, &rect, job->bins->block, &target);
     }
     job->blocks_written[tile] = target.blocks_written;
     job->stale[tile] = target.stale;
@@ -332,7 +332,7 @@ static void queue(ff_bins *b, const ff_tri *tri)
                 ff_bins_settle(b);
                 ff_fragment_target target = target_of(b);
                 ff_rect all = { 0, 0, b->fb.width, b->fb.height };
-                ff_raster_triangle(&copy, &all, ff_fragment_block, &target);
+                ff_raster_triangle(&copy, &all, b->block, &target);
                 return;
             }
 }

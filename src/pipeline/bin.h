@@ -8,6 +8,7 @@
 #define FF_PIPELINE_BIN_H
 
 #include <stddef.h>
+#include "raster.h"
 #include "stages.h"
 
 #define FF_BIN_CAPACITY 16384   /* triangles a set holds before it is flushed */
@@ -32,7 +33,7 @@ struct ff_workers;
 typedef struct ff_bins {
     ff_framebuffer fb;
     struct ff_workers *workers; /* NULL: drawn on the caller, at once */
-    int wide;                   /* the fragment stage's two-quad path (fragment.h) */
+    ff_block_fn block;          /* the fragment kernel, chosen once (ff_fragment_kernel) */
     ff_bin_set set[2];
     int filling;                /* set[filling] takes new triangles */
     struct ff_flush_job *job;   /* per set: what drawing it works from (bin.c) */
@@ -57,7 +58,8 @@ typedef struct ff_bins {
 } ff_bins;
 
 /* Bins for fb (which they do not own); wide chooses the fragment stage's
-** two-quad kernels. -1 when out of memory (ff_bins_free still safe). */
+** two-quad kernel (ff_fragment_kernel). -1 when out of memory (ff_bins_free
+** still safe). */
 int ff_bins_init(ff_bins *b, ff_framebuffer fb, int wide);
 void ff_bins_free(ff_bins *b);
 /* The threads that draw the tiles from now on (NULL: none); what is queued

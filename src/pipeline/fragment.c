@@ -371,7 +371,10 @@ static inline uint64_t cells_under(const ff_fragment_target *t, int bx, int by)
     return cells << (FF_CELLS_X * cy);
 }
 
-void ff_fragment_block(void *target, const ff_tri *tri, int bx, int by, uint64_t covered)
+/* One block, with the two-quad path (wide) or without: a constant in each
+** of the two kernels below, so each is compiled with its own path alone. */
+static inline void fragment_block(void *target, const ff_tri *tri, int bx, int by,
+                                  uint64_t covered, const int wide)
 {
     ff_fragment_target *t = target;
     if (t->stale) {
@@ -403,7 +406,7 @@ void ff_fragment_block(void *target, const ff_tri *tri, int bx, int by, uint64_t
     ** pixels to shade, and the others as they come, each waiting for the
     ** next. Each quad's values come from its own position alone, so the
     ** pairing changes no bit. */
-    const int paired = t->wide && tri->sampler.image != NULL;
+    const int paired = wide && tri->sampler.image != NULL;
     quad_at waiting = { 0, 0, 0, 0 };
 #endif
     /* Every quad of the block in the buffer (so in the tile drawn). */
@@ -450,4 +453,27 @@ void ff_fragment_block(void *target, const ff_tri *tri, int bx, int by, uint64_t
 #if FF_WIDE
     if (waiting.mask) shade(t, tri, &qp, &waiting);
 #endif
+}
+
+/* ---- the kernels, chosen once ------------------------------------------------ */
+
+void ff_fragment_block(void *target, const ff_tri *tri, int bx, int by, uint64_t covered)
+{
+    fragment_block(target, tri, bx, by, covered, 0);
+}
+
+#if FF_WIDE
+static void fragment_block_wide(void *target, const ff_tri *tri, int bx, int by, uint64_t covered)
+{
+    fragment_block(target, tri, bx, by, covered, 1);
+}
+#endif
+
+ff_block_fn ff_fragment_kernel(int wide)
+{
+#if FF_WIDE
+    if (wide) return fragment_block_wide;
+#endif
+    (void)wide;
+    return ff_fragment_block;
 }

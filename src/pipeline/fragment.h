@@ -5,6 +5,7 @@
 #ifndef FF_PIPELINE_FRAGMENT_H
 #define FF_PIPELINE_FRAGMENT_H
 
+#include "raster.h"
 #include "stages.h"
 
 /* Where, and how, one thread draws one tile. */
@@ -21,12 +22,18 @@ typedef struct ff_fragment_target {
     /* Whole 8x8 blocks depth-tested at once with some pixel written:
     ** counted for the tile's depth bound (depth_bound.c). */
     uint32_t blocks_written;
-    int wide;                   /* shade two quads at once (AVX2; FF_WIDE in texture.h) */
 } ff_fragment_target;
 
 /* The ff_block_fn (raster.h) that shades and writes pixels into an
-** ff_fragment_target. */
+** ff_fragment_target, a quad at a time: the portable and SSE2 kernel. */
 void ff_fragment_block(void *target, const ff_tri *tri, int bx, int by, uint64_t covered);
+
+/* The kernel to draw with, chosen once when the context is made: with
+** wide (the processor has AVX2, and FF_SIMD=sse2 is not set), the one that
+** shades the quads of a textured block two at a time (texture.h,
+** ff_texture_sample_quads2); else ff_fragment_block. Both give the same
+** bytes (doc/simd.md lists each twin and the test that proves it). */
+ff_block_fn ff_fragment_kernel(int wide);
 
 /* Clears those of `cells` (bits as in the target's stale) of t's tile that
 ** are stale, to the clear colour and FF_DEPTH_FAR, and marks them clean:

@@ -12,6 +12,7 @@
 #include <string.h>
 
 #include "ff.h"
+#include "../io/text.h"
 #include "ff_compare.h"
 #include "ff_image.h"
 
@@ -59,20 +60,16 @@ static int usage_error(const char *what, const char *arg)
 
 static int parse_number(const char *s, double lo, double hi, double *out)
 {
-    char *end;
-    errno = 0;
-    const double v = strtod(s, &end);
-    if (end == s || *end || errno == ERANGE || !(v >= lo && v <= hi)) return -1;
+    double v;
+    if (ff__string_double(s, 0, &v) != FF__NUMBER_OK || !(v >= lo && v <= hi)) return -1;
     *out = v;
     return 0;
 }
 
 static int parse_int(const char *s, long lo, long hi, int *out)
 {
-    char *end;
-    errno = 0;
-    const long v = strtol(s, &end, 10);
-    if (end == s || *end || errno == ERANGE || v < lo || v > hi) return -1;
+    long v;
+    if (ff__string_long(s, lo, hi, &v) != FF__NUMBER_OK) return -1;
     *out = (int)v;
     return 0;
 }

@@ -16,6 +16,7 @@
 #include <sys/stat.h>
 
 #include "ff.h"
+#include "../io/text.h"
 #include "ff_mesh.h"
 #include "ff_patch.h"
 #include "ff_shapes.h"
@@ -62,10 +63,9 @@ static const char *const shape_names[] = { "plane", "box", "sphere", "cone", "cy
 /* A size: a finite number within the shapes' range. */
 static int parse_size(const char *shape, const char *what, const char *s, double *out)
 {
-    char *end;
-    errno = 0;
-    const double v = strtod(s, &end);
-    if (end == s || *end != '\0' || (!isfinite(v) && errno != ERANGE)) {
+    double v = 0;
+    const ff__number got = ff__string_double(s, 0, &v);
+    if (got == FF__NUMBER_NOT || got == FF__NUMBER_INFINITE) {
         fprintf(stderr, "generator: %s: %s '%s' is not a number\n", shape, what, s);
         return -1;
     }
@@ -73,7 +73,7 @@ static int parse_size(const char *shape, const char *what, const char *s, double
         fprintf(stderr, "generator: %s: %s must be positive, got %s\n", shape, what, s);
         return -1;
     }
-    if (errno == ERANGE || v < FF_SHAPE_MIN_SIZE || v > FF_SHAPE_MAX_SIZE) {
+    if (got != FF__NUMBER_OK || v < FF_SHAPE_MIN_SIZE || v > FF_SHAPE_MAX_SIZE) {
         fprintf(stderr, "generator: %s: %s %s is out of range (sizes are from %g to %g)\n", shape,
                 what, s, FF_SHAPE_MIN_SIZE, FF_SHAPE_MAX_SIZE);
         return -1;
@@ -84,14 +84,13 @@ static int parse_size(const char *shape, const char *what, const char *s, double
 
 static int parse_count(const char *shape, const char *what, const char *s, int max, int *out)
 {
-    char *end;
-    errno = 0;
-    const long v = strtol(s, &end, 10);
-    if (end == s || *end != '\0') {
+    long v = 0;
+    const ff__number got = ff__string_long(s, 1, max, &v);
+    if (got == FF__NUMBER_NOT) {
         fprintf(stderr, "generator: %s: %s '%s' is not a whole number\n", shape, what, s);
         return -1;
     }
-    if (errno == ERANGE || v < 1 || v > max) {
+    if (got != FF__NUMBER_OK) {
         fprintf(stderr, "generator: %s: %s must be from 1 to %d, got %s\n", shape, what, max, s);
         return -1;
     }

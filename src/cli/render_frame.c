@@ -25,6 +25,7 @@
 #include "ff_image.h"
 #include "ff_scene.h"
 #include "../io/suggest.h"
+#include "../io/text.h"
 #include "frames.h"
 #include "interrupt.h"
 #include "writer.h"
@@ -172,25 +173,19 @@ static int usage_error(const char *fmt, const char *arg)
     return 2;
 }
 
+/* Finite and representable as a float, as every number in a scene
+** (text.h); a number too small to be one is refused too. */
 static int parse_double(const char *s, double *out)
 {
-    char *end;
-    errno = 0;
-    const double v = strtod(s, &end);
-    /* Finite and representable as a float, as every number in a scene. */
-    if (end == s || *end || errno == ERANGE || !isfinite(v) || !isfinite((float)v)) return -1;
+    double v;
+    if (ff__string_double(s, 0, &v) != FF__NUMBER_OK) return -1;
     *out = v;
     return 0;
 }
 
 static int parse_long(const char *s, long lo, long hi, long *out)
 {
-    char *end;
-    errno = 0;
-    const long v = strtol(s, &end, 10);
-    if (end == s || *end || errno == ERANGE || v < lo || v > hi) return -1;
-    *out = v;
-    return 0;
+    return ff__string_long(s, lo, hi, out) == FF__NUMBER_OK ? 0 : -1;
 }
 
 static int parse_vec3(const char *s, double out[3])

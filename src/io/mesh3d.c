@@ -10,6 +10,7 @@
 #include "ff_mesh.h"
 #include "ff_file.h"
 #include "c_locale.h"
+#include "text.h"
 
 #include <errno.h>
 #include <math.h>
@@ -72,64 +73,51 @@ void ff_mesh_push(ff_mesh *m, const float pos[3], const float nrm[3], const floa
 
 /* ---- reading ---------------------------------------------------------- */
 
+/* A .3d file read line by line (text.h), with its name for messages. */
 typedef struct line_reader {
-    const char *p, *end;
-    long line;          /* number of the line last returned */
+    ff__lines lines;
     const char *name;
 } line_reader;
 
-/* Returns the next line [*b, *e) without its end-of-line characters, or 0 at
-** the end of the buffer. CR-LF files (written on Windows) read the same. */
 static int next_line(line_reader *r, const char **b, const char **e)
 {
-    if (r->p >= r->end) return 0;
-    const char *s = r->p;
-    const char *nl = memchr(s, '\n', (size_t)(r->end - s));
-    const char *t = nl ? nl : r->end;
-    r->p = nl ? nl + 1 : r->end;
-    if (t > s && t[-1] == '\r') t--;
-    r->line++;
-    *b = s;
-    *e = t;
-    return 1;
+    return ff__line_next(&r->lines, b, e);
 }
-
-static int is_space(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f'; }
 
 /* Parses exactly `want` finite numbers from one line. */
 static int parse_numbers(line_reader *r, const char *b, const char *e, float *out,
                          int want, ff_error *err)
 {
-    char tok[64];
+    const long line = r->lines.line;
     int n = 0;
     const char *p = b;
     for (;;) {
-        while (p < e && is_space(*p)) p++;
+        while (p < e && ff__is_blank(*p)) p++;
         if (p >= e) break;
         const char *s = p;
-        while (p < e && !is_space(*p)) p++;
-        size_t len = (size_t)(p - s);
+        while (p < e && !ff__is_blank(*p)) p++;
+        const size_t len = (size_t)(p - s);
         if (n == want)
-            return ff_fail_at(err, r->name, r->line, "expected %d numbers, found more", want);
-        if (len >= sizeof tok)
-            return ff_fail_at(err, r->name, r->line, "'%.20s...' is not a number", s);
-        if (memchr(s, '\0', len))
-            return ff_fail_at(err, r->name, r->line, "a NUL byte inside a number");
-        memcpy(tok, s, len);
-        tok[len] = '\0';
-        char *stop;
-        errno = 0;
-        float v = strtof(tok, &stop);
-        /* The whole token, up to its length: a NUL byte inside it ends
-        ** strtof's reading early, and must not pass for the end. */
-        if (stop != tok + len)
-            return ff_fail_at(err, r->name, r->line, "'%s' is not a number", tok);
-        if (!isfinite(v))
-            return ff_fail_at(err, r->name, r->line, "'%s' is not a finite number", tok);
+            return ff_fail_at(err, r->name, line, "expected %d numbers, found more", want);
+        float v;
+        switch (ff__token_float(s, len, &v)) {
+        case FF__NUMBER_OK:
+        case FF__NUMBER_UNDERFLOW:
+            break;
+        case FF__NUMBER_TOO_LONG:
+            return ff_fail_at(err, r->name, line, "'%.20s...' is not a number", s);
+        case FF__NUMBER_NUL:
+            return ff_fail_at(err, r->name, line, "a NUL byte inside a number");
+        case FF__NUMBER_NOT:
+            return ff_fail_at(err, r->name, line, "'%.*s' is not a number", (int)len, s);
+        case FF__NUMBER_INFINITE:
+        case FF__NUMBER_OVERFLOW:
+            return ff_fail_at(err, r->name, line, "'%.*s' is not a finite number", (int)len, s);
+        }
         out[n++] = v;
     }
     if (n != want)
-        return ff_fail_at(err, r->name, r->line, "expected %d numbers, found %d", want, n);
+        return ff_fail_at(err, r->name, line, "expected %d numbers, found %d", want, n);
     return 0;
 }
 
@@ -137,10 +125,10 @@ static int count_tokens(const char *b, const char *e)
 {
     int n = 0;
     while (b < e) {
-        while (b < e && is_space(*b)) b++;
+        while (b < e && ff__is_blank(*b)) b++;
         if (b >= e) break;
         n++;
-        while (b < e && !is_space(*b)) b++;
+        while (b < e && !ff__is_blank(*b)) b++;
     }
     return n;
 }
@@ -149,7 +137,7 @@ static int read_buffer(ff_mesh *m, const char *data, size_t size,
                         const char *name, ff_error *err)
 {
     ff_mesh_init(m, 0);
-    line_reader r = { data, data + size, 0, name };
+    line_reader r = { ff__lines_of(data, size), name };
     const char *b, *e;
     if (!next_line(&r, &b, &e))
         return ff_fail_at(err, name, 1, "empty file: expected the vertex count");
@@ -157,8 +145,8 @@ static int read_buffer(ff_mesh *m, const char *data, size_t size,
     /* Header: one non-negative integer. */
     char tok[32];
     size_t len = (size_t)(e - b);
-    while (len && is_space(b[len - 1])) len--;
-    while (len && is_space(*b)) { b++; len--; }
+    while (len && ff__is_blank(b[len - 1])) len--;
+    while (len && ff__is_blank(*b)) { b++; len--; }
     if (len == 0)
         return ff_fail_at(err, name, 1, "expected the vertex count");
     if (len >= sizeof tok)
@@ -184,7 +172,7 @@ static int read_buffer(ff_mesh *m, const char *data, size_t size,
         return ff_fail_at(err, name, 1, "vertex count %llu is not a multiple of 3", n);
     /* Each vertex needs at least "0 0 0\n" (the last one perhaps without its
     ** newline): refuse a count the file cannot hold before allocating. */
-    size_t rest = (size_t)(r.end - r.p);
+    size_t rest = (size_t)(r.lines.end - r.lines.p);
     if (n > (rest + 1) / 6)
         return ff_fail_at(err, name, 1, "vertex count %llu is more than the file can hold "
                           "(%zu bytes follow)", n, rest);
@@ -220,14 +208,14 @@ static int read_buffer(ff_mesh *m, const char *data, size_t size,
     /* Only blank lines may follow the last vertex. */
     while (next_line(&r, &b, &e))
         if (count_tokens(b, e) != 0) {
-            ff_fail_at(err, name, r.line, "unexpected data after the %llu vertices the header "
+            ff_fail_at(err, name, r.lines.line, "unexpected data after the %llu vertices the header "
                        "announced", n);
             goto fail;
         }
     return 0;
 
 truncated:
-    ff_fail_at(err, name, r.line + 1, "file ends early: the header announced %llu vertices", n);
+    ff_fail_at(err, name, r.lines.line + 1, "file ends early: the header announced %llu vertices", n);
 fail:
     ff_mesh_free(m);
     ff_mesh_init(m, 0);

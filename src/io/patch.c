@@ -9,78 +9,73 @@
 #include "ff_patch.h"
 #include "ff_file.h"
 #include "c_locale.h"
+#include "text.h"
 
 #include <errno.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
+/* A patch file read line by line (text.h), with its name for messages. */
 typedef struct reader {
-    const char *p, *end, *name;
-    long line;
+    ff__lines lines;
+    const char *name;
 } reader;
 
+/* The next line that is not blank: several published copies of
+** teapot.patch have blank lines. */
 static int next_line(reader *r, const char **b, const char **e)
 {
-    /* Skips blank lines: several published copies of teapot.patch have them. */
-    for (;;) {
-        if (r->p >= r->end) return 0;
-        const char *s = r->p;
-        const char *nl = memchr(s, '\n', (size_t)(r->end - s));
-        const char *t = nl ? nl : r->end;
-        r->p = nl ? nl + 1 : r->end;
-        r->line++;
-        const char *q = s;
-        while (q < t && (*q == ' ' || *q == '\t' || *q == '\r')) q++;
-        if (q < t) {
-            *b = s;
-            *e = t;
-            return 1;
-        }
-    }
+    return ff__line_next_filled(&r->lines, b, e);
 }
 
-/* Splits a line at commas and white space into exactly `want` numbers. */
+/* Splits a line at commas and blanks into exactly `want` numbers. */
 static int parse_line(reader *r, const char *b, const char *e, double *out, int want,
                       int integers, ff_error *err)
 {
+    const long line = r->lines.line;
     int n = 0;
     const char *p = b;
     for (;;) {
-        while (p < e && (*p == ' ' || *p == '\t' || *p == '\r')) p++;
+        while (p < e && ff__is_blank(*p)) p++;
         if (p >= e) break;
         if (n > 0) {
             if (*p != ',')
-                return ff_fail_at(err, r->name, r->line, "expected ',' between numbers");
+                return ff_fail_at(err, r->name, line, "expected ',' between numbers");
             p++;
-            while (p < e && (*p == ' ' || *p == '\t' || *p == '\r')) p++;
+            while (p < e && ff__is_blank(*p)) p++;
         }
         const char *s = p;
-        while (p < e && *p != ',' && *p != ' ' && *p != '\t' && *p != '\r') p++;
-        char tok[64];
-        size_t len = (size_t)(p - s);
+        while (p < e && *p != ',' && !ff__is_blank(*p)) p++;
+        const size_t len = (size_t)(p - s);
         if (len == 0)
-            return ff_fail_at(err, r->name, r->line, "missing number after ','");
-        if (len >= sizeof tok)
-            return ff_fail_at(err, r->name, r->line, "'%.20s...' is not a number", s);
+            return ff_fail_at(err, r->name, line, "missing number after ','");
+        if (len >= 64)
+            return ff_fail_at(err, r->name, line, "'%.20s...' is not a number", s);
         if (n == want)
-            return ff_fail_at(err, r->name, r->line, "expected %d numbers, found more", want);
-        if (memchr(s, '\0', len))
-            return ff_fail_at(err, r->name, r->line, "a NUL byte inside a number");
-        memcpy(tok, s, len);
-        tok[len] = '\0';
-        char *stop;
-        double v = integers ? (double)strtoul(tok, &stop, 10) : strtod(tok, &stop);
-        /* The whole token (a NUL byte inside it must not pass for its end). */
-        if (stop == tok || stop != tok + len || (integers && (tok[0] < '0' || tok[0] > '9')))
-            return ff_fail_at(err, r->name, r->line, "'%s' is not a %s", tok,
+            return ff_fail_at(err, r->name, line, "expected %d numbers, found more", want);
+        double v = 0;
+        unsigned long whole = 0;
+        const ff__number got = integers ? ff__token_whole(s, len, &whole) : ff__token_double(s, len, &v);
+        if (integers) v = (double)whole;
+        switch (got) {
+        case FF__NUMBER_OK:
+        case FF__NUMBER_UNDERFLOW:
+            break;
+        case FF__NUMBER_NUL:
+            return ff_fail_at(err, r->name, line, "a NUL byte inside a number");
+        case FF__NUMBER_TOO_LONG:       /* (refused above, with the token's start) */
+        case FF__NUMBER_NOT:
+            return ff_fail_at(err, r->name, line, "'%.*s' is not a %s", (int)len, s,
                               integers ? "whole number" : "number");
-        if (!isfinite(v) || (!integers && !isfinite((float)v)))
-            return ff_fail_at(err, r->name, r->line, "'%s' is not a finite number", tok);
+        case FF__NUMBER_INFINITE:
+        case FF__NUMBER_OVERFLOW:
+            return ff_fail_at(err, r->name, line, "'%.*s' is not a finite number", (int)len, s);
+        }
         out[n++] = v;
     }
     if (n != want)
-        return ff_fail_at(err, r->name, r->line, "expected %d numbers, found %d", want, n);
+        return ff_fail_at(err, r->name, line, "expected %d numbers, found %d", want, n);
     return 0;
 }
 
@@ -90,14 +85,14 @@ static int read_count(reader *r, const char *what, double limit, size_t min_byte
     const char *b, *e;
     double v;
     if (!next_line(r, &b, &e))
-        return ff_fail_at(err, r->name, r->line + 1, "file ends early: expected the %s", what);
+        return ff_fail_at(err, r->name, r->lines.line + 1, "file ends early: expected the %s", what);
     if (parse_line(r, b, e, &v, 1, 1, err) != 0) return -1;
     if (v > limit)
-        return ff_fail_at(err, r->name, r->line, "%s %.0f exceeds the limit of %.0f",
+        return ff_fail_at(err, r->name, r->lines.line, "%s %.0f exceeds the limit of %.0f",
                           what, v, limit);
-    size_t rest = (size_t)(r->end - r->p);
+    size_t rest = (size_t)(r->lines.end - r->lines.p);
     if (v > (double)(rest / min_bytes_each))
-        return ff_fail_at(err, r->name, r->line, "%s %.0f is more than the file can hold",
+        return ff_fail_at(err, r->name, r->lines.line, "%s %.0f is more than the file can hold",
                           what, v);
     *out = (size_t)v;
     return 0;
@@ -114,7 +109,7 @@ static int read_buffer(ff_patch_set *ps, const char *data, size_t size, const ch
                          ff_error *err)
 {
     memset(ps, 0, sizeof *ps);
-    reader r = { data, data + size, name, 0 };
+    reader r = { ff__lines_of(data, size), name };
     const char *b, *e;
     double v[16];
     long first_patch_line = 0;
@@ -135,16 +130,16 @@ static int read_buffer(ff_patch_set *ps, const char *data, size_t size, const ch
     if (read_count(&r, "patch count", FF_PATCH_MAX_PATCHES, 31, &ps->patch_count, err))
         return -1;
     if (ps->patch_count == 0)
-        return ff_fail_at(err, name, r.line, "the file has no patches");
+        return ff_fail_at(err, name, r.lines.line, "the file has no patches");
     ps->indices = malloc(ps->patch_count * 16 * sizeof *ps->indices);
     if (!ps->indices) goto oom;
     for (size_t i = 0; i < ps->patch_count; i++) {
         if (!next_line(&r, &b, &e)) {
-            ff_fail_at(err, name, r.line + 1, "file ends early: expected patch %zu of %zu",
+            ff_fail_at(err, name, r.lines.line + 1, "file ends early: expected patch %zu of %zu",
                        i + 1, ps->patch_count);
             goto fail;
         }
-        if (i == 0) first_patch_line = r.line;
+        if (i == 0) first_patch_line = r.lines.line;
         if (parse_line(&r, b, e, v, 16, 1, err)) goto fail;
         for (int k = 0; k < 16; k++) ps->indices[16 * i + k] = v[k] > 4e9 ? 4000000000u
                                                                           : (unsigned)v[k];
@@ -155,7 +150,7 @@ static int read_buffer(ff_patch_set *ps, const char *data, size_t size, const ch
     if (!ps->points) goto oom;
     for (size_t i = 0; i < ps->point_count; i++) {
         if (!next_line(&r, &b, &e)) {
-            ff_fail_at(err, name, r.line + 1,
+            ff_fail_at(err, name, r.lines.line + 1,
                        "file ends early: expected control point %zu of %zu", i + 1,
                        ps->point_count);
             goto fail;
@@ -164,7 +159,7 @@ static int read_buffer(ff_patch_set *ps, const char *data, size_t size, const ch
         for (int k = 0; k < 3; k++) ps->points[3 * i + k] = (float)v[k];
     }
     if (next_line(&r, &b, &e)) {
-        ff_fail_at(err, name, r.line, "unexpected data after the last control point");
+        ff_fail_at(err, name, r.lines.line, "unexpected data after the last control point");
         goto fail;
     }
     for (size_t i = 0; i < 16 * ps->patch_count; i++)

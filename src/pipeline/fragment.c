@@ -376,6 +376,7 @@ static inline uint64_t cells_under(const ff_fragment_target *t, int bx, int by)
 static inline void fragment_block(void *target, const ff_tri *tri, int bx, int by,
                                   uint64_t covered, const int wide)
 {
+    (void)wide;                 /* (no two-quad path without FF_WIDE) */
     ff_fragment_target *t = target;
     if (t->stale) {
         const uint64_t cells = cells_under(t, bx, by);

@@ -1,6 +1,13 @@
 /*
 ** loader.h: what the two dialect readers share (internal to src/scene/).
 **
+** The files: loader.c parses the XML and picks the dialect; ld_world.c
+** (root <world>) and ld_scene.c (root <scene>) read one dialect each;
+** ld_read.c has the helpers for elements, attributes, numbers, lights and
+** transforms; ld_files.c finds and loads the models and textures; scene.c
+** frees a scene. Internal names start with ld_; the public API is
+** ff_scene.h's.
+**
 ** Every message has the form "FILE:LINE: <element>: what is wrong". Element
 ** and attribute names are matched without regard to case, as the files in
 ** the wild spell them every way (posx/posX, x/X, True/true).
@@ -106,7 +113,7 @@ int ld_scale(loader *ld, const xmlNode *node, ff_transform *t);
 /* Checks that a group has at most one transform of each kind. */
 int ld_one_of_each(loader *ld, const ff_group *g);
 
-int ff_load_world(loader *ld, const xmlNode *root);
-int ff_load_scene(loader *ld, const xmlNode *root);
+int ld_read_world(loader *ld, const xmlNode *root);
+int ld_read_scene(loader *ld, const xmlNode *root);
 
 #endif

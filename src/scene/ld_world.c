@@ -1,5 +1,5 @@
 /*
-** load_world.c: the newer dialect, root <world> (render-contract section 6).
+** ld_world.c: the newer dialect, root <world> (render-contract section 6).
 **
 **   <world>
 **     <window width height/>
@@ -255,7 +255,7 @@ static int read_light(loader *ld, const xmlNode *node, ff_light_desc *l)
     return 0;
 }
 
-int ff_load_world(loader *ld, const xmlNode *root)
+int ld_read_world(loader *ld, const xmlNode *root)
 {
     ff_scene *s = ld->scene;
     ff_camera_desc *cam = &s->camera;

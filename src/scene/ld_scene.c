@@ -1,5 +1,5 @@
 /*
-** load_scene.c: the older dialect, root <scene> (render-contract section 6).
+** ld_scene.c: the older dialect, root <scene> (render-contract section 6).
 **
 **   <scene>
 **     <lights> <light type="POINT|DIRECTIONAL|SPOT" posX posY posZ dirX ... /> </lights>
@@ -208,7 +208,7 @@ static int read_group(loader *ld, const xmlNode *node, ff_group *g)
     return ld_one_of_each(ld, g);
 }
 
-int ff_load_scene(loader *ld, const xmlNode *root)
+int ld_read_scene(loader *ld, const xmlNode *root)
 {
     ff_scene *s = ld->scene;
     LD_EACH(ld, c, root) {

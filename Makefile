@@ -61,6 +61,7 @@ $(BUILD)/%.o: %.c | $(BUILD)/config.mk
 # again, 2 % slower on fill. Only with the default CFLAGS: a level the user
 # chose is never overridden.
 HOT_OBJ := $(BUILD)/src/io/png.o $(addprefix $(BUILD)/src/pipeline/,vertex_cache.o batch.o draw.o \
+             fragment_avx2.o \
              readback.o raster.o fragment.o setup.o light.o \
              vertex.o clip.o bin.o)
 ifeq ($(origin CFLAGS),file)

@@ -49,11 +49,17 @@ else
 fi
 
 # Every .c has a header of its own or is a named exception: the API files
-# that define ff.h's functions.
+# that define ff.h's functions, and the AVX2 twins (X_avx2.c), declared in
+# their stage's X.h or X_quad.h beside the original (doc/simd.md).
+missing=0
 for c in src/pipeline/*.c; do
     b=$(basename "$c" .c)
     case $b in context|state|draw|readback|gl_table) continue ;; esac
-    [ -f "src/pipeline/$b.h" ] || bad "src/pipeline/$b.c has no header of its own"
+    case $b in *_avx2)
+        [ -f "src/pipeline/${b%_avx2}.h" ] || { bad "$c: no ${b%_avx2}.h for its original"; missing=1; }
+        continue ;;
+    esac
+    [ -f "src/pipeline/$b.h" ] || { bad "src/pipeline/$b.c has no header of its own"; missing=1; }
 done
-ok "each stage file has its header"
+[ $missing -eq 0 ] && ok "each stage file has its header"
 report_end

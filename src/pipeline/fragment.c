@@ -13,166 +13,15 @@
 ** rounded to 8 bits as Mesa does.
 **
 ** Where the processor has AVX2, the quads of a textured triangle's block are
-** shaded two at a time (shade2, texture.c's ff_texture_sample_quads2),
+** shaded two at a time (fragment_avx2.c, texture_avx2.c),
 ** each in one half of 256-bit registers, by the same operations lane for
 ** lane: a frame is the same bytes on any x86-64 (make check-narrow).
 */
 #include "fragment.h"
+#include "fragment_quad.h"
 #include "raster.h"
-#include "texture.h"
-#include "vec4.h"
 
 #include <string.h>
-#if FF_WIDE
-#include <immintrin.h>
-#endif
-
-/* The four pixels of a quad are the four lanes of a vector (vec4.h), in
-** the order top-left, top-right, bottom-left, bottom-right. */
-static const v4f OX = { 0, 1, 0, 1 }, OY = { 0, 0, 1, 1 };
-
-/* A plane at the four pixels of a quad: its value at the quad's top-left
-** pixel (qx, qy) plus each pixel's offset, as llvmpipe's interpolator forms
-** them. The offsets, dx * OX + dy * OY, are the same for every quad. */
-typedef struct quad_plane {
-    float v0, dx, dy;
-    v4f offset;
-} quad_plane;
-
-static inline quad_plane quad_plane_of(const ff_plane *p)
-{
-    return (quad_plane){ p->v0, p->dx, p->dy, p->dx * OX + p->dy * OY };
-}
-
-static inline v4f eval4(const quad_plane *p, float qx, float qy)
-{
-    const float base = p->v0 + p->dx * qx + p->dy * qy;
-    return base + p->offset;
-}
-
-/* The planes of one triangle, ready for its quads. */
-typedef struct quad_planes {
-    quad_plane z, q, color[4], s, t;
-    /* Set when q and the colour are the same over the whole triangle (their
-    ** planes have no slope: a face-on triangle of one colour): the colour,
-    ** computed once. Each quad's own evaluation would give the same values
-    ** (v0 + 0 x + 0 y is v0), but for the sign of a zero, which no byte
-    ** shows. */
-    int flat;
-    v4f rgba[4];
-    /* Every quad of the block lies in the buffer, as depth_test and
-    ** store_quad take it. */
-    int inside;
-} quad_planes;
-
-static inline int no_slope(const ff_plane *p)
-{
-    return p->dx == 0.0f && p->dy == 0.0f;
-}
-
-/* Window depth to the 24-bit stored value: clamped to [0,1], scaled and
-** rounded to nearest even (FF §5). */
-static inline v4i depth24(v4f z)
-{
-    return v4_rint_to_int(v4_clamp(z, 1.0f) * V4F(FF_DEPTH_SCALE));
-}
-
-/* The lanes of a quad whose bits are set in mask, as a comparison gives them. */
-static inline v4i lanes_of(unsigned mask)
-{
-    return ((v4i){ 1, 2, 4, 8 } & (int32_t)mask) != 0;
-}
-
-/* The four values of the quad whose top-left pixel is p, p + 1 and,
-** a row `width` below, the other two. */
-static inline v4i load_quad(const uint32_t *p, size_t width)
-{
-    v4i v;
-    memcpy(&v, p, 8);
-    memcpy((uint32_t *)&v + 2, p + width, 8);
-    return v;
-}
-
-static inline void store_quad_all(uint32_t *p, size_t width, v4i v)
-{
-    memcpy(p, &v, 8);
-    memcpy(p + width, (uint32_t *)&v + 2, 8);
-}
-
-/* Depth test (GL_LESS) of the covered pixels of the quad at (qx, qy) whose
-** top-left pixel is buffer element row0; returns the pixels that pass,
-** their new depth already stored. `inside`: all four pixels lie in the
-** buffer, in the tile this thread draws (quads sit at even columns and rows,
-** tiles at multiples of 64), so the uncovered ones may be read and written
-** back unchanged: no branch per pixel. */
-static inline unsigned depth_test(const ff_fragment_target *t, const quad_plane *zp, float qx,
-                                  float qy, size_t row0, unsigned mask, int inside)
-{
-    const v4i z = depth24(eval4(zp, qx, qy));
-    uint32_t *d0 = t->depth + row0, *d1 = d0 + t->width;
-    if (inside || mask == 0xF) {
-        const v4i stored = load_quad(d0, (size_t)t->width);
-        mask &= v4_movemask(z < stored);
-        if (mask) {
-            const v4i pass = lanes_of(mask);
-            store_quad_all(d0, (size_t)t->width, (pass & z) | (~pass & stored));
-        }
-        return mask;
-    }
-    /* Uncovered pixels may lie outside the buffer: not read; 0 fails. */
-    const v4i stored = { mask & 1 ? (int32_t)d0[0] : 0, mask & 2 ? (int32_t)d0[1] : 0,
-                         mask & 4 ? (int32_t)d1[0] : 0, mask & 8 ? (int32_t)d1[1] : 0 };
-    mask &= v4_movemask(z < stored);
-    if (mask & 1) d0[0] = (uint32_t)z[0];
-    if (mask & 2) d0[1] = (uint32_t)z[1];
-    if (mask & 4) d1[0] = (uint32_t)z[2];
-    if (mask & 8) d1[1] = (uint32_t)z[3];
-    return mask;
-}
-
-/* Channel `ch` of four packed texels as floats in [0,1] (GL §3.8.13:
-** Ct = texel / 255). */
-static inline v4f texel_channel(v4u texels, int ch)
-{
-    return __builtin_convertvector((v4i)((texels >> (8 * ch)) & 255u), v4f) / 255.0f;
-}
-
-/* Four colours' channel c to 8 bits, as ff_unorm8 makes it, shifted to
-** its byte. */
-static inline v4u unorm8_channel(v4f c, int ch)
-{
-    return (v4u)v4_rint_to_int(v4_clamp(c, 1.0f) * V4F(255.0f)) << (8 * ch);
-}
-
-/* The pixels in mask of the quad whose top-left pixel is buffer element
-** row0 set to `packed`; a whole quad, or one `inside` (depth_test), as two
-** 8-byte rows. */
-static inline void store_quad(const ff_fragment_target *t, size_t row0, v4u packed, unsigned mask,
-                              int inside)
-{
-    uint32_t *p0 = t->color + row0, *p1 = p0 + t->width;
-    if (mask == 0xF) {
-        store_quad_all(p0, (size_t)t->width, (v4i)packed);
-        return;
-    }
-    if (inside) {
-        const v4i keep = lanes_of(mask), old = load_quad(p0, (size_t)t->width);
-        store_quad_all(p0, (size_t)t->width, (keep & (v4i)packed) | (~keep & old));
-        return;
-    }
-    if (mask & 1) p0[0] = packed[0];
-    if (mask & 2) p0[1] = packed[1];
-    if (mask & 4) p1[0] = packed[2];
-    if (mask & 8) p1[1] = packed[3];
-}
-
-/* A quad to shade: its top-left pixel (qx, qy), that pixel's buffer
-** element, and the pixels to write. */
-typedef struct quad_at {
-    float qx, qy;
-    size_t row0;
-    unsigned mask;
-} quad_at;
 
 /* Colour (and texture) of the pixels in mask, written to the buffer. The
 ** four channels are written out one by one, not looped over: so they stay
@@ -208,75 +57,6 @@ static void shade(const ff_fragment_target *t, const ff_tri *tri, const quad_pla
                        unorm8_channel(a, 3);
     store_quad(t, row0, packed, mask, qp->inside);
 }
-
-#if FF_WIDE
-/* shade for two quads of a block, in the two halves of 256-bit registers
-** (AVX2): the same operations on each lane as shade does, so the same
-** bytes. Textured triangles only: that is where it pays. */
-typedef float v8f __attribute__((vector_size(32)));
-typedef int32_t v8i __attribute__((vector_size(32)));
-typedef uint32_t v8u __attribute__((vector_size(32)));
-
-__attribute__((target("avx2")))
-static inline v8f join(v4f a, v4f b)
-{
-    return _mm256_insertf128_ps(_mm256_castps128_ps256((__m128)a), (__m128)b, 1);
-}
-
-__attribute__((target("avx2")))
-static inline v8f texel_channel8(v8u texels, int ch)
-{
-    return __builtin_convertvector((v8i)((texels >> (8 * ch)) & 255u), v8f) / 255.0f;
-}
-
-/* unorm8_channel in each lane: v4_clamp is minps then maxps, rounding cvtps2dq. */
-__attribute__((target("avx2")))
-static inline v8u unorm8_channel8(v8f c, int ch)
-{
-    const __m256 clamped = _mm256_max_ps(_mm256_min_ps(_mm256_set1_ps(1.0f), (__m256)c),
-                                         _mm256_setzero_ps());
-    return (v8u)_mm256_cvtps_epi32(_mm256_mul_ps(clamped, _mm256_set1_ps(255.0f))) << (8 * ch);
-}
-
-__attribute__((target("avx2")))
-static void shade2(const ff_fragment_target *t, const ff_tri *tri, const quad_planes *qp,
-                   float qx_a, float qy_a, float qx_b, float qy_b, size_t row0_a, size_t row0_b,
-                   unsigned masks)
-{
-    const unsigned mask_a = masks & 0xFu, mask_b = masks >> 4;
-#define BOTH(p) join(eval4(p, qx_a, qy_a), eval4(p, qx_b, qy_b))
-    const v8f q = BOTH(&qp->q);
-    v8f r, g, b, a;
-    if (qp->flat) {
-        r = join(qp->rgba[0], qp->rgba[0]), g = join(qp->rgba[1], qp->rgba[1]);
-        b = join(qp->rgba[2], qp->rgba[2]), a = join(qp->rgba[3], qp->rgba[3]);
-    } else {
-        r = BOTH(&qp->color[0]) / q, g = BOTH(&qp->color[1]) / q;
-        b = BOTH(&qp->color[2]) / q, a = BOTH(&qp->color[3]) / q;
-    }
-    const v8f s = BOTH(&qp->s) / q;
-    const v8f tt = BOTH(&qp->t) / q;
-#undef BOTH
-    float sv[8], tv[8];
-    memcpy(sv, &s, sizeof sv);
-    memcpy(tv, &tt, sizeof tv);
-    v8u texels;
-    ff_texture_sample_quads2(&tri->sampler, sv, tv, mask_a, mask_b, (uint32_t *)&texels);
-    const v8f tr = texel_channel8(texels, 0), tg = texel_channel8(texels, 1);
-    const v8f tb = texel_channel8(texels, 2), ta = texel_channel8(texels, 3);
-    if (tri->tex_env == FF_REPLACE) {
-        r = tr, g = tg, b = tb, a = ta;
-    } else {
-        r *= tr, g *= tg, b *= tb, a *= ta;
-    }
-    const v8u packed = unorm8_channel8(r, 0) | unorm8_channel8(g, 1) | unorm8_channel8(b, 2) |
-                       unorm8_channel8(a, 3);
-    v4u quad[2];
-    memcpy(quad, &packed, sizeof quad);
-    store_quad(t, row0_a, quad[0], mask_a, qp->inside);
-    store_quad(t, row0_b, quad[1], mask_b, qp->inside);
-}
-#endif
 
 /* Four horizontally adjacent pixels' depths z against the stored values
 ** at d (all four in the buffer): the passing ones are stored; returns them
@@ -434,12 +214,12 @@ static inline void fragment_block(void *target, const ff_tri *tri, int bx, int b
 #if FF_WIDE
             if (paired) {
                 if ((col & 1) == 0 && masks[col + 1]) {
-                    shade2(t, tri, &qp, (float)fx, qy, (float)fx + 2.0f, qy, row0, row0 + 2,
-                           masks[col] | masks[col + 1] << 4);
+                    ff__fragment_shade2(t, tri, &qp, (float)fx, qy, (float)fx + 2.0f, qy, row0,
+                                        row0 + 2, masks[col] | masks[col + 1] << 4);
                     col++;
                 } else if (waiting.mask) {
-                    shade2(t, tri, &qp, waiting.qx, waiting.qy, (float)fx, qy, waiting.row0, row0,
-                           waiting.mask | masks[col] << 4);
+                    ff__fragment_shade2(t, tri, &qp, waiting.qx, waiting.qy, (float)fx, qy,
+                                        waiting.row0, row0, waiting.mask | masks[col] << 4);
                     waiting.mask = 0;
                 } else {
                     waiting = (quad_at){ (float)fx, qy, row0, masks[col] };

@@ -17,6 +17,7 @@
 **     depth_bound.c  a triangle wholly behind what the tile holds is skipped
 **     raster.c       ff_tri x tile -> 8x8 blocks of 2x2 quads (coverage masks)
 **     fragment.c     quads -> depth test, texels (texture.c), pixels
+**                    (fragment_avx2.c, texture_avx2.c: the AVX2 twins, doc/simd.md)
 **   readback.c     pixels -> RGB bytes
 **
 ** The rule: a file calls only files below it in this list (line.c, for

@@ -33,12 +33,12 @@ static void shade(const ff_fragment_target *t, const ff_tri *tri, const quad_pla
     const size_t row0 = at->row0;
     const unsigned mask = at->mask;
     const v4f q = eval4(&qp->q, qx, qy);
-    v4f r, g, b, a;
+    v4f r, g, b;                /* (no alpha: FF_ALPHA_STORED) */
     if (qp->flat) {
-        r = qp->rgba[0], g = qp->rgba[1], b = qp->rgba[2], a = qp->rgba[3];
+        r = qp->rgba[0], g = qp->rgba[1], b = qp->rgba[2];
     } else {
         r = eval4(&qp->color[0], qx, qy) / q, g = eval4(&qp->color[1], qx, qy) / q;
-        b = eval4(&qp->color[2], qx, qy) / q, a = eval4(&qp->color[3], qx, qy) / q;
+        b = eval4(&qp->color[2], qx, qy) / q;
     }
     if (tri->sampler.image) {
         /* Texture coordinates at all four pixels: the level of detail needs them. */
@@ -46,27 +46,28 @@ static void shade(const ff_fragment_target *t, const ff_tri *tri, const quad_pla
         const v4f tt = eval4(&qp->t, qx, qy) / q;
         const v4u texels = ff_texture_sample_quad(&tri->sampler, s, tt, mask);
         const v4f tr = texel_channel(texels, 0), tg = texel_channel(texels, 1);
-        const v4f tb = texel_channel(texels, 2), ta = texel_channel(texels, 3);
+        const v4f tb = texel_channel(texels, 2);
         if (tri->tex_env == FF_REPLACE) {       /* GL_REPLACE: C = Ct */
-            r = tr, g = tg, b = tb, a = ta;
+            r = tr, g = tg, b = tb;
         } else {                                /* GL_MODULATE: C = Cf Ct */
-            r *= tr, g *= tg, b *= tb, a *= ta;
+            r *= tr, g *= tg, b *= tb;
         }
     }
     const v4u packed = unorm8_channel(r, 0) | unorm8_channel(g, 1) | unorm8_channel(b, 2) |
-                       unorm8_channel(a, 3);
+                       FF_ALPHA_STORED;
     store_quad(t, row0, packed, mask, qp->inside);
 }
 
 /* Four horizontally adjacent pixels' depths z against the stored values
-** at d (all four in the buffer): the passing ones are stored; returns them
-** as bits, leftmost pixel in bit 0. */
-static inline unsigned depth_test_row4(v4f z, uint32_t *d)
+** at d (all four in the buffer), those in mask (bit i: pixel i) taking
+** part: the passing ones are stored; returns them as bits. */
+static inline unsigned depth_test_row4(v4f z, uint32_t *d, unsigned mask)
 {
+    if (!mask) return 0;
     const v4i zi = depth24(z);
     v4i stored;
     memcpy(&stored, d, sizeof stored);
-    const v4i pass = zi < stored;
+    const v4i pass = (zi < stored) & lanes_of(mask);
     const unsigned bits = v4_movemask(pass);
     if (bits) {
         const v4i merged = (pass & zi) | (~pass & stored);
@@ -75,18 +76,23 @@ static inline unsigned depth_test_row4(v4f z, uint32_t *d)
     return bits;
 }
 
-/* The depth test of a block whose 64 pixels are all covered, done a row of
-** four pixels at a time, as the buffer holds them; returns the passing
-** pixels in the layout of `covered`. Each pixel's depth is the same
+/* The depth test of the covered pixels of a block inside the tile, done
+** a row of four pixels at a time, as the buffer holds them; returns the
+** passing pixels in the layout of `covered`. Each pixel's depth is the same
 ** expression as in depth_test, base(quad) + offset(pixel), only gathered
-** differently, so the values and the outcome are the same. */
-static uint64_t depth_test_block(const ff_fragment_target *t, const quad_plane *p, int bx, int by)
+** by rows, so the values and the outcome are the same. */
+static uint64_t depth_test_block(const ff_fragment_target *t, const quad_plane *p, int bx, int by,
+                                 uint64_t covered)
 {
     const v4f qx = __builtin_convertvector(((v4i){ bx, bx + 2, bx + 4, bx + 6 }), v4f);
     const v4f o = p->offset;
     const v4f top_offset = { o[0], o[1], o[0], o[1] }, bottom_offset = { o[2], o[3], o[2], o[3] };
     uint64_t passed = 0;
     for (int row = 0; row < 4; row++) {
+        const unsigned quads = (unsigned)(covered >> (16 * row)) & 0xFFFFu;
+        if (!quads) continue;
+        unsigned up, down;
+        rows_of_quads(quads, &up, &down);
         const int fy = by + 2 * row;
         /* The corner values of this row's four quads. */
         const v4f base = (V4F(p->v0) + V4F(p->dx) * qx) + V4F(p->dy * (float)fy);
@@ -94,13 +100,107 @@ static uint64_t depth_test_block(const ff_fragment_target *t, const quad_plane *
         const v4f right = { base[2], base[2], base[3], base[3] };
         uint32_t *top = t->depth + (size_t)fy * (size_t)t->width + (size_t)bx;
         uint32_t *bottom = top + t->width;
-        const unsigned upper = depth_test_row4(left + top_offset, top) |
-                               depth_test_row4(right + top_offset, top + 4) << 4;
-        const unsigned lower = depth_test_row4(left + bottom_offset, bottom) |
-                               depth_test_row4(right + bottom_offset, bottom + 4) << 4;
+        const unsigned upper = depth_test_row4(left + top_offset, top, up & 0xFu) |
+                               depth_test_row4(right + top_offset, top + 4, up >> 4) << 4;
+        const unsigned lower = depth_test_row4(left + bottom_offset, bottom, down & 0xFu) |
+                               depth_test_row4(right + bottom_offset, bottom + 4, down >> 4) << 4;
         passed |= (uint64_t)ff_quad_row(upper, lower) << (16 * row);
     }
     return passed;
+}
+
+/* ---- untextured rows (Gouraud fill) ------------------------------------------
+** An untextured triangle's pixels need no level of detail, so nothing ties
+** them to quads: a quad row of a block (two rows of eight pixels) is shaded
+** as four vectors of four pixels that lie side by side in the buffer, and
+** stored as they are. Each pixel's value is the expression the quad path
+** evaluates, base(quad) + offset(pixel) with base = (v0 + dx qx) + dy qy,
+** only gathered by rows (as depth_test_block gathers depths), so the bytes
+** are the quad path's. */
+
+/* Four pixels in a row of the buffer set to `packed` where mask (bit i:
+** pixel i) says. */
+static inline void store_row4(uint32_t *p, v4u packed, unsigned mask)
+{
+    if (mask == 0xF) {
+        memcpy(p, &packed, sizeof packed);
+    } else if (mask) {
+        v4u old;
+        memcpy(&old, p, sizeof old);
+        const v4u keep = (v4u)lanes_of(mask);
+        const v4u merged = (keep & packed) | (~keep & old);
+        memcpy(p, &merged, sizeof merged);
+    }
+}
+
+/* The colour of an untextured triangle at the pixels of a block that
+** `covered` has (the layout of ff_block_fn), the block inside the tile:
+** the colour planes divided by q, to 8 bits, by quad rows; or one colour
+** (flat, packed). */
+static void shade_rows(const ff_fragment_target *t, const row_plane planes[4], int flat,
+                       uint32_t packed_flat, int bx, int by, uint64_t covered)
+{
+    for (int row = 0; row < 4; row++) {
+        const unsigned quads = (unsigned)(covered >> (16 * row)) & 0xFFFFu;
+        if (!quads) continue;
+        const int fy = by + 2 * row;
+        unsigned upper, lower;
+        rows_of_quads(quads, &upper, &lower);
+        uint32_t *top = t->color + (size_t)fy * (size_t)t->width + (size_t)bx;
+        uint32_t *bottom = top + t->width;
+        v4u packed[4];
+        if (flat) {
+            packed[0] = packed[1] = packed[2] = packed[3] =
+                (v4u){ packed_flat, packed_flat, packed_flat, packed_flat };
+        } else {
+            v4f q[4], r[4], g[4], b[4];
+            row_values(&planes[0], (float)fy, q);
+            row_values(&planes[1], (float)fy, r);
+            row_values(&planes[2], (float)fy, g);
+            row_values(&planes[3], (float)fy, b);
+            for (int k = 0; k < 4; k++)
+                packed[k] = unorm8_channel(r[k] / q[k], 0) | unorm8_channel(g[k] / q[k], 1) |
+                            unorm8_channel(b[k] / q[k], 2) | FF_ALPHA_STORED;
+        }
+        store_row4(top, packed[0], upper & 0xFu);
+        store_row4(top + 4, packed[1], upper >> 4);
+        store_row4(bottom, packed[2], lower & 0xFu);
+        store_row4(bottom + 4, packed[3], lower >> 4);
+    }
+}
+
+/* A block of an untextured triangle, inside the tile, its depth tested
+** already: by rows (shade_rows), not quads. */
+static inline void untextured_block(ff_fragment_target *t, const ff_tri *tri, int bx, int by,
+                                    uint64_t covered, int wide)
+{
+    (void)wide;
+    const ff_plane *attr = tri->attr;
+    int flat = no_slope(&attr[FF_ATTR_Q]);
+    for (int ch = 0; ch < 3; ch++) flat &= no_slope(&attr[FF_ATTR_R + ch]);
+    quad_plane qp[4];
+    qp[0] = quad_plane_of(&attr[FF_ATTR_Q]);
+    for (int ch = 0; ch < 3; ch++) qp[1 + ch] = quad_plane_of(&attr[FF_ATTR_R + ch]);
+    if (flat) {
+        /* One colour: as the quad path makes it at the block's first quad. */
+        const v4f q = eval4(&qp[0], (float)bx, (float)by);
+        const v4u packed = unorm8_channel(eval4(&qp[1], (float)bx, (float)by) / q, 0) |
+                           unorm8_channel(eval4(&qp[2], (float)bx, (float)by) / q, 1) |
+                           unorm8_channel(eval4(&qp[3], (float)bx, (float)by) / q, 2) |
+                           FF_ALPHA_STORED;
+        shade_rows(t, NULL, 1, packed[0], bx, by, covered);
+        return;
+    }
+    const v4f qx = __builtin_convertvector(((v4i){ bx, bx + 2, bx + 4, bx + 6 }), v4f);
+    row_plane planes[4];
+    for (int k = 0; k < 4; k++) planes[k] = row_plane_of(&qp[k], qx);
+#if FF_WIDE
+    if (wide) {
+        ff__fragment_shade_rows2(t, planes, bx, by, covered);
+        return;
+    }
+#endif
+    shade_rows(t, planes, 0, 0, bx, by, covered);
 }
 
 /* A stale cell is cleared by the thread about to draw in it, only there:
@@ -167,20 +267,40 @@ static inline void fragment_block(void *target, const ff_tri *tri, int bx, int b
     /* Depth first: it needs no division, and it decides which pixels need
     ** colour and texels at all. A whole covered block is tested at once;
     ** otherwise quad by quad, below. */
-    const int block_tested = tri->depth_test && covered == ~(uint64_t)0;
+    /* Every quad of the block in the buffer (so in the tile drawn: quads
+    ** never straddle tiles). */
+    qp.inside = bx + 8 <= t->width && by + 8 <= t->height;
+    /* The whole block in the tile drawn (a block starts at the triangle's
+    ** first even column and row, so it may reach into the next tile, which
+    ** another thread draws): then its rows may be read and written whole,
+    ** the pixels not covered written back unchanged, and the depth test and
+    ** an untextured triangle's colour go by rows. */
+    const int by_rows = qp.inside && bx + 8 <= t->tile_x0 + FF_TILE && by + 8 <= t->tile_y0 + FF_TILE;
+    const int block_tested = tri->depth_test && by_rows;
     if (block_tested) {
-        if (!(covered = depth_test_block(t, &qp.z, bx, by))) return;
-        t->blocks_written++;
+        const int whole = covered == ~(uint64_t)0;
+#if FF_WIDE
+        covered = wide ? ff__fragment_depth_block2(t, &qp.z, bx, by, covered)
+                       : depth_test_block(t, &qp.z, bx, by, covered);
+#else
+        covered = depth_test_block(t, &qp.z, bx, by, covered);
+#endif
+        if (!covered) return;
+        t->blocks_written += (uint32_t)whole;
+    }
+    if (!tri->sampler.image && by_rows) {
+        untextured_block(t, tri, bx, by, covered, wide);
+        return;
     }
     qp.q = quad_plane_of(&tri->attr[FF_ATTR_Q]);
-    for (int ch = 0; ch < 4; ch++) qp.color[ch] = quad_plane_of(&tri->attr[FF_ATTR_R + ch]);
+    for (int ch = 0; ch < 3; ch++) qp.color[ch] = quad_plane_of(&tri->attr[FF_ATTR_R + ch]);
     qp.s = quad_plane_of(&tri->attr[FF_ATTR_S]);
     qp.t = quad_plane_of(&tri->attr[FF_ATTR_T]);
     qp.flat = no_slope(&tri->attr[FF_ATTR_Q]);
-    for (int ch = 0; ch < 4; ch++) qp.flat &= no_slope(&tri->attr[FF_ATTR_R + ch]);
+    for (int ch = 0; ch < 3; ch++) qp.flat &= no_slope(&tri->attr[FF_ATTR_R + ch]);
     if (qp.flat) {
         const v4f q = eval4(&qp.q, (float)bx, (float)by);
-        for (int ch = 0; ch < 4; ch++) qp.rgba[ch] = eval4(&qp.color[ch], (float)bx, (float)by) / q;
+        for (int ch = 0; ch < 3; ch++) qp.rgba[ch] = eval4(&qp.color[ch], (float)bx, (float)by) / q;
     }
 #if FF_WIDE
     /* Textured quads go two at a time: neighbours in a row where both have
@@ -190,8 +310,6 @@ static inline void fragment_block(void *target, const ff_tri *tri, int bx, int b
     const int paired = wide && tri->sampler.image != NULL;
     quad_at waiting = { 0, 0, 0, 0 };
 #endif
-    /* Every quad of the block in the buffer (so in the tile drawn). */
-    qp.inside = bx + 8 <= t->width && by + 8 <= t->height;
     const int test_quads = tri->depth_test && !block_tested;
     for (int row = 0; row < 4; row++) {
         if (!((covered >> (16 * row)) & 0xFFFFu)) continue;

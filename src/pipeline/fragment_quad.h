@@ -8,6 +8,7 @@
 
 #include <string.h>
 #include "fragment.h"
+#include "raster.h"
 #include "texture.h"
 #include "vec4.h"
 
@@ -37,14 +38,14 @@ static inline v4f eval4(const quad_plane *p, float qx, float qy)
 
 /* The planes of one triangle, ready for its quads. */
 typedef struct quad_planes {
-    quad_plane z, q, color[4], s, t;
+    quad_plane z, q, color[3], s, t;    /* colour: R, G, B (alpha is not kept) */
     /* Set when q and the colour are the same over the whole triangle (their
     ** planes have no slope: a face-on triangle of one colour): the colour,
     ** computed once. Each quad's own evaluation would give the same values
     ** (v0 + 0 x + 0 y is v0), but for the sign of a zero, which no byte
     ** shows. */
     int flat;
-    v4f rgba[4];
+    v4f rgba[3];
     /* Every quad of the block lies in the buffer, as depth_test and
     ** store_quad take it. */
     int inside;
@@ -122,6 +123,10 @@ static inline v4f texel_channel(v4u texels, int ch)
     return __builtin_convertvector((v4i)((texels >> (8 * ch)) & 255u), v4f) / 255.0f;
 }
 
+/* The alpha byte of every pixel written: nothing reads a pixel's alpha
+** (no blending, no alpha test, an RGB read-back), so none is computed. */
+#define FF_ALPHA_STORED (0xFFu << 24)
+
 /* Four colours' channel c to 8 bits, as ff_unorm8 makes it, shifted to
 ** its byte. */
 static inline v4u unorm8_channel(v4f c, int ch)
@@ -159,7 +164,63 @@ typedef struct quad_at {
     unsigned mask;
 } quad_at;
 
+/* ---- untextured rows (fragment.c says how) ---- */
+
+/* A plane over one block: (v0 + dx qx) for the block's four quad columns,
+** made once a block, and each pixel's offset within its quad, by rows. */
+typedef struct row_plane {
+    v4f vx;                     /* v0 + dx qx, qx = bx, bx + 2, bx + 4, bx + 6 */
+    float dy;
+    v4f top, bottom;            /* offsets of the pixels TL TR TL TR, BL BR BL BR */
+} row_plane;
+
+static inline row_plane row_plane_of(const quad_plane *p, v4f qx)
+{
+    const v4f o = p->offset;
+    return (row_plane){ V4F(p->v0) + V4F(p->dx) * qx, p->dy, (v4f){ o[0], o[1], o[0], o[1] },
+                        (v4f){ o[2], o[3], o[2], o[3] } };
+}
+
+/* The plane's sixteen values on the quad row at fy: top row pixels 0-3
+** and 4-7, then the bottom row's. */
+static inline void row_values(const row_plane *p, float fy, v4f out[4])
+{
+    const v4f base = p->vx + V4F(p->dy * fy);
+    const v4f left = { base[0], base[0], base[1], base[1] };
+    const v4f right = { base[2], base[2], base[3], base[3] };
+    out[0] = left + p->top;
+    out[1] = right + p->top;
+    out[2] = left + p->bottom;
+    out[3] = right + p->bottom;
+}
+
+/* The pixel masks of the two rows of quad row `quads` (16 bits in the
+** layout of `covered`): bit i of *upper and *lower is pixel i of the row. */
+static inline void rows_of_quads(unsigned quads, unsigned *upper, unsigned *lower)
+{
+    if (quads == 0xFFFFu) {
+        *upper = *lower = 0xFFu;
+        return;
+    }
+    unsigned u = 0, l = 0;
+    for (int c = 0; c < 4; c++) {
+        u |= (quads >> (4 * c) & 3u) << (2 * c);
+        l |= (quads >> (4 * c + 2) & 3u) << (2 * c);
+    }
+    *upper = u;
+    *lower = l;
+}
+
 #if FF_WIDE
+/* shade_rows (fragment.c) of an untextured triangle whose colour is not
+** flat, eight pixels a step (fragment_avx2.c). */
+void ff__fragment_shade_rows2(const ff_fragment_target *t, const row_plane planes[4], int bx,
+                              int by, uint64_t covered);
+
+/* depth_test_block (fragment.c), eight pixels a step (fragment_avx2.c). */
+uint64_t ff__fragment_depth_block2(const ff_fragment_target *t, const quad_plane *p, int bx,
+                                   int by, uint64_t covered);
+
 /* shade for two quads a and b of a block, at (qx, qy), buffer elements
 ** row0, with pixel masks (a in the low four bits, b in the next four):
 ** textured triangles only (fragment_avx2.c). */

@@ -52,26 +52,35 @@ typedef struct workload {
     const char *name;
     int width, height;
     double time;                    /* scene workloads */
-    int kind;                       /* WL_SOLAR, WL_DENSE, WL_FILL, WL_MANY */
+    int kind;                       /* WL_SOLAR, ... */
     const char *what;
+    int layers;                     /* fragments drawn a pixel, for Mpix/s (0: 1) */
 } workload;
 
-enum { WL_SOLAR, WL_DENSE, WL_FILL, WL_MANY };
+enum { WL_SOLAR, WL_DENSE, WL_FILL, WL_MANY, WL_GOURAUD, WL_GOURAUD_UNLIT, WL_SPHERES20,
+       WL_SPHERES3 };
 
 static const workload workloads[] = {
-    { "solar_t0", 1920, 1080, 0, WL_SOLAR, "Solar System, t = 0" },
-    { "solar_t12", 1920, 1080, 12, WL_SOLAR, "Solar System, t = 12" },
-    { "solar_t31", 1920, 1080, 31, WL_SOLAR, "Solar System, t = 31" },
-    { "dense", 1920, 1080, 0, WL_DENSE, "one lit sphere of 1 000 000 triangles" },
-    { "fill", 3840, 2160, 0, WL_FILL, "8 textured lit quads over the screen, 4 of them hidden" },
-    { "many", 1920, 1080, 0, WL_MANY, "10 000 small textured spheres" },
+    { "solar_t0", 1920, 1080, 0, WL_SOLAR, "Solar System, t = 0", 0 },
+    { "solar_t12", 1920, 1080, 12, WL_SOLAR, "Solar System, t = 12", 0 },
+    { "solar_t31", 1920, 1080, 31, WL_SOLAR, "Solar System, t = 31", 0 },
+    { "dense", 1920, 1080, 0, WL_DENSE, "one lit sphere of 1 000 000 triangles", 0 },
+    { "fill", 3840, 2160, 0, WL_FILL, "8 textured lit quads over the screen, 4 of them hidden", 0 },
+    { "many", 1920, 1080, 0, WL_MANY, "10 000 small textured spheres", 0 },
+    /* Untextured Gouraud fill: every fragment passes the depth test. */
+    { "gouraud", 1280, 960, 0, WL_GOURAUD,
+      "8 lit untextured quads over the screen, back to front, colour gradients", 8 },
+    { "gouraud_unlit", 1280, 960, 0, WL_GOURAUD_UNLIT,
+      "the same 8 quads unlit, one colour each", 8 },
+    { "spheres20", 1920, 1080, 0, WL_SPHERES20, "20 lit untextured spheres of 100x100", 0 },
+    { "spheres3", 1280, 960, 0, WL_SPHERES3, "3 lit untextured spheres of 20x10 (a small scene)", 0 },
 };
 enum { N_WORKLOADS = sizeof workloads / sizeof workloads[0] };
 
 /* ---- shared inputs, made once per process ---------------------------------- */
 
 static ff_scene solar;
-static ff_mesh dense_sphere, small_sphere;
+static ff_mesh dense_sphere, small_sphere, sphere100, sphere20;
 static uint8_t checker[256 * 256 * 4];
 
 static void prepare(void)
@@ -85,6 +94,10 @@ static void prepare(void)
     ff_shape_sphere(&dense_sphere, 1, 1000, 501, NULL);        /* 6 000 000 vertices */
     ff_mesh_init(&small_sphere, 1);
     ff_shape_sphere(&small_sphere, 1, 12, 8, NULL);
+    ff_mesh_init(&sphere100, 1);
+    ff_shape_sphere(&sphere100, 1, 100, 100, NULL);
+    ff_mesh_init(&sphere20, 1);
+    ff_shape_sphere(&sphere20, 1, 20, 10, NULL);
     for (int y = 0; y < 256; y++)
         for (int x = 0; x < 256; x++) {
             uint8_t *t = checker + 4 * (y * 256 + x);
@@ -103,6 +116,9 @@ static size_t triangles_of(const workload *w)
     case WL_SOLAR: ff_scene_count(&solar, &models, &tris); return tris;
     case WL_DENSE: return dense_sphere.count / 3;
     case WL_FILL: return 16;
+    case WL_GOURAUD: case WL_GOURAUD_UNLIT: return 16;
+    case WL_SPHERES20: return 20 * (sphere100.count / 3);
+    case WL_SPHERES3: return 3 * (sphere20.count / 3);
     default: return 10000 * (small_sphere.count / 3);
     }
 }
@@ -183,6 +199,43 @@ static void draw(const workload *w, const ff_gl *gl, const prepared *p)
             gl->draw_triangles(s, 6, pos, nrm, uv);
         }
         gl->enable(s, FF_TEXTURE_2D, 0);
+        break;
+    }
+    case WL_GOURAUD:
+    case WL_GOURAUD_UNLIT: {
+        frame_setup(gl, 0, 0, 1.2);
+        const int lit = w->kind == WL_GOURAUD;
+        gl->enable(s, FF_LIGHTING, lit);
+        /* Quads facing the eye, each nearer than the one before and as
+        ** large as the view at its depth: every fragment passes. Lit, each
+        ** corner's normal leans another way, so the colour is a gradient
+        ** over the quad; unlit, each quad has one colour. */
+        for (int i = 0; i < 8; i++) {
+            const float z = -1.8f + 0.2f * (float)i, e = 0.8f * (1.2f - z);
+            const float pos[18] = { -e, -e, z, e, -e, z, e, e, z, -e, -e, z, e, e, z, -e, e, z };
+            const float nrm[18] = { -0.5f, -0.4f, 1, 0.6f, -0.3f, 1, 0.4f, 0.6f, 1,
+                                    -0.5f, -0.4f, 1, 0.4f, 0.6f, 1, -0.6f, 0.5f, 1 };
+            const float diffuse[4] = { 0.3f + 0.08f * (float)i, 0.9f - 0.1f * (float)i, 0.5f, 1 };
+            if (lit) gl->material(s, FF_DIFFUSE, diffuse);
+            else gl->color(s, diffuse[0], diffuse[1], diffuse[2], 1);
+            gl->draw_triangles(s, 6, pos, nrm, NULL);
+        }
+        gl->enable(s, FF_LIGHTING, 1);
+        break;
+    }
+    case WL_SPHERES20:
+    case WL_SPHERES3: {
+        const int many = w->kind == WL_SPHERES20;
+        const ff_mesh *m = many ? &sphere100 : &sphere20;
+        frame_setup(gl, 0, 0, many ? 9 : 4);
+        const int n = many ? 20 : 3, across = many ? 5 : 3;
+        for (int i = 0; i < n; i++) {
+            gl->push_matrix(s);
+            gl->translate(s, ((float)(i % across) - (float)(across - 1) / 2) * 2.2f,
+                          ((float)(i / across) - (float)((n - 1) / across) / 2) * 2.2f, 0);
+            gl->draw_triangles(s, m->count, m->pos, m->nrm, NULL);
+            gl->pop_matrix(s);
+        }
         break;
     }
     default:
@@ -384,6 +437,7 @@ int main(int argc, char **argv)
                     "  --runs R     turns per renderer and workload (default 9; softpipe 3 when\n"
                     "               its frame takes under a second, else 2)\n"
                     "  --only NAME  one workload: solar_t0 solar_t12 solar_t31 dense fill many\n"
+                    "               gouraud gouraud_unlit spheres20 spheres3\n"
                     "  --quick      no softpipe; --no-mesa: ours only (profiling; not kept)\n");
             return help ? 0 : 2;
         }
@@ -481,7 +535,7 @@ int main(int argc, char **argv)
            " that many threads besides the one that makes the calls, which bins meanwhile;\n"
            " ours has at most as many at work at once as there are cores)\n",
            threads, threads, threads);
-    printf("%-10s %8s %7s %9s %7s %9s %9s %9s %9s %8s %10s\n", "workload", "ours ms", "cpu",
+    printf("%-13s %8s %7s %9s %7s %9s %9s %9s %9s %8s %10s\n", "workload", "ours ms", "cpu",
            "llvmpipe", "cpu", "softpipe", "/llvmpipe", "/softpipe", "Mtri/s", "Mpix/s", "last ours");
     /* A run without Mesa (profiling, often under valgrind) is not kept. */
     FILE *out = no_mesa ? NULL : fopen(last_path, "w");
@@ -492,10 +546,11 @@ int main(int argc, char **argv)
             if (out && prev_line[i][0]) fputs(prev_line[i], out);
             continue;
         }
-        const double tris = (double)triangles_of(w), pix = (double)w->width * w->height;
+        const double tris = (double)triangles_of(w);
+        const double pix = (double)w->width * w->height * (w->layers ? w->layers : 1);
         char last[32] = "-";
         if (prev[i] > 0) snprintf(last, sizeof last, "%.1f", prev[i]);
-        printf("%-10s %8.1f %7.1f %9.1f %7.1f %9.1f %9.3f %9.4f %9.3g %8.1f %10s\n", w->name,
+        printf("%-13s %8.1f %7.1f %9.1f %7.1f %9.1f %9.3f %9.4f %9.3g %8.1f %10s\n", w->name,
                ours[i], ours_cpu[i], lp[i], lp_cpu[i], sp[i], lp[i] > 0 ? ours[i] / lp[i] : 0,
                sp[i] > 0 ? ours[i] / sp[i] : 0, tris / ours[i] / 1000, pix / ours[i] / 1000, last);
         if (out)

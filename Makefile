@@ -12,7 +12,7 @@ CC      ?= cc
 # fast-math, SSE arithmetic on x86 (the x86-64 default).
 CFLAGS  ?= -O2 -g
 WARN    := -Wall -Wextra -Wpedantic $(if $(CI),-Werror,)
-ALL_CFLAGS = -std=c11 $(CFLAGS) $(WARN) -ffp-contract=off -Iinclude $(SAN)
+ALL_CFLAGS = -std=c11 $(CFLAGS) $(WARN) -ffp-contract=off -Iinclude/ffraster $(SAN)
 LDLIBS  := -lm -lpthread
 
 # Third-party flags come from the deps step (scripts/deps.sh), which installs
@@ -330,7 +330,7 @@ FUZZ_SECONDS ?= 60
 FUZZ_SEED    ?= 1
 FUZZ_DIR     := $(BUILD)/fuzz
 FUZZ_FLAGS    = -std=c11 -O1 -g -fsanitize=address,undefined -fno-sanitize-recover=undefined \
-                -ffp-contract=off -Iinclude $(XML_CFLAGS) $(STB_CFLAGS) $(ZLIB_CFLAGS)
+                -ffp-contract=off -Iinclude/ffraster $(XML_CFLAGS) $(STB_CFLAGS) $(ZLIB_CFLAGS)
 FUZZ_TARGETS := mesh3d patch scene texture
 FUZZ_LIB_OBJ := $(LIB_SRC:%.c=$(FUZZ_DIR)/obj/%.o)
 

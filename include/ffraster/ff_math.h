@@ -13,6 +13,10 @@
 #ifndef FF_MATH_H
 #define FF_MATH_H
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 /* pi in double, for the degrees GL takes and the circles the shapes make. */
 #define FF_PI 3.14159265358979323846
 
@@ -37,5 +41,9 @@ void ff_mat4_apply(const ff_mat4 *a, const float in[4], float out[4]);
 ** float, stored column-major in n[9]. Returns 0 if the 3x3 is singular (the
 ** normals then become zero, as GL leaves them undefined). */
 int ff_mat4_normal_matrix(const ff_mat4 *a, float n[9]);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

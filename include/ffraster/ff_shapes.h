@@ -27,6 +27,10 @@
 
 #include "ff_mesh.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 int ff_shape_plane(ff_mesh *m, double length, int divisions, ff_error *err);
 int ff_shape_box(ff_mesh *m, double sx, double sy, double sz, int divisions, ff_error *err);
 int ff_shape_sphere(ff_mesh *m, double radius, int slices, int stacks, ff_error *err);
@@ -44,5 +48,9 @@ int ff_shape_ring(ff_mesh *m, double inner, double outer, int slices, ff_error *
 ** their coordinates, and the products of two of them, stay normal floats. */
 #define FF_SHAPE_MIN_SIZE 1e-15
 #define FF_SHAPE_MAX_SIZE 1e15
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

@@ -16,6 +16,10 @@
 #include <stdio.h>
 #include "ff_error.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 #define FF_IMAGE_MAX_SIDE 16384
 #define FF_IMAGE_MAX_PIXELS (64u * 1024u * 1024u)
 
@@ -66,5 +70,9 @@ int ff_image_write_ppm_stream(FILE *fp, const uint8_t *rgb, int width, int heigh
 ** the header once, then each frame. */
 int ff_image_write_y4m_header(FILE *fp, int width, int height, double fps);
 int ff_image_write_y4m_frame(FILE *fp, const uint8_t *rgb, int width, int height);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

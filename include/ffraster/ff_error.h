@@ -16,6 +16,10 @@
 
 #include <stdarg.h>
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 typedef struct ff_error {
     char msg[1024];
 } ff_error;
@@ -34,5 +38,9 @@ int ff_fail_at(ff_error *err, const char *file, long line, const char *fmt, ...)
     __attribute__((format(printf, 4, 5)))
 #endif
     ;
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

@@ -16,6 +16,10 @@
 #include <stddef.h>
 #include <stdint.h>
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 typedef struct ff_compare_rule {
     int tolerance;          /* 0 to 255 */
     double share;           /* percent, 0 to 100 */
@@ -71,5 +75,9 @@ void ff_compare_describe(const ff_compare_rule *rule, const ff_compare_stats *st
 ** difference grows. */
 void ff_compare_heat_map(const uint8_t *img, int w, int h, const uint8_t *ref, int ref_w, int rx,
                          int ry, int tolerance, uint8_t *out);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

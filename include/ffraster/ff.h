@@ -37,6 +37,10 @@
 #include "ff_error.h"
 #include "ff_math.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 /* The one version number of the library and its programs (NEWS). */
 #define FF_VERSION_MAJOR 0
 #define FF_VERSION_MINOR 2
@@ -154,5 +158,9 @@ void ff_draw_triangles(ff_context *ctx, size_t count, const float *pos, const fl
 /* GL_LINES (pairs) or GL_LINE_LOOP, width 1. Lines pass through the same
 ** vertex stage as triangles (lit if lighting is on, with the current normal). */
 void ff_draw_lines(ff_context *ctx, size_t count, const float *pos, int loop);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

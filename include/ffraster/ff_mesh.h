@@ -17,6 +17,10 @@
 #include <stddef.h>
 #include "ff_error.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 typedef struct ff_mesh {
     size_t count;   /* number of vertices, a multiple of 3 */
     size_t cap;     /* allocated vertices (for building) */
@@ -56,5 +60,9 @@ int ff_mesh_read_buffer(ff_mesh *m, const char *data, size_t size,
 ** folder, renamed over `path` once complete. Floats are written with 9
 ** significant digits, enough for the reader to get back the same bits. */
 int ff_mesh_write_file(const ff_mesh *m, const char *path, ff_error *err);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

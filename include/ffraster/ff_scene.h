@@ -22,6 +22,10 @@
 #include "ff_gl.h"
 #include "ff_mesh.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 typedef enum { FF_DIALECT_WORLD, FF_DIALECT_SCENE } ff_dialect;
 
 typedef enum {
@@ -185,5 +189,9 @@ void ff_catmull_rom(const float *points, size_t n, double gt, double pos[3], dou
 int ff_align_matrix(const double d[3], float m[16]);
 /* The rotation angle in degrees of a timed rotate at time t. */
 double ff_timed_angle(double period, double t);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

@@ -15,6 +15,10 @@
 #include "ff_error.h"
 #include "ff_mesh.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 typedef struct ff_patch_set {
     size_t patch_count;
     unsigned *indices;      /* 16 * patch_count, each < point_count */
@@ -38,5 +42,9 @@ void ff_patch_free(ff_patch_set *ps);
 ** normalised cross product of the partial derivatives, oriented so that the
 ** teapot's normals point outwards (see patch.c for the degenerate case). */
 int ff_patch_tessellate(const ff_patch_set *ps, int t, ff_mesh *m, ff_error *err);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

@@ -18,6 +18,10 @@
 #include <stddef.h>
 #include "ff_error.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 typedef struct ff_out {
     FILE *fp;
     char target[4096];
@@ -32,5 +36,9 @@ void ff_out_abort(ff_out *out);
 ** larger than max_size are refused before reading. */
 int ff_read_file(const char *path, size_t max_size, char **data, size_t *size,
                  ff_error *err);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

@@ -13,6 +13,10 @@
 
 #include "ff.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 typedef struct ff_gl {
     void *self;
     const char *name;
@@ -52,5 +56,9 @@ typedef struct ff_gl {
 /* A table that forwards to ctx. As in GL, a push onto a full stack or a pop
 ** from an empty one is ignored; callers that care use ff.h directly. */
 void ff_gl_ours(ff_gl *gl, ff_context *ctx);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

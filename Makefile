@@ -5,14 +5,34 @@
 # Keep objects made by chained pattern rules (the fuzz and test builds).
 .SECONDARY:
 BUILD   ?= build
-PREFIX  ?= /usr/local
 CC      ?= cc
+CXX     ?= c++
+
+# Where `make install` puts things (GNU names; PREFIX is taken too).
+PREFIX      ?= /usr/local
+prefix      ?= $(PREFIX)
+exec_prefix ?= $(prefix)
+bindir      ?= $(exec_prefix)/bin
+libdir      ?= $(exec_prefix)/lib
+includedir  ?= $(prefix)/include
+datarootdir ?= $(prefix)/share
+mandir      ?= $(datarootdir)/man
+man1dir     ?= $(mandir)/man1
+pkgconfigdir ?= $(libdir)/pkgconfig
+INSTALL     ?= install
+STRIP       ?= strip
+
+# The one version (include/ffraster/ff.h), and the shared library's names.
+FF_VERSION := $(shell sed -n 's/^\#define FF_VERSION_STRING "\(.*\)"/\1/p' include/ffraster/ff.h)
+FF_MAJOR   := $(firstword $(subst ., ,$(FF_VERSION)))
+SONAME     := libffraster.so.$(FF_MAJOR)
+SHLIB      := libffraster.so.$(FF_VERSION)
 
 # Determinism (spec/fixed-function.md section 8): no contraction into FMA, no
 # fast-math, SSE arithmetic on x86 (the x86-64 default).
 CFLAGS  ?= -O2 -g
 WARN    := -Wall -Wextra -Wpedantic $(if $(CI),-Werror,)
-ALL_CFLAGS = -std=c11 $(CFLAGS) $(WARN) -ffp-contract=off -Iinclude/ffraster $(SAN)
+ALL_CFLAGS = -std=c11 $(CPPFLAGS) $(CFLAGS) $(WARN) -ffp-contract=off -Iinclude/ffraster $(SAN)
 LDLIBS  := -lm -lpthread
 
 # Third-party flags come from the deps step (scripts/deps.sh), which installs
@@ -36,10 +56,10 @@ $(BUILD)/config.mk: scripts/deps.sh
 $(BUILD)/config-test.mk: scripts/deps.sh
 	@sh scripts/deps.sh --test $@
 
-.PHONY: all deps test check check-determinism check-aarch64 check-asan check-tsan check-valgrind check-vertex-cache check-portable check-narrow fuzz fuzz-ci fuzz-deps conformance bench demo clean install help textures models golden
+.PHONY: all deps install-strip uninstall dist distclean check-models examples test check check-determinism check-aarch64 check-asan check-tsan check-valgrind check-vertex-cache check-portable check-narrow fuzz fuzz-ci fuzz-deps conformance bench demo clean install help textures models golden
 
 PROGRAMS := $(BUILD)/generator $(BUILD)/render-frame $(BUILD)/ffcompare
-all: $(PROGRAMS) models
+all: $(PROGRAMS) $(BUILD)/$(SHLIB)
 
 deps: $(BUILD)/config.mk
 	@echo "deps: all libraries present (flags in $(BUILD)/config.mk)"
@@ -72,19 +92,55 @@ $(LIB): $(LIB_OBJ)
 	@rm -f $@
 	$(AR) rcs $@ $^
 
+# The shared library: the same sources compiled position-independent (in
+# $(BUILD)/pic/), exporting only the public functions, the ones declared in
+# include/ffraster/ (the version script is made from those headers), with
+# the soname $(SONAME).
+PIC_OBJ := $(LIB_SRC:%.c=$(BUILD)/pic/%.o)
+$(BUILD)/pic/%.o: %.c | $(BUILD)/config.mk
+	@mkdir -p $(dir $@)
+	$(CC) $(ALL_CFLAGS) -fPIC $(XML_CFLAGS) $(STB_CFLAGS) $(ZLIB_CFLAGS) -MMD -MP -c $< -o $@
+ifeq ($(origin CFLAGS),file)
+$(HOT_OBJ:$(BUILD)/%=$(BUILD)/pic/%): ALL_CFLAGS += -O3
+endif
+
+PUBLIC_HEADERS := $(wildcard include/ffraster/*.h)
+$(BUILD)/ffraster.map: $(PUBLIC_HEADERS)
+	@mkdir -p $(dir $@)
+	@{ echo "/* the public functions of include/ffraster/ (made by make) */"; \
+	   echo "{ global:"; \
+	   grep -hoE '\bff_[a-z0-9_]+ *\(' $(PUBLIC_HEADERS) | sed 's/ *($$/;/' | sort -u; \
+	   echo "local: *; };"; } > $@
+
+$(BUILD)/$(SHLIB): $(PIC_OBJ) $(BUILD)/ffraster.map
+	$(CC) $(ALL_CFLAGS) $(LDFLAGS) -shared -Wl,-soname,$(SONAME) \
+	    -Wl,--version-script,$(BUILD)/ffraster.map -o $@ $(PIC_OBJ) $(LIB_LIBS)
+	ln -sf $(SHLIB) $(BUILD)/$(SONAME)
+	ln -sf $(SONAME) $(BUILD)/libffraster.so
+
+# pkg-config's description of the installed library.
+.PHONY: $(BUILD)/ffraster.pc
+$(BUILD)/ffraster.pc:
+	@printf '%s\n' 'prefix=$(prefix)' 'exec_prefix=$(exec_prefix)' 'libdir=$(libdir)' \
+	    'includedir=$(includedir)' '' 'Name: ffraster' \
+	    'Description: a software rasteriser that reproduces OpenGL 1.x fixed-function rendering' \
+	    'Version: $(FF_VERSION)' 'Requires.private: libxml-2.0 stb zlib' \
+	    'Libs: -L$${libdir} -lffraster' 'Libs.private: -lm -lpthread' \
+	    'Cflags: -I$${includedir}' > $@
+
 # ---- programs --------------------------------------------------------------
 $(BUILD)/generator: $(BUILD)/src/cli/generator.o $(BUILD)/src/cli/interrupt.o $(LIB)
-	$(CC) $(ALL_CFLAGS) $^ $(LIB_LIBS) -o $@
+	$(CC) $(ALL_CFLAGS) $(LDFLAGS) $^ $(LIB_LIBS) -o $@
 
 $(BUILD)/render-frame: $(BUILD)/src/cli/render_frame.o $(BUILD)/src/cli/frames.o $(BUILD)/src/cli/writer.o \
                        $(BUILD)/src/cli/interrupt.o $(LIB)
-	$(CC) $(ALL_CFLAGS) $^ $(LIB_LIBS) -o $@
+	$(CC) $(ALL_CFLAGS) $(LDFLAGS) $^ $(LIB_LIBS) -o $@
 
 $(BUILD)/ffcompare: $(BUILD)/src/cli/ffcompare.o $(LIB)
-	$(CC) $(ALL_CFLAGS) $^ $(LIB_LIBS) -o $@
+	$(CC) $(ALL_CFLAGS) $(LDFLAGS) $^ $(LIB_LIBS) -o $@
 
 $(BUILD)/texgen: $(BUILD)/src/tools/texgen.o $(LIB)
-	$(CC) $(ALL_CFLAGS) $^ $(LIB_LIBS) -o $@
+	$(CC) $(ALL_CFLAGS) $(LDFLAGS) $^ $(LIB_LIBS) -o $@
 
 # The textures in textures/ are made by texgen (and committed); `make
 # textures` makes them again, and the test checks they come out the same.
@@ -92,7 +148,10 @@ textures: $(BUILD)/texgen
 	$(BUILD)/texgen textures
 
 # ---- the shipped scenes' models, made by the generator ---------------------
-# (scenes/models/ is not committed: every build makes it from these commands.)
+# scenes/models/ is committed (a build writes nothing outside the build
+# folder, and a cross build need not run what it builds); `make models`
+# makes it again with these commands, and `make test` checks that this
+# build's generator makes every one byte for byte (check-models).
 MODEL_sphere   := sphere 1 32 16
 MODEL_ring     := ring 1.35 2.3 72
 MODEL_teapot   := patch scenes/teapot.patch 6
@@ -103,11 +162,12 @@ MODEL_torus    := torus 0.6 0.22 40 16
 MODEL_cylinder := cylinder 0.25 1 24 4
 SCENE_MODELS := $(patsubst MODEL_%,scenes/models/%.3d,$(filter MODEL_%,$(.VARIABLES)))
 
-scenes/models/%.3d: $(BUILD)/generator
-	@mkdir -p $(dir $@)
-	$(BUILD)/generator $(MODEL_$*) $@
+models: $(BUILD)/generator
+	@mkdir -p scenes/models
+	$(foreach m,$(MODEL_NAMES),$(BUILD)/generator $(MODEL_$(m)) scenes/models/$(m).3d &&) true
 
-models: $(SCENE_MODELS)
+check-models: $(BUILD)/generator
+	@$(call same_models,$(BUILD),)
 
 # ---- tests -----------------------------------------------------------------
 TEST_SRC  := $(wildcard tests/test_*.c)
@@ -119,7 +179,7 @@ $(BUILD)/tests/%.o: tests/%.c | $(BUILD)/config.mk $(BUILD)/config-test.mk
 	$(CC) $(ALL_CFLAGS) -Isrc $(CMOCKA_CFLAGS) $(STB_CFLAGS) $(ZLIB_CFLAGS) -MMD -MP -c $< -o $@
 
 $(BUILD)/tests/test_%: $(BUILD)/tests/test_%.o $(TEST_HELP) $(LIB)
-	$(CC) $(ALL_CFLAGS) $^ $(CMOCKA_LIBS) $(LIB_LIBS) -o $@
+	$(CC) $(ALL_CFLAGS) $(LDFLAGS) $^ $(CMOCKA_LIBS) $(LIB_LIBS) -o $@
 
 # The conformance program: our pipeline against Mesa through OSMesa.
 CONF_SRC := $(wildcard tests/conformance/*.c)
@@ -131,7 +191,7 @@ $(BUILD)/tests/conformance/%.o: tests/conformance/%.c | $(BUILD)/config.mk $(BUI
 	$(CC) $(ALL_CFLAGS) -Isrc $(OSMESA_CFLAGS) $(STB_CFLAGS) -MMD -MP -c $< -o $@
 
 $(CONFORMANCE): $(CONF_OBJ) $(LIB)
-	$(CC) $(ALL_CFLAGS) $^ $(OSMESA_LIBS) $(LIB_LIBS) -o $@
+	$(CC) $(ALL_CFLAGS) $(LDFLAGS) $^ $(OSMESA_LIBS) $(LIB_LIBS) -o $@
 
 conformance: $(CONFORMANCE)
 	./$(CONFORMANCE) --out $(BUILD)/conformance-out
@@ -143,9 +203,9 @@ $(BUILD)/tests/bench/%.o: tests/bench/%.c | $(BUILD)/config.mk $(BUILD)/config-t
 	$(CC) $(ALL_CFLAGS) -Isrc $(OSMESA_CFLAGS) -MMD -MP -c $< -o $@
 
 $(BUILD)/bench: $(BENCH_OBJ) $(LIB)
-	$(CC) $(ALL_CFLAGS) $^ $(OSMESA_LIBS) $(LIB_LIBS) -o $@
+	$(CC) $(ALL_CFLAGS) $(LDFLAGS) $^ $(OSMESA_LIBS) $(LIB_LIBS) -o $@
 
-bench: $(BUILD)/bench $(BUILD)/render-frame models
+bench: $(BUILD)/bench $(BUILD)/render-frame
 	@echo "bench: 1 thread"
 	./$(BUILD)/bench --threads 1
 	@echo "bench: $$(nproc) threads"
@@ -165,7 +225,7 @@ MAKE_LOCALE = [ -d $(BUILD)/locale/de_DE.utf8 ] || { mkdir -p $(BUILD)/locale &&
 FF_SHARED ?= $(abspath ../shared)
 export FF_SHARED
 
-test check: $(TEST_BIN) $(BUILD)/generator $(BUILD)/render-frame $(CONFORMANCE) $(BUILD)/ffcompare models
+test check: $(TEST_BIN) $(BUILD)/generator $(BUILD)/render-frame $(CONFORMANCE) $(BUILD)/ffcompare
 	@failed=0; $(MAKE_LOCALE); for t in $(TEST_BIN); do \
 	    echo "== $$t"; \
 	    LOCPATH=$(BUILD)/locale FF_BUILD=$(BUILD) ./$$t || failed=$$((failed + 1)); \
@@ -182,6 +242,10 @@ test check: $(TEST_BIN) $(BUILD)/generator $(BUILD)/render-frame $(CONFORMANCE) 
 	tail -n 2 $(BUILD)/texture-bytes.log; \
 	echo "== golden frames"; \
 	sh tests/golden.sh $(BUILD) || failed=$$((failed + 1)); \
+	echo "== the installed library: examples in C and C++, symbols (tests/install.sh)"; \
+	sh tests/install.sh $(BUILD) || failed=$$((failed + 1)); \
+	echo "== the shipped models, made again by this build's generator"; \
+	$(MAKE) -s check-models || failed=$$((failed + 1)); \
 	echo "== the pipeline's structure: no circles (tests/structure.sh)"; \
 	sh tests/structure.sh $(BUILD) || failed=$$((failed + 1)); \
 	echo "== options: --help, man pages and README agree (tests/options.sh)"; \
@@ -211,7 +275,7 @@ check-asan:
 # the rare path where vertices of one triangle share a slot is then taken
 # all the time, and no draw call is indexed (draw_index.c); neither must
 # change a byte.
-check-vertex-cache: models
+check-vertex-cache:
 	$(MAKE) -s BUILD=$(BUILD)/cache2 CFLAGS="$(CFLAGS) -DFF_VERTEX_CACHE_SIZE=2" \
 	    $(BUILD)/cache2/render-frame $(BUILD)/cache2/ffcompare
 	sh tests/golden.sh $(BUILD)/cache2
@@ -220,7 +284,7 @@ check-vertex-cache: models
 # every SSE2 path (vec4.h, filter.h, the four-pixel filter, the coverage
 # test) gives way to the portable code beside it, which other machines run,
 # and must give the same bytes.
-check-portable: models
+check-portable:
 	$(MAKE) -s BUILD=$(BUILD)/portable CFLAGS="$(CFLAGS) -U__SSE2__" \
 	    $(BUILD)/portable/render-frame $(BUILD)/portable/ffcompare
 	sh tests/golden.sh $(BUILD)/portable
@@ -228,7 +292,7 @@ check-portable: models
 # The golden frames again with the fragment stage one quad at a time
 # (FF_SIMD=sse2): on a processor with AVX2, test draws two at a time
 # (texture.h, FF_WIDE), and both must give the same bytes.
-check-narrow: $(BUILD)/render-frame $(BUILD)/ffcompare models
+check-narrow: $(BUILD)/render-frame $(BUILD)/ffcompare
 	FF_SIMD=sse2 sh tests/golden.sh $(BUILD)
 
 # ---- the same bytes everywhere (doc/matching.md) ---------------------------
@@ -246,7 +310,7 @@ same_models = mkdir -p $(1)/models && \
 # gcc and clang, each at -O0, -O2 and -O3, the level used throughout (the
 # default build, -O2 with the hot files at -O3, is the one make test checks).
 DET_BUILDS := gcc-O0 gcc-O2 gcc-O3 clang-O0 clang-O2 clang-O3
-check-determinism: models fuzz-deps
+check-determinism: fuzz-deps
 	@for b in $(DET_BUILDS); do \
 	    cc=$${b%-*}; opt=$${b#*-}; dir=$(BUILD)/det-$$b; \
 	    echo "== $$cc -$$opt ($$dir)"; \
@@ -267,7 +331,7 @@ A64_CC  ?= aarch64-linux-gnu-gcc
 A64_AR  ?= aarch64-linux-gnu-ar
 A64_RUN ?= qemu-aarch64 -L /
 A64_PKG := PKG_CONFIG_LIBDIR=/usr/lib/aarch64-linux-gnu/pkgconfig:/usr/share/pkgconfig
-check-aarch64: models
+check-aarch64:
 	@sh scripts/deps.sh --aarch64
 	@dir=$(BUILD)/aarch64; \
 	$(A64_PKG) $(MAKE) -s BUILD=$$dir CC=$(A64_CC) AR=$(A64_AR) \
@@ -279,14 +343,14 @@ check-aarch64: models
 	echo "check-aarch64: the same bytes as x86-64"
 
 # Writes golden/*.png again from golden/golden.txt (after a deliberate change).
-golden: $(BUILD)/render-frame $(BUILD)/ffcompare models
+golden: $(BUILD)/render-frame $(BUILD)/ffcompare
 	sh tests/golden.sh $(BUILD) --update
 
 # The threaded paths under ThreadSanitizer: scenes rendered on 1 and 3
 # threads (drawing behind the caller), and the unit tests that draw on
 # several threads (flushes drawn while the next is binned, in order).
 TSAN_TESTS := test_raster test_draw_index test_workers
-check-tsan: models
+check-tsan:
 	$(MAKE) BUILD=$(BUILD)/tsan SAN="-fsanitize=thread" CFLAGS="-O1 -g" $(BUILD)/tsan/render-frame \
 	    $(TSAN_TESTS:%=$(BUILD)/tsan/tests/%)
 	for t in $(TSAN_TESTS); do \
@@ -305,7 +369,7 @@ check-tsan: models
 # every malformed input: no invalid access and no leak, normal or error path.
 VALGRIND := valgrind -q --error-exitcode=99 --leak-check=full --errors-for-leak-kinds=definite,indirect
 VG_TESTS := $(filter-out %_cli,$(TEST_BIN))
-check-valgrind: $(TEST_BIN) $(BUILD)/render-frame models
+check-valgrind: $(TEST_BIN) $(BUILD)/render-frame
 	@for t in $(VG_TESTS); do \
 	    FF_BUILD=$(BUILD) $(VALGRIND) ./$$t > $(BUILD)/valgrind.log 2>&1 || { cat $(BUILD)/valgrind.log; echo "valgrind: $$t"; exit 1; }; \
 	done
@@ -388,7 +452,7 @@ fuzz-ci: fuzz
 
 # ---- demo ------------------------------------------------------------------
 DEMO_MODELS := plane_2_3 box_2_3 sphere_1_10_10 cone_1_2_4_3 torus_1_0.3_24_12 teapot_10
-demo: $(BUILD)/generator $(BUILD)/render-frame models
+demo: $(BUILD)/generator $(BUILD)/render-frame
 	@mkdir -p $(BUILD)/demo
 	$(BUILD)/generator plane 2 3 $(BUILD)/demo/plane_2_3.3d
 	$(BUILD)/generator box 2 3 $(BUILD)/demo/box_2_3.3d
@@ -402,14 +466,63 @@ demo: $(BUILD)/generator $(BUILD)/render-frame models
 	@echo "demo: the Solar System at t = 20 s is in $(BUILD)/demo/solar_system.png"
 	@echo "demo: (and every primitive, as .3d models, in $(BUILD)/demo/)"
 
-# ---- install, clean --------------------------------------------------------
-install: all
-	install -d $(DESTDIR)$(PREFIX)/bin $(DESTDIR)$(PREFIX)/share/man/man1
-	install -m 755 $(PROGRAMS) scripts/ffgrade $(DESTDIR)$(PREFIX)/bin/
-	install -m 644 doc/render-frame.1 doc/generator.1 doc/ffcompare.1 doc/ffgrade.1 $(DESTDIR)$(PREFIX)/share/man/man1/
+# ---- examples: the public API from C and C++ (make test builds them against
+# the installed copy, tests/install.sh) ---------------------------------------
+examples: $(BUILD)/examples/triangle $(BUILD)/examples/triangle-cpp
+$(BUILD)/examples/triangle: examples/triangle.c $(LIB)
+	@mkdir -p $(dir $@)
+	$(CC) -std=c11 $(CPPFLAGS) $(CFLAGS) $(WARN) -Iinclude $(LDFLAGS) $< $(LIB) $(LIB_LIBS) -o $@
+$(BUILD)/examples/triangle-cpp: examples/triangle.cpp $(LIB)
+	@mkdir -p $(dir $@)
+	$(CXX) -std=c++11 $(CPPFLAGS) $(CXXFLAGS) $(WARN) -Iinclude $(LDFLAGS) $< $(LIB) $(LIB_LIBS) -o $@
+
+# ---- install, uninstall, dist, clean ----------------------------------------
+MANS := doc/render-frame.1 doc/generator.1 doc/ffcompare.1 doc/ffgrade.1
+INSTALLED_BIN := $(notdir $(PROGRAMS)) ffgrade
+
+install: all $(BUILD)/ffraster.pc
+	$(INSTALL) -d $(DESTDIR)$(bindir) $(DESTDIR)$(libdir) $(DESTDIR)$(pkgconfigdir) \
+	    $(DESTDIR)$(includedir)/ffraster $(DESTDIR)$(man1dir)
+	$(INSTALL) -m 755 $(PROGRAMS) scripts/ffgrade $(DESTDIR)$(bindir)/
+	$(INSTALL) -m 644 $(LIB) $(DESTDIR)$(libdir)/
+	$(INSTALL) -m 755 $(BUILD)/$(SHLIB) $(DESTDIR)$(libdir)/
+	ln -sf $(SHLIB) $(DESTDIR)$(libdir)/$(SONAME)
+	ln -sf $(SONAME) $(DESTDIR)$(libdir)/libffraster.so
+	$(INSTALL) -m 644 $(PUBLIC_HEADERS) $(DESTDIR)$(includedir)/ffraster/
+	$(INSTALL) -m 644 $(BUILD)/ffraster.pc $(DESTDIR)$(pkgconfigdir)/
+	$(INSTALL) -m 644 $(MANS) $(DESTDIR)$(man1dir)/
+
+install-strip: install
+	$(STRIP) $(addprefix $(DESTDIR)$(bindir)/,$(notdir $(PROGRAMS)))
+	$(STRIP) --strip-unneeded $(DESTDIR)$(libdir)/$(SHLIB)
+
+uninstall:
+	rm -f $(addprefix $(DESTDIR)$(bindir)/,$(INSTALLED_BIN))
+	rm -f $(DESTDIR)$(libdir)/libffraster.a $(DESTDIR)$(libdir)/$(SHLIB) \
+	    $(DESTDIR)$(libdir)/$(SONAME) $(DESTDIR)$(libdir)/libffraster.so
+	rm -f $(addprefix $(DESTDIR)$(includedir)/ffraster/,$(notdir $(PUBLIC_HEADERS)))
+	-rmdir $(DESTDIR)$(includedir)/ffraster 2>/dev/null
+	rm -f $(DESTDIR)$(pkgconfigdir)/ffraster.pc $(addprefix $(DESTDIR)$(man1dir)/,$(notdir $(MANS)))
+
+# A source tarball of the files under version control (or, outside a git
+# checkout, of the tree without its build folder): it builds and passes
+# `make check` on its own.
+DIST := ffraster-$(FF_VERSION)
+dist:
+	@mkdir -p $(BUILD)
+	@rm -rf $(BUILD)/$(DIST) $(BUILD)/$(DIST).tar.gz
+	@if [ -d .git ]; then git ls-files; else find . -type f ! -path './$(BUILD)/*' ! -path './.git/*' | sed 's|^\./||'; fi \
+	    | while read -r f; do [ -e "$$f" ] && echo "$$f"; done > $(BUILD)/dist-files
+	@tar -cf - -T $(BUILD)/dist-files | (mkdir -p $(BUILD)/$(DIST) && cd $(BUILD)/$(DIST) && tar -xf -)
+	tar -C $(BUILD) -czf $(BUILD)/$(DIST).tar.gz $(DIST)
+	@rm -rf $(BUILD)/$(DIST) $(BUILD)/dist-files
+	@echo "dist: $(BUILD)/$(DIST).tar.gz"
 
 clean:
-	rm -rf $(BUILD) scenes/models
+	rm -rf $(BUILD)
+
+# Nothing is made outside the build folder, so this is clean.
+distclean: clean
 
 help:
 	@echo "make            build build/generator, build/render-frame and the scenes' models"
@@ -429,8 +542,11 @@ help:
 	@echo "make check-narrow        golden frames one quad at a time, FF_SIMD=sse2 (in test)"
 	@echo "make fuzz       build the libFuzzer targets (clang); fuzz-ci: replay and 60 s each"
 	@echo "make deps       check (and as root install) the Debian packages needed"
-	@echo "make install PREFIX=/usr/local"
-	@echo "make clean"
+	@echo "make install    programs, libraries, headers, ffraster.pc, man pages; prefix=/usr/local,"
+	@echo "                bindir, libdir, includedir, mandir, DESTDIR as GNU; install-strip; uninstall"
+	@echo "make dist       $(BUILD)/ffraster-VERSION.tar.gz, which builds and passes make check alone"
+	@echo "make models     make scenes/models/*.3d again with build/generator (check-models: compare)"
+	@echo "make clean      remove $(BUILD) (distclean: the same)"
 
 -include $(LIB_OBJ:.o=.d) $(TEST_BIN:=.d) $(CONF_OBJ:.o=.d) $(FUZZ_LIB_OBJ:.o=.d) \
          $(BENCH_OBJ:.o=.d) $(wildcard $(BUILD)/src/cli/*.d $(BUILD)/tests/*.d)

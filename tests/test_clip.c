@@ -27,19 +27,19 @@ static void test_inside_and_outside(void **state)
     ff_clipvert a = vert(0, 0, 0, 1, 0), b = vert(0.5f, 0, 0, 1, 0), c = vert(0, 0.5f, 0, 1, 0);
     const ff_clipvert *in[3] = { &a, &b, &c };
     ff_clipvert out[FF_CLIP_MAX_VERTS];
-    assert_int_equal(ff_clip_triangle(in, out), FF_CLIP_INSIDE);
+    assert_int_equal(ff__clip_triangle(in, out), FF_CLIP_INSIDE);
     /* All three beyond x = w: dropped, though no single vertex is far out. */
     ff_clipvert d = vert(1.1f, -5, 0, 1, 0), e = vert(1.2f, 5, 0, 1, 0), f = vert(3, 0, 0, 1, 0);
     const ff_clipvert *out3[3] = { &d, &e, &f };
-    assert_int_equal(ff_clip_triangle(out3, out), 0);
+    assert_int_equal(ff__clip_triangle(out3, out), 0);
     /* Entirely behind the eye (w < 0): dropped by the near plane. */
     ff_clipvert g = vert(0, 0, 1, -1, 0), h = vert(1, 0, 1, -2, 0), i = vert(0, 1, 2, -1, 0);
     const ff_clipvert *behind[3] = { &g, &h, &i };
-    assert_int_equal(ff_clip_triangle(behind, out), 0);
+    assert_int_equal(ff__clip_triangle(behind, out), 0);
     /* A NaN drops the triangle. */
     ff_clipvert n = vert(NAN, 0, 0, 1, 0);
     const ff_clipvert *bad[3] = { &a, &n, &c };
-    assert_int_equal(ff_clip_triangle(bad, out), 0);
+    assert_int_equal(ff__clip_triangle(bad, out), 0);
 }
 
 static void test_near_plane_cut(void **state)
@@ -51,7 +51,7 @@ static void test_near_plane_cut(void **state)
     ff_clipvert a = vert(0, 0, -3, 1, 1), b = vert(0.5f, 0, 0, 1, 0), c = vert(0, 0.5f, 0, 1, 0);
     const ff_clipvert *in[3] = { &a, &b, &c };
     ff_clipvert out[FF_CLIP_MAX_VERTS];
-    int n = ff_clip_triangle(in, out);
+    int n = ff__clip_triangle(in, out);
     assert_int_equal(n, 4);
     int on_plane = 0;
     for (int i = 0; i < n; i++) {
@@ -83,7 +83,7 @@ static void test_shared_edge_cut_identically(void **state)
     ff_clipvert r = vert(0.9f, 0.8f, 0.1f, 1.0f, 0), s = vert(-0.8f, -0.9f, 0.2f, 1.2f, 0);
     const ff_clipvert *t1[3] = { &p, &q, &r }, *t2[3] = { &q, &p, &s };
     ff_clipvert o1[FF_CLIP_MAX_VERTS], o2[FF_CLIP_MAX_VERTS];
-    int n1 = ff_clip_triangle(t1, o1), n2 = ff_clip_triangle(t2, o2);
+    int n1 = ff__clip_triangle(t1, o1), n2 = ff__clip_triangle(t2, o2);
     assert_true(n1 >= 3 && n2 >= 3);
     int found = 0;
     for (int i = 0; i < n1; i++)
@@ -103,7 +103,7 @@ static void test_all_six_planes(void **state)
     ff_clipvert a = vert(-10, -10, 0, 1, 0), b = vert(10, -10, 0, 1, 0), c = vert(0, 10, 0, 1, 0);
     const ff_clipvert *in[3] = { &a, &b, &c };
     ff_clipvert out[FF_CLIP_MAX_VERTS];
-    int n = ff_clip_triangle(in, out);
+    int n = ff__clip_triangle(in, out);
     assert_true(n >= 4 && n <= FF_CLIP_MAX_VERTS);
     for (int i = 0; i < n; i++) {
         const float *v = out[i].clip;
@@ -115,14 +115,14 @@ static void test_line_clip(void **state)
 {
     (void)state;
     ff_clipvert a = vert(-3, 0, 0, 1, 0), b = vert(3, 0, 0, 1, 1), out[2];
-    assert_int_equal(ff_clip_line(&a, &b, out), 1);
+    assert_int_equal(ff__clip_line(&a, &b, out), 1);
     assert_true(fabsf(out[0].clip[0] + 1) < 1e-6f && fabsf(out[1].clip[0] - 1) < 1e-6f);
     assert_true(fabsf(out[0].color[0] - 1.0f / 3.0f) < 1e-6f);
     ff_clipvert c = vert(2, 0, 0, 1, 0), d = vert(3, 0, 0, 1, 0);
-    assert_int_equal(ff_clip_line(&c, &d, out), 0);
+    assert_int_equal(ff__clip_line(&c, &d, out), 0);
 }
 
-/* ff_clip_outcode against the definition, plane by plane: bit p set iff
+/* ff__clip_outcode against the definition, plane by plane: bit p set iff
 ** the distance to plane p (w - x, w + x, w - y, w + y, w + z, w - z) is not
 ** >= 0, FF_CLIP_NAN if any distance is NaN. Boundaries, signed zeros,
 ** infinities, NaN in each coordinate. */
@@ -150,7 +150,7 @@ static void test_outcodes(void **state)
             for (int c = 0; c < N; c++)
                 for (int w = 0; w < N; w++) {
                     const float clip[4] = { v[a], v[b], v[c], v[w] };
-                    const unsigned want = outcode_reference(clip), got = ff_clip_outcode(clip);
+                    const unsigned want = outcode_reference(clip), got = ff__clip_outcode(clip);
                     if (got != want)
                         fail_msg("outcode(%g %g %g %g) = %#x, want %#x", (double)clip[0],
                                  (double)clip[1], (double)clip[2], (double)clip[3], got, want);

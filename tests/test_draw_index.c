@@ -69,7 +69,7 @@ static void test_index_describes_arrays(void **state)
     ff_draw_index *di = calloc(1, sizeof *di);
     assert_non_null(di);
     const ff_indexed_draw *d =
-        ff_draw_index_find(di, sphere.count, sphere.pos, sphere.nrm, sphere.uv, 0);
+        ff__draw_index_find(di, sphere.count, sphere.pos, sphere.nrm, sphere.uv, 0);
     assert_non_null(d);
     assert_int_equal(d->count, sphere.count);
     const unsigned distinct = count_distinct(sphere.pos, sphere.nrm, sphere.uv, sphere.count);
@@ -90,25 +90,25 @@ static void test_index_describes_arrays(void **state)
     memcpy(copy[0], sphere.pos, sphere.count * 12);
     memcpy(copy[1], sphere.nrm, sphere.count * 12);
     memcpy(copy[2], sphere.uv, sphere.count * 8);
-    assert_ptr_equal(ff_draw_index_find(di, sphere.count, copy[0], copy[1], copy[2], 0), d);
+    assert_ptr_equal(ff__draw_index_find(di, sphere.count, copy[0], copy[1], copy[2], 0), d);
     /* One bit of one texture coordinate changed: another entry (with one
     ** more distinct vertex if that vertex had equals). */
     uint32_t bits;
     memcpy(&bits, &copy[2][7], sizeof bits);
     bits ^= 1;
     memcpy(&copy[2][7], &bits, sizeof bits);
-    const ff_indexed_draw *e = ff_draw_index_find(di, sphere.count, copy[0], copy[1], copy[2], 0);
+    const ff_indexed_draw *e = ff__draw_index_find(di, sphere.count, copy[0], copy[1], copy[2], 0);
     assert_non_null(e);
     assert_ptr_not_equal(e, d);
     assert_int_equal(e->distinct, count_distinct(copy[0], copy[1], copy[2], sphere.count));
     assert_true(e->distinct == distinct || e->distinct == distinct + 1);
     /* Without normals and texture coordinates the positions alone decide. */
-    const ff_indexed_draw *p = ff_draw_index_find(di, sphere.count, sphere.pos, NULL, NULL, 0);
+    const ff_indexed_draw *p = ff__draw_index_find(di, sphere.count, sphere.pos, NULL, NULL, 0);
     assert_non_null(p);
     assert_ptr_not_equal(p, d);
     assert_true(p->distinct < distinct);     /* the seam's copies merge */
     for (int k = 0; k < 3; k++) free(copy[k]);
-    ff_draw_index_free(di);
+    ff__draw_index_free(di);
     free(di);
 }
 
@@ -124,20 +124,20 @@ static void test_not_indexed(void **state)
     static float pos[3 * N];
     for (int i = 0; i < 3 * N; i++) pos[i] = (float)i;
     for (int i = FF_VERTEX_CACHE_SIZE + 1; i < N; i++) memcpy(pos + 3 * i, pos, 3 * sizeof *pos);
-    assert_null(ff_draw_index_find(di, N, pos, NULL, NULL, 0));
-    assert_null(ff_draw_index_find(di, N, pos, NULL, NULL, 0));    /* known now, still not */
+    assert_null(ff__draw_index_find(di, N, pos, NULL, NULL, 0));
+    assert_null(ff__draw_index_find(di, N, pos, NULL, NULL, 0));    /* known now, still not */
     /* One fewer distinct (the last made like the first): indexed, all slots used. */
     memcpy(pos + 3 * FF_VERTEX_CACHE_SIZE, pos, 3 * sizeof *pos);
-    const ff_indexed_draw *e = ff_draw_index_find(di, N, pos, NULL, NULL, 0);
+    const ff_indexed_draw *e = ff__draw_index_find(di, N, pos, NULL, NULL, 0);
     assert_non_null(e);
     assert_int_equal(e->distinct, FF_VERTEX_CACHE_SIZE);
     const size_t big = FF_DRAW_INDEX_MAX_VERTICES + 3;
     float *many = calloc(3 * big, sizeof *many);                   /* all one vertex */
     assert_non_null(many);
-    assert_null(ff_draw_index_find(di, big, many, NULL, NULL, 0));
-    assert_non_null(ff_draw_index_find(di, big - 6, many, NULL, NULL, 0));
+    assert_null(ff__draw_index_find(di, big, many, NULL, NULL, 0));
+    assert_non_null(ff__draw_index_find(di, big - 6, many, NULL, NULL, 0));
     free(many);
-    ff_draw_index_free(di);
+    ff__draw_index_free(di);
     free(di);
 }
 
@@ -153,19 +153,19 @@ static void test_held_entries_kept(void **state)
     for (int i = 0; i <= FF_DRAW_INDEX_ENTRIES; i++)
         for (int k = 0; k < 9; k++) tri[i][k] = (float)(i * 10 + k);
     for (int i = 0; i < FF_DRAW_INDEX_ENTRIES; i++) {
-        held[i] = ff_draw_index_find(di, 3, tri[i], NULL, NULL, 1);
+        held[i] = ff__draw_index_find(di, 3, tri[i], NULL, NULL, 1);
         assert_non_null(held[i]);
     }
-    assert_null(ff_draw_index_find(di, 3, tri[FF_DRAW_INDEX_ENTRIES], NULL, NULL, 1));
+    assert_null(ff__draw_index_find(di, 3, tri[FF_DRAW_INDEX_ENTRIES], NULL, NULL, 1));
     for (int i = 0; i < FF_DRAW_INDEX_ENTRIES; i++) {
-        assert_ptr_equal(ff_draw_index_find(di, 3, tri[i], NULL, NULL, 1), held[i]);
+        assert_ptr_equal(ff__draw_index_find(di, 3, tri[i], NULL, NULL, 1), held[i]);
         assert_memory_equal(held[i]->pos, tri[i], sizeof tri[i]);
     }
-    ff_draw_index_release(di);
+    ff__draw_index_release(di);
     /* held[0] was found least lately: it is the one replaced. */
-    assert_ptr_equal(ff_draw_index_find(di, 3, tri[FF_DRAW_INDEX_ENTRIES], NULL, NULL, 0), held[0]);
+    assert_ptr_equal(ff__draw_index_find(di, 3, tri[FF_DRAW_INDEX_ENTRIES], NULL, NULL, 0), held[0]);
     assert_memory_equal(held[0]->pos, tri[FF_DRAW_INDEX_ENTRIES], sizeof tri[0]);
-    ff_draw_index_free(di);
+    ff__draw_index_free(di);
     free(di);
 }
 
@@ -184,19 +184,19 @@ static void test_entry_reused_for_more_vertices(void **state)
     /* Every entry made once with all three arrays of SMALL vertices ... */
     for (int i = 0; i < FF_DRAW_INDEX_ENTRIES; i++) {
         for (int j = 0; j < SMALL; j++) pos[3 * j] = (float)(i * 10 + j % 3);
-        assert_non_null(ff_draw_index_find(di, SMALL, pos, nrm, uv, 0));
+        assert_non_null(ff__draw_index_find(di, SMALL, pos, nrm, uv, 0));
     }
     /* ... then made again, positions only, for LARGE vertices (2100 floats
     ** against 2400 before, but 700 index bytes against 300). */
     for (int j = 0; j < LARGE; j++) pos[3 * j] = (float)(j % 5), pos[3 * j + 1] = -1;
-    const ff_indexed_draw *d = ff_draw_index_find(di, LARGE, pos, NULL, NULL, 0);
+    const ff_indexed_draw *d = ff__draw_index_find(di, LARGE, pos, NULL, NULL, 0);
     assert_non_null(d);
     assert_int_equal(d->distinct, 5);
     for (int j = 0; j < LARGE; j++) assert_memory_equal(d->pos + 3 * d->index[j], pos + 3 * j, 12);
     free(pos);
     free(nrm);
     free(uv);
-    ff_draw_index_free(di);
+    ff__draw_index_free(di);
     free(di);
 }
 

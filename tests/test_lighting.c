@@ -45,8 +45,8 @@ static int teardown(void **state)
 static void shade(const float V[3], const float n[3], float out[4])
 {
     ff_vertex_state vs;
-    ff_state_snapshot(ctx, &vs);
-    ff_light_vertex(&vs.lit, V, n, out);
+    ff__state_snapshot(ctx, &vs);
+    ff__light_vertex(&vs.lit, V, n, out);
 }
 
 static const float up[3] = { 0, 0, 1 }, origin[3] = { 0, 0, 0 };

@@ -67,12 +67,12 @@ static int raster(float x0, float y0, float x1, float y1, float x2, float y2)
     ff_clipvert a = at(x0, y0), b = at(x1, y1), c = at(x2, y2);
     ff_tri tri;
     ff_vertex_state vs;
-    ff_state_snapshot(ctx, &vs);
-    if (!ff_setup_triangle(&vs.raster, &a, &b, &c, &tri)) return 0;
+    ff__state_snapshot(ctx, &vs);
+    if (!ff__setup_triangle(&vs.raster, &a, &b, &c, &tri)) return 0;
     int before = 0, after = 0;
     for (int i = 0; i < W * H; i++) before += counts[i];
     ff_rect all = { 0, 0, W, H };
-    ff_raster_triangle(&tri, &all, count_block, NULL);
+    ff__raster_triangle(&tri, &all, count_block, NULL);
     for (int i = 0; i < W * H; i++) after += counts[i];
     return after - before;
 }
@@ -174,16 +174,16 @@ static void test_tiles_cover_the_same(void **state)
     ff_clipvert a = at(-3.3f, 2.1f), b = at(29.7f, 5.9f), c = at(7.1f, 31.4f);
     ff_tri tri;
     ff_vertex_state vs;
-    ff_state_snapshot(ctx, &vs);
-    assert_int_equal(ff_setup_triangle(&vs.raster, &a, &b, &c, &tri), 1);
+    ff__state_snapshot(ctx, &vs);
+    assert_int_equal(ff__setup_triangle(&vs.raster, &a, &b, &c, &tri), 1);
     memset(counts, 0, sizeof counts);
     ff_rect all = { 0, 0, W, H };
-    ff_raster_triangle(&tri, &all, count_block, NULL);
+    ff__raster_triangle(&tri, &all, count_block, NULL);
     int whole[W * H];
     memcpy(whole, counts, sizeof whole);
     memset(counts, 0, sizeof counts);
     const ff_rect tiles[4] = { { 0, 0, 14, 10 }, { 14, 0, W, 10 }, { 0, 10, 14, H }, { 14, 10, W, H } };
-    for (int t = 0; t < 4; t++) ff_raster_triangle(&tri, &tiles[t], count_block, NULL);
+    for (int t = 0; t < 4; t++) ff__raster_triangle(&tri, &tiles[t], count_block, NULL);
     assert_memory_equal(whole, counts, sizeof whole);
 }
 
@@ -454,8 +454,8 @@ static void test_lazy_clear(void **state)
 /* Every pixel's colour and depth made to be in the buffers (bin.h). */
 static void settle(ff_context *c)
 {
-    ff_batch_flush(&c->batch);
-    ff_bins_settle(&c->bins);
+    ff__batch_flush(&c->batch);
+    ff__bins_settle(&c->bins);
 }
 
 /* Small triangles of random colours and depths, depth-tested, after a
@@ -496,7 +496,7 @@ static void band_and_behind(ff_context *c, int w, int eager)
 /* The lazy clear goes cell by cell (8 x 8 pixels, bin.c): a frame drawn
 ** over an earlier one, with a clear between, is the same bytes as that
 ** frame drawn on a new context after a clear done at once, and as its own
-** buffers read once every stale cell is cleared (ff_bins_settle). The
+** buffers read once every stale cell is cleared (ff__bins_settle). The
 ** earlier frame covers the whole frame near the viewer, so any pixel or
 ** depth left over shows. The size cuts cells and tiles at the right and
 ** bottom edges. */
@@ -580,7 +580,7 @@ static void test_flat_colour(void **state)
         }
 }
 
-/* ff_depth_lower_bound is never above the stored depth of any pixel in its
+/* ff__depth_lower_bound is never above the stored depth of any pixel in its
 ** rectangle, as the fragment stage works that out (fragment.c: the quad's
 ** top-left value v0 + dx qx + dy qy, then the pixel's offset, in float),
 ** and it is close: within 64 of the least such depth for these planes.
@@ -599,7 +599,7 @@ static void test_depth_lower_bound(void **state)
         if (n % 4 == 0) z.v0 -= z.dx * 8000.0f + z.dy * 8000.0f;   /* values near 0..1 far out */
         const int x0 = (int)(lcg(&seed) % 16368), y0 = (int)(lcg(&seed) % 16368);
         const int x1 = x0 + 1 + (int)(lcg(&seed) % 16), y1 = y0 + 1 + (int)(lcg(&seed) % 16);
-        const uint32_t bound = ff_depth_lower_bound(&z, x0, y0, x1, y1);
+        const uint32_t bound = ff__depth_lower_bound(&z, x0, y0, x1, y1);
         uint32_t least = 0xFFFFFFFFu;
         for (int y = y0; y < y1; y++)
             for (int x = x0; x < x1; x++) {
@@ -616,7 +616,7 @@ static void test_depth_lower_bound(void **state)
     assert_true(tight > 20000 * 9 / 10);
     /* NaN and infinite planes give 0: never a reason to skip. */
     const ff_plane bad[] = { { NAN, 0, 0 }, { 0.5f, INFINITY, 0 }, { 0.5f, 0, -INFINITY } };
-    for (int i = 0; i < 3; i++) assert_int_equal(ff_depth_lower_bound(&bad[i], 0, 0, 8, 8), 0);
+    for (int i = 0; i < 3; i++) assert_int_equal(ff__depth_lower_bound(&bad[i], 0, 0, 8, 8), 0);
 }
 
 /* Triangles behind what a tile holds are skipped there (bin.c,

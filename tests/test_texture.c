@@ -29,7 +29,7 @@ static void make(ff_texture *t, int w, int h, const int *red)
         p[4 * i + 3] = 255;
     }
     ff_error err;
-    assert_int_equal(ff_texture_init(t, w, h, p, &err), 0);
+    assert_int_equal(ff__texture_init(t, w, h, p, &err), 0);
     free(p);
 }
 
@@ -53,28 +53,28 @@ static void test_mipmap_odd_sizes(void **state)
     assert_int_equal(red_at(&t, 1, 1, 0), 71);
     assert_int_equal(red_at(&t, 1, 0, 1), 171);
     assert_int_equal(red_at(&t, 1, 1, 1), 196);
-    ff_texture_release(&t);
+    ff__texture_release(&t);
     /* 7x1 ramp 0, 40, ..., 240 to 3x1: 27 120 213. */
     int r71[7] = { 0, 40, 80, 120, 160, 200, 240 };
     make(&t, 7, 1, r71);
     assert_int_equal(red_at(&t, 1, 0, 0), 27);
     assert_int_equal(red_at(&t, 1, 1, 0), 120);
     assert_int_equal(red_at(&t, 1, 2, 0), 213);
-    ff_texture_release(&t);
+    ff__texture_release(&t);
     /* 3x3: the centre texel (40), and a corner's 255 does not leak in. */
     int r33[9] = { 0, 10, 20, 30, 40, 50, 60, 70, 80 };
     make(&t, 3, 3, r33);
     assert_int_equal(red_at(&t, 1, 0, 0), 40);
-    ff_texture_release(&t);
+    ff__texture_release(&t);
     int corner[9] = { 255, 0, 0, 0, 0, 0, 0, 0, 0 };
     make(&t, 3, 3, corner);
     assert_int_equal(red_at(&t, 1, 0, 0), 0);
-    ff_texture_release(&t);
+    ff__texture_release(&t);
     /* Even sizes: an exact 2x2 box, rounded up at .25 and .5. */
     int r22[4] = { 0, 0, 0, 1 };
     make(&t, 2, 2, r22);
     assert_int_equal(red_at(&t, 1, 0, 0), 1);
-    ff_texture_release(&t);
+    ff__texture_release(&t);
 }
 
 static void test_chain_sizes(void **state)
@@ -89,12 +89,12 @@ static void test_chain_sizes(void **state)
         assert_int_equal(t.level[L].width, w[L]);
         assert_int_equal(t.level[L].height, h[L]);
     }
-    ff_texture_release(&t);
+    ff__texture_release(&t);
     make(&t, 1, 16, z);
     assert_int_equal(t.level_count, 5);
     assert_int_equal(t.level[4].width, 1);
     assert_int_equal(t.level[4].height, 1);
-    ff_texture_release(&t);
+    ff__texture_release(&t);
     free(z);
 }
 
@@ -103,7 +103,7 @@ static void test_chain_sizes(void **state)
 static int sample(const ff_texture *t, float s)
 {
     const v4f S = { s, s, s, s }, T = { 0.5f, 0.5f, 0.5f, 0.5f };
-    const v4u out = ff_texture_sample_quad((const ff_sampler[]){ ff_sampler_of(t) }, S, T, 0xF);
+    const v4u out = ff__texture_sample_quad((const ff_sampler[]){ ff_sampler_of(t) }, S, T, 0xF);
     return (int)(out[0] & 0xFF);     /* red */
 }
 
@@ -132,7 +132,7 @@ static void test_wrap_and_bilinear(void **state)
     assert_int_equal(sample(&t, 0.49f), 100);
     assert_int_equal(sample(&t, 0.51f), 200);
     assert_int_equal(sample(&t, -0.01f), 250);
-    ff_texture_release(&t);
+    ff__texture_release(&t);
 }
 
 /* Sample a quad whose s changes by ds per pixel along x and dt along y. */
@@ -141,7 +141,7 @@ static int sample_lod(const ff_texture *t, float ds_x, float dt_x, float ds_y, f
     const float s0 = 0.3f, t0 = 0.6f;
     const v4f S = { s0, s0 + ds_x, s0 + ds_y, s0 + ds_x + ds_y };
     const v4f T = { t0, t0 + dt_x, t0 + dt_y, t0 + dt_x + dt_y };
-    const v4u out = ff_texture_sample_quad((const ff_sampler[]){ ff_sampler_of(t) }, S, T, 0x1);
+    const v4u out = ff__texture_sample_quad((const ff_sampler[]){ ff_sampler_of(t) }, S, T, 0x1);
     assert_int_equal(out[1] | out[2] | out[3], 0);      /* pixels not in the mask */
     return (int)(out[0] & 0xFF);     /* red */
 }
@@ -177,7 +177,7 @@ static void test_level_of_detail(void **state)
     assert_int_equal(half, expect);
     /* Far beyond the chain: the last level. */
     assert_int_equal(sample_lod(&t, 1000 * texel, 0, 0, 1000 * texel), 128);
-    ff_texture_release(&t);
+    ff__texture_release(&t);
 }
 
 /* The next number of the generator at *seed, in [0, 1). */
@@ -202,7 +202,7 @@ static void random_texture(ff_texture *t, int w, int h, uint32_t *seed)
         px[i] = (uint8_t)(*seed >> 24);
     }
     ff_error err;
-    assert_int_equal(ff_texture_init(t, w, h, px, &err), 0);
+    assert_int_equal(ff__texture_init(t, w, h, px, &err), 0);
     free(px);
 }
 
@@ -233,14 +233,14 @@ static void test_quad_filter_matches_pixel_filter(void **state)
                 const float dt = ldexpf(r[3] - 0.5f, (int)(r[5] * 13) - 12);
                 const v4f S = { s0, s0 + ds, s0 + dt, s0 + ds + dt };
                 const v4f T = { t0, t0 - dt, t0 + ds, t0 + ds - dt };
-                const v4u quad = ff_texture_sample_quad((const ff_sampler[]){ ff_sampler_of(&t) }, S, T, 0xF);
+                const v4u quad = ff__texture_sample_quad((const ff_sampler[]){ ff_sampler_of(&t) }, S, T, 0xF);
                 for (int lane = 0; lane < 4; lane++) {
-                    const v4u one = ff_texture_sample_quad((const ff_sampler[]){ ff_sampler_of(&t) }, S, T, 1u << lane);
+                    const v4u one = ff__texture_sample_quad((const ff_sampler[]){ ff_sampler_of(&t) }, S, T, 1u << lane);
                     assert_int_equal(quad[lane], one[lane]);
                 }
             }
         }
-        ff_texture_release(&t);
+        ff__texture_release(&t);
     }
 }
 
@@ -293,19 +293,19 @@ static void test_two_quads_match_one_by_one(void **state)
                     if (n % 3 == 0) mask[q] = 0xF;
                 }
                 uint32_t both[8];
-                ff_texture_sample_quads2((const ff_sampler[]){ ff_sampler_of(&t) }, S, T, mask[0], mask[1], both);
+                ff__texture_sample_quads2((const ff_sampler[]){ ff_sampler_of(&t) }, S, T, mask[0], mask[1], both);
                 for (int q = 0; q < 2; q++) {
                     v4f qs, qt;
                     memcpy(&qs, S + 4 * q, sizeof qs);
                     memcpy(&qt, T + 4 * q, sizeof qt);
-                    const v4u one = ff_texture_sample_quad((const ff_sampler[]){ ff_sampler_of(&t) }, qs, qt, mask[q]);
+                    const v4u one = ff__texture_sample_quad((const ff_sampler[]){ ff_sampler_of(&t) }, qs, qt, mask[q]);
                     for (int lane = 0; lane < 4; lane++)
                         if (mask[q] >> lane & 1) assert_int_equal(both[4 * q + lane], one[lane]);
                 }
                 wide++;
             }
         }
-        ff_texture_release(&t);
+        ff__texture_release(&t);
     }
     assert_true(wide > 0);
 #endif
@@ -338,11 +338,11 @@ static void test_limits(void **state)
     ff_texture t;
     ff_error err;
     uint8_t px[4] = { 0 };
-    assert_int_equal(ff_texture_init(&t, 0, 4, px, &err), -1);
+    assert_int_equal(ff__texture_init(&t, 0, 4, px, &err), -1);
     assert_string_equal(err.msg, "texture size 0x4 is outside 1x1 to 16384x16384");
-    assert_int_equal(ff_texture_init(&t, 1, 1, px, &err), 0);
+    assert_int_equal(ff__texture_init(&t, 1, 1, px, &err), 0);
     assert_int_equal(t.level_count, 1);
-    ff_texture_release(&t);
+    ff__texture_release(&t);
 }
 
 /* A 4x4 24-bit BMP whose rows, in the order the file holds them, are

@@ -81,25 +81,25 @@ static void test_every_item_once(void **state)
     static const int sizes[] = { 0, 1, 2, 7, 64, MAX_ITEMS };
     static record a, b;
     for (size_t p = 0; p < sizeof pools / sizeof pools[0]; p++) {
-        ff_workers *w = ff_workers_create(pools[p][0], pools[p][1]);
+        ff_workers *w = ff__workers_create(pools[p][0], pools[p][1]);
         assert_non_null(w);
         for (size_t s = 0; s < sizeof sizes / sizeof sizes[0]; s++) {
             const int n = sizes[s];
             record_init(&a, 0);
-            ff_workers_run(w, item, &a, n);
+            ff__workers_run(w, item, &a, n);
             assert_each_once(&a, n);
             /* A background job drawn while the caller runs a job of its own. */
             record_init(&a, 0);
             record_init(&b, 0);
-            ff_workers_start(w, item, &a, n);
-            ff_workers_run(w, item, &b, MAX_ITEMS - n);
-            ff_workers_wait(w);
+            ff__workers_start(w, item, &a, n);
+            ff__workers_run(w, item, &b, MAX_ITEMS - n);
+            ff__workers_wait(w);
             assert_each_once(&a, n);
             assert_each_once(&b, MAX_ITEMS - n);
         }
-        ff_workers_destroy(w);
+        ff__workers_destroy(w);
     }
-    assert_null(ff_workers_create(0, 2));
+    assert_null(ff__workers_create(0, 2));
 }
 
 /* A pool of `threads` threads given `processors` runs a job of `items`
@@ -107,17 +107,17 @@ static void test_every_item_once(void **state)
 ** each item runs once. */
 static void run_on_pool(int threads, int processors, int background, int items, record *r)
 {
-    ff_workers *w = ff_workers_create(threads, processors);
+    ff_workers *w = ff__workers_create(threads, processors);
     assert_non_null(w);
     record_init(r, 100000);
     if (background) {
-        ff_workers_start(w, item, r, items);
-        ff_workers_wait(w);
+        ff__workers_start(w, item, r, items);
+        ff__workers_wait(w);
     } else {
-        ff_workers_run(w, item, r, items);
+        ff__workers_run(w, item, r, items);
     }
     assert_each_once(r, items);
-    ff_workers_destroy(w);
+    ff__workers_destroy(w);
 }
 
 /* With one processor the caller is the only thread awake while it works,

@@ -30,9 +30,9 @@ static void run_direct(ff_batch *b, const ff_vertex_state *vs, size_t first, siz
                        ff_vertex_input in)
 {
     ff_tri_sink direct = { b->bins, NULL, 0, 0, 0 };
-    ff_vertex_cache *cache = ff_vertex_caches_take(&b->caches);
-    ff_vertex_cache_run(cache, vs, first, last, in, &direct);
-    ff_vertex_caches_give(&b->caches, cache);
+    ff_vertex_cache *cache = ff__vertex_caches_take(&b->caches);
+    ff__vertex_cache_run(cache, vs, first, last, in, &direct);
+    ff__vertex_caches_give(&b->caches, cache);
 }
 
 /* ---- chunks on the threads ------------------------------------------------------ */
@@ -48,9 +48,9 @@ static void run_chunk(void *arg, int item)
     const chunk_job *job = arg;
     const chunk *c = &job->chunks[item];
     job->sinks[item].count = 0;
-    ff_vertex_cache *cache = ff_vertex_caches_take(job->caches);
-    ff_vertex_cache_run(cache, c->vs, c->first, c->last, c->in, &job->sinks[item]);
-    ff_vertex_caches_give(job->caches, cache);
+    ff_vertex_cache *cache = ff__vertex_caches_take(job->caches);
+    ff__vertex_cache_run(cache, c->vs, c->first, c->last, c->in, &job->sinks[item]);
+    ff__vertex_caches_give(job->caches, cache);
 }
 
 /* Chunks run on the pool a group at a time. A group is as many chunks as
@@ -79,7 +79,7 @@ static int next_sinks(ff_batch *b)
 {
     const int s = b->sinks_next;
     b->sinks_next = !s;
-    if (b->bins->started == b->sinks_flush[s]) ff_workers_wait(b->bins->workers);
+    if (b->bins->started == b->sinks_flush[s]) ff__workers_wait(b->bins->workers);
     if (!b->sinks[s] && (b->sinks[s] = aligned_alloc(64, GROUP_CHUNKS_MAX * sizeof(ff_tri_sink))))
         memset(b->sinks[s], 0, GROUP_CHUNKS_MAX * sizeof(ff_tri_sink));
     return s;
@@ -98,7 +98,7 @@ static void run_chunks(ff_batch *b, const chunk *chunks, size_t n)
         ff_tri_sink *sinks = b->sinks[set];
         if (sinks) {
             chunk_job job = { chunks + c, sinks, &b->caches };
-            ff_workers_run(b->bins->workers, run_chunk, &job, (int)m);
+            ff__workers_run(b->bins->workers, run_chunk, &job, (int)m);
         }
         for (size_t i = 0; i < m; i++) {
             if (!sinks || sinks[i].failed) {
@@ -108,10 +108,10 @@ static void run_chunks(ff_batch *b, const chunk *chunks, size_t n)
                 if (sinks) sinks[i].failed = 0;
                 continue;
             }
-            for (size_t k = 0; k < sinks[i].count; k++) ff_bins_queue_ref(b->bins, &sinks[i].tris[k]);
+            for (size_t k = 0; k < sinks[i].count; k++) ff__bins_queue_ref(b->bins, &sinks[i].tris[k]);
         }
         /* Drawn in the background while the next group is made. */
-        ff_bins_flush(b->bins);
+        ff__bins_flush(b->bins);
         b->sinks_flush[set] = b->bins->started;
     }
     /* But not without bound: a group holds about GROUP_TRIANGLES set-up
@@ -122,7 +122,7 @@ static void run_chunks(ff_batch *b, const chunk *chunks, size_t n)
         if (b->sinks[s])
             for (size_t i = 0; i < group; i++) held += b->sinks[s][i].cap;
     if (held > 8 * GROUP_TRIANGLES) {
-        ff_bins_finish(b->bins);
+        ff__bins_finish(b->bins);
         free_sinks(b);
     }
 }
@@ -170,7 +170,7 @@ struct ff_waiting_draws {
     size_t used, room;
 };
 
-void ff_batch_flush(ff_batch *b)
+void ff__batch_flush(ff_batch *b)
 {
     struct ff_waiting_draws *w = b->waiting;
     if (!w || w->count == 0) return;
@@ -187,7 +187,7 @@ void ff_batch_flush(ff_batch *b)
     for (size_t i = 0, k = 0; i < count; i++) {
         const pending_draw *d = &draws[i];
         const ff_vertex_input in =
-            d->indexed ? ff_vertex_input_indexed(d->indexed)
+            d->indexed ? ff__vertex_input_indexed(d->indexed)
                        : (ff_vertex_input){ d->pos == NONE ? NULL : arena + d->pos,
                                             d->nrm == NONE ? NULL : arena + d->nrm,
                                             d->uv == NONE ? NULL : arena + d->uv, NULL, 0 };
@@ -201,7 +201,7 @@ void ff_batch_flush(ff_batch *b)
     }
     if (chunks) run_chunks(b, chunks, n);
     free(chunks);
-    ff_draw_index_release(b->draw_index);
+    ff__draw_index_release(b->draw_index);
     /* The buffers go back to the batch for the next draw calls. */
     w->draws = draws;
     w->cap = cap;
@@ -255,18 +255,18 @@ static int defer(ff_batch *b, const ff_vertex_state *vs, size_t triangles,
     }
     w->draws[w->count++] = d;
     w->triangles += triangles;
-    if (w->triangles >= BATCH_TRIANGLES) ff_batch_flush(b);
+    if (w->triangles >= BATCH_TRIANGLES) ff__batch_flush(b);
     return 0;
 }
 
 /* ---- the batch ------------------------------------------------------------------- */
 
-void ff_batch_draw(ff_batch *b, const ff_vertex_state *vs, size_t triangles,
+void ff__batch_draw(ff_batch *b, const ff_vertex_state *vs, size_t triangles,
                    const ff_indexed_draw *indexed, const float *pos, const float *nrm,
                    const float *uv)
 {
     const ff_vertex_input in =
-        indexed ? ff_vertex_input_indexed(indexed) : (ff_vertex_input){ pos, nrm, uv, NULL, 0 };
+        indexed ? ff__vertex_input_indexed(indexed) : (ff_vertex_input){ pos, nrm, uv, NULL, 0 };
     if (!b->bins->workers) {
         run_direct(b, vs, 0, triangles, in);
         return;
@@ -274,33 +274,33 @@ void ff_batch_draw(ff_batch *b, const ff_vertex_state *vs, size_t triangles,
     if (triangles < FF_BATCH_SMALL_DRAW && defer(b, vs, triangles, indexed, pos, nrm, uv) == 0)
         return;
     /* A large draw call: what waits first, then this one in chunks. */
-    ff_batch_flush(b);
+    ff__batch_flush(b);
     run_in_chunks(b, vs, triangles, in);
 }
 
-int ff_batch_init(ff_batch *b, ff_bins *bins, ff_draw_index *draw_index)
+int ff__batch_init(ff_batch *b, ff_bins *bins, ff_draw_index *draw_index)
 {
     memset(b, 0, sizeof *b);
     b->bins = bins;
     b->draw_index = draw_index;
-    return ff_vertex_caches_init(&b->caches, 1);
+    return ff__vertex_caches_init(&b->caches, 1);
 }
 
-int ff_batch_use_threads(ff_batch *b, int threads)
+int ff__batch_use_threads(ff_batch *b, int threads)
 {
-    ff_batch_flush(b);
-    ff_bins_finish(b->bins);    /* no chunk runs, and no buffer is referred to */
+    ff__batch_flush(b);
+    ff__bins_finish(b->bins);    /* no chunk runs, and no buffer is referred to */
     ff_vertex_caches caches;
-    if (ff_vertex_caches_init(&caches, threads + 1) != 0) return -1;
-    ff_vertex_caches_free(&b->caches);
+    if (ff__vertex_caches_init(&caches, threads + 1) != 0) return -1;
+    ff__vertex_caches_free(&b->caches);
     b->caches = caches;
     return 0;
 }
 
-void ff_batch_free(ff_batch *b)
+void ff__batch_free(ff_batch *b)
 {
     free_sinks(b);
-    ff_vertex_caches_free(&b->caches);
+    ff__vertex_caches_free(&b->caches);
     if (b->waiting) {
         free(b->waiting->draws);
         free(b->waiting->arena);

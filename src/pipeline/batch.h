@@ -30,25 +30,25 @@ typedef struct ff_batch {
 } ff_batch;
 
 /* A batch that queues into bins; -1 when out of memory. */
-int ff_batch_init(ff_batch *b, ff_bins *bins, ff_draw_index *draw_index);
-void ff_batch_free(ff_batch *b);
+int ff__batch_init(ff_batch *b, ff_bins *bins, ff_draw_index *draw_index);
+void ff__batch_free(ff_batch *b);
 /* Before the bins' threads change to `threads` (besides the caller): what
 ** waits is processed, and there is a vertex cache for each thread; -1 (and
 ** nothing changed) when out of memory. */
-int ff_batch_use_threads(ff_batch *b, int threads);
+int ff__batch_use_threads(ff_batch *b, int threads);
 
 /* One draw call of `triangles` triangles: processed now when there are no
 ** threads; with threads, kept waiting when it is small, else processed in
 ** chunks after what waits. `indexed` is its entry in the draw index (held
 ** by a waiting one), or NULL: then pos, nrm and uv are its arrays (copied
 ** if it waits). */
-void ff_batch_draw(ff_batch *b, const ff_vertex_state *vs, size_t triangles,
+void ff__batch_draw(ff_batch *b, const ff_vertex_state *vs, size_t triangles,
                    const ff_indexed_draw *indexed, const float *pos, const float *nrm,
                    const float *uv);
 /* Processes the draw calls waiting, on every thread, and queues their
 ** triangles in order: before anything that must see them in the bins (a
 ** flush, a clear, a read-back, lines). */
-void ff_batch_flush(ff_batch *b);
+void ff__batch_flush(ff_batch *b);
 
 /* Draws smaller than this (in triangles) may wait, and may be indexed. */
 #define FF_BATCH_SMALL_DRAW 2048

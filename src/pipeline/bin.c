@@ -6,7 +6,7 @@
 ** pixels of one never drawn in from the clear colour (bin.h, ff_bins).
 **
 ** Every tile keeps pointers to the triangles that touch it, in the order
-** they were drawn: to the queue's own records, or (ff_bins_queue_ref) to
+** they were drawn: to the queue's own records, or (ff__bins_queue_ref) to
 ** records the threaded vertex stage keeps in its chunk buffers until the
 ** next flush. A flush hands each non-empty tile to one thread, which
 ** rasterises its triangles in that order within the tile's rectangle: as
@@ -17,7 +17,7 @@
 ** A flush is drawn in the background, as llvmpipe does: the caller goes on
 ** transforming, setting up and binning the next triangles into the other
 ** of two sets of bins, and waits only when it needs that set again (at the
-** next flush), the pixels (ff_bins_finish) or the buffers (a clear, lines).
+** next flush), the pixels (ff__bins_finish) or the buffers (a clear, lines).
 ** One flush is drawn at a time, in order, so the order of triangles in a
 ** tile is still the order they were drawn in.
 **
@@ -62,11 +62,11 @@ static void set_free(ff_bin_set *s, size_t tiles)
     free(s->tris);
 }
 
-int ff_bins_init(ff_bins *b, ff_framebuffer fb, int wide)
+int ff__bins_init(ff_bins *b, ff_framebuffer fb, int wide)
 {
     memset(b, 0, sizeof *b);
     b->fb = fb;
-    b->block = ff_fragment_kernel(wide);
+    b->block = ff__fragment_kernel(wide);
     b->tiles_x = (fb.width + FF_TILE - 1) / FF_TILE;
     b->tiles_y = (fb.height + FF_TILE - 1) / FF_TILE;
     const size_t tiles = (size_t)b->tiles_x * (size_t)b->tiles_y;
@@ -82,7 +82,7 @@ int ff_bins_init(ff_bins *b, ff_framebuffer fb, int wide)
     return 0;
 }
 
-void ff_bins_free(ff_bins *b)
+void ff__bins_free(ff_bins *b)
 {
     const size_t tiles = (size_t)b->tiles_x * (size_t)b->tiles_y;
     set_free(&b->set[0], tiles);
@@ -151,7 +151,7 @@ static uint64_t cells_in(const ff_bins *b, int t)
     return cells;
 }
 
-/* The stale cells of the tiles of tile row `item` cleared (ff_bins_settle);
+/* The stale cells of the tiles of tile row `item` cleared (ff__bins_settle);
 ** one tile row per item, on all threads. */
 static void clear_tile_row(void *arg, int item)
 {
@@ -161,7 +161,7 @@ static void clear_tile_row(void *arg, int item)
         if (!job->stale[tile]) continue;
         const ff_rect r = tile_rect(job->bins, tile);
         ff_fragment_target target = tile_target(job, tile, &r);
-        ff_fragment_clear_cells(&target, ~(uint64_t)0);
+        ff__fragment_clear_cells(&target, ~(uint64_t)0);
         job->stale[tile] = 0;
     }
 }
@@ -180,11 +180,11 @@ static int hidden_in_tile(const ff_tri *tri, const ff_rect *r, uint32_t *depth_m
     const int x0 = tri->x0 > r->x0 ? tri->x0 : r->x0, y0 = tri->y0 > r->y0 ? tri->y0 : r->y0;
     const int x1 = tri->x1 < r->x1 ? tri->x1 : r->x1, y1 = tri->y1 < r->y1 ? tri->y1 : r->y1;
     if (x0 >= x1 || y0 >= y1) return 1;             /* not in the tile at all */
-    const uint32_t nearest = ff_depth_lower_bound(&tri->z, x0, y0, x1, y1);
+    const uint32_t nearest = ff__depth_lower_bound(&tri->z, x0, y0, x1, y1);
     if (nearest >= *depth_max) return 1;
     /* A stale cell holds depth 1 in effect: the bound cannot come down. */
     if (t->blocks_written < REBOUND_BLOCKS || t->stale) return 0;
-    *depth_max = ff_depth_max(t->depth, t->width, r);
+    *depth_max = ff__depth_max(t->depth, t->width, r);
     t->blocks_written = 0;
     return nearest >= *depth_max;
 }
@@ -203,7 +203,7 @@ static void raster_tile(const flush_job *job, int item)
         const ff_tri *tri = list->tri[i];
         if (tri->depth_test && hidden_in_tile(tri, &rect, &job->depth_max[tile], &target))
             continue;
-        ff_raster_triangle(tri, &rect, job->bins->block, &target);
+        ff__raster_triangle(tri, &rect, job->bins->block, &target);
     }
     job->blocks_written[tile] = target.blocks_written;
     job->stale[tile] = target.stale;
@@ -222,7 +222,7 @@ static void raster_tiles(void *arg, int item)
     for (int i = item * TILES_PER_ITEM; i < end; i++) raster_tile(job, i);
 }
 
-void ff_bins_flush(ff_bins *b)
+void ff__bins_flush(ff_bins *b)
 {
     ff_bin_set *s = &b->set[b->filling];
     if (s->count == 0) return;
@@ -237,7 +237,7 @@ void ff_bins_flush(ff_bins *b)
     flush_job *job = &b->job[b->filling];
     *job = job_of(b, s);
     /* Waits for the other set's flush, then draws this one behind the caller. */
-    ff_workers_start(b->workers, raster_tiles, job, (used + TILES_PER_ITEM - 1) / TILES_PER_ITEM);
+    ff__workers_start(b->workers, raster_tiles, job, (used + TILES_PER_ITEM - 1) / TILES_PER_ITEM);
     b->started++;
     /* The other set, drawn, is emptied to take what comes next. */
     b->filling = !b->filling;
@@ -247,19 +247,19 @@ void ff_bins_flush(ff_bins *b)
     next->count = next->own = 0;
 }
 
-void ff_bins_finish(ff_bins *b)
+void ff__bins_finish(ff_bins *b)
 {
-    ff_bins_flush(b);
-    ff_workers_wait(b->workers);
+    ff__bins_flush(b);
+    ff__workers_wait(b->workers);
 }
 
-void ff_bins_use_workers(ff_bins *b, struct ff_workers *workers)
+void ff__bins_use_workers(ff_bins *b, struct ff_workers *workers)
 {
-    ff_bins_finish(b);
+    ff__bins_finish(b);
     b->workers = workers;
 }
 
-const unsigned char *ff_bins_rows_in_flight(ff_bins *b)
+const unsigned char *ff__bins_rows_in_flight(ff_bins *b)
 {
     /* The set last started is the one not filling; its list of tiles stays
     ** until the flush after next empties it. */
@@ -269,9 +269,9 @@ const unsigned char *ff_bins_rows_in_flight(ff_bins *b)
     return b->rows_in_flight;
 }
 
-void ff_bins_clear(ff_bins *b, uint32_t rgba)
+void ff__bins_clear(ff_bins *b, uint32_t rgba)
 {
-    ff_bins_finish(b);          /* what was drawn before the clear */
+    ff__bins_finish(b);          /* what was drawn before the clear */
     for (int t = 0; t < b->tiles_x * b->tiles_y; t++) {
         b->stale[t] = cells_in(b, t);
         b->depth_max[t] = FF_DEPTH_FAR;
@@ -281,12 +281,12 @@ void ff_bins_clear(ff_bins *b, uint32_t rgba)
     b->clear_rgba = rgba;
 }
 
-void ff_bins_settle(ff_bins *b)
+void ff__bins_settle(ff_bins *b)
 {
-    ff_bins_finish(b);
+    ff__bins_finish(b);
     if (!b->any_stale) return;
     flush_job job = job_of(b, NULL);
-    ff_workers_run(b->workers, clear_tile_row, &job, b->tiles_y);
+    ff__workers_run(b->workers, clear_tile_row, &job, b->tiles_y);
     b->any_stale = 0;
 }
 
@@ -303,9 +303,9 @@ static int push_tri(ff_tile_list *list, const ff_tri *tri)
     return 0;
 }
 
-ff_tri *ff_bins_next(ff_bins *b)
+ff_tri *ff__bins_next(ff_bins *b)
 {
-    if (b->set[b->filling].count == FF_BIN_CAPACITY) ff_bins_flush(b);
+    if (b->set[b->filling].count == FF_BIN_CAPACITY) ff__bins_flush(b);
     ff_bin_set *s = &b->set[b->filling];
     return &s->tris[s->own];
 }
@@ -329,22 +329,22 @@ static void queue(ff_bins *b, const ff_tri *tri)
                         ff_tile_list *l = &s->tiles[y * b->tiles_x + x];
                         if (l->count && l->tri[l->count - 1] == tri) l->count--;
                     }
-                ff_bins_settle(b);
+                ff__bins_settle(b);
                 ff_fragment_target target = target_of(b);
                 ff_rect all = { 0, 0, b->fb.width, b->fb.height };
-                ff_raster_triangle(&copy, &all, b->block, &target);
+                ff__raster_triangle(&copy, &all, b->block, &target);
                 return;
             }
 }
 
-void ff_bins_queue(ff_bins *b)
+void ff__bins_queue(ff_bins *b)
 {
     ff_bin_set *s = &b->set[b->filling];
     queue(b, &s->tris[s->own++]);
 }
 
-void ff_bins_queue_ref(ff_bins *b, const ff_tri *tri)
+void ff__bins_queue_ref(ff_bins *b, const ff_tri *tri)
 {
-    if (b->set[b->filling].count == FF_BIN_CAPACITY) ff_bins_flush(b);
+    if (b->set[b->filling].count == FF_BIN_CAPACITY) ff__bins_flush(b);
     queue(b, tri);
 }

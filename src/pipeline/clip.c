@@ -49,7 +49,7 @@ static void crossing(const ff_clipvert *out_v, float dp_out, const ff_clipvert *
     lerp_vert(out_v, in_v, dp_out / (dp_out - dp_in), res);
 }
 
-unsigned ff_clip_outcode(const float c[4])
+unsigned ff__clip_outcode(const float c[4])
 {
     /* The six distances of plane_dist, four and two at once: this test runs
     ** for every vertex, and almost every vertex is inside. (w - x is
@@ -62,14 +62,14 @@ unsigned ff_clip_outcode(const float c[4])
     return (v4_movemask(~(d0 >= zero)) | (v4_movemask(~(d1 >= zero)) & 3u) << 4);
 }
 
-int ff_clip_triangle(const ff_clipvert *in[3], ff_clipvert out[FF_CLIP_MAX_VERTS])
+int ff__clip_triangle(const ff_clipvert *in[3], ff_clipvert out[FF_CLIP_MAX_VERTS])
 {
-    const unsigned code[3] = { ff_clip_outcode(in[0]->clip), ff_clip_outcode(in[1]->clip),
-                               ff_clip_outcode(in[2]->clip) };
-    return ff_clip_triangle_coded(in, code, out);
+    const unsigned code[3] = { ff__clip_outcode(in[0]->clip), ff__clip_outcode(in[1]->clip),
+                               ff__clip_outcode(in[2]->clip) };
+    return ff__clip_triangle_coded(in, code, out);
 }
 
-int ff_clip_triangle_coded(const ff_clipvert *in[3], const unsigned code[3],
+int ff__clip_triangle_coded(const ff_clipvert *in[3], const unsigned code[3],
                            ff_clipvert out[FF_CLIP_MAX_VERTS])
 {
     if ((code[0] | code[1] | code[2]) & FF_CLIP_NAN) return 0;  /* a NaN drops the triangle */
@@ -108,7 +108,7 @@ int ff_clip_triangle_coded(const ff_clipvert *in[3], const unsigned code[3],
     return n;
 }
 
-int ff_clip_line(const ff_clipvert *a, const ff_clipvert *b, ff_clipvert out[2])
+int ff__clip_line(const ff_clipvert *a, const ff_clipvert *b, ff_clipvert out[2])
 {
     /* Parametric clipping: keep t in [t0, t1] of a + t (b - a). */
     float t0 = 0.0f, t1 = 1.0f;

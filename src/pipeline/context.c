@@ -27,13 +27,13 @@ int ff_context_create(ff_context **out, int width, int height, ff_error *err)
     const char *simd = getenv("FF_SIMD");
     ctx->wide = __builtin_cpu_supports("avx2") && !(simd && !strcmp(simd, "sse2"));
 #endif
-    if (!ctx->fb.color || !ctx->fb.depth || ff_bins_init(&ctx->bins, ctx->fb, ctx->wide) != 0 ||
-        ff_batch_init(&ctx->batch, &ctx->bins, &ctx->draw_index) != 0) {
+    if (!ctx->fb.color || !ctx->fb.depth || ff__bins_init(&ctx->bins, ctx->fb, ctx->wide) != 0 ||
+        ff__batch_init(&ctx->batch, &ctx->bins, &ctx->draw_index) != 0) {
         ff_context_destroy(ctx);
         return ff_fail(err, "out of memory for a %dx%d framebuffer", width, height);
     }
     ctx->threads = 0;
-    ff_state_defaults(ctx);
+    ff__state_defaults(ctx);
     ff_clear(ctx);
     *out = ctx;
     return 0;
@@ -42,13 +42,13 @@ int ff_context_create(ff_context **out, int width, int height, ff_error *err)
 void ff_context_destroy(ff_context *ctx)
 {
     if (!ctx) return;
-    ff_workers_destroy(ctx->workers);   /* after the flush being drawn, if any */
+    ff__workers_destroy(ctx->workers);   /* after the flush being drawn, if any */
     ctx->bins.workers = NULL;
-    ff_batch_free(&ctx->batch);
-    ff_draw_index_free(&ctx->draw_index);
-    ff_bins_free(&ctx->bins);
+    ff__batch_free(&ctx->batch);
+    ff__draw_index_free(&ctx->draw_index);
+    ff__bins_free(&ctx->bins);
     for (unsigned i = 0; i < ctx->texture_count; i++) {
-        ff_texture_release(ctx->textures[i]);
+        ff__texture_release(ctx->textures[i]);
         free(ctx->textures[i]);
     }
     free(ctx->textures);
@@ -66,10 +66,10 @@ void ff_set_threads(ff_context *ctx, int threads)
     if (threads == ctx->threads) return;
     /* What waits is drawn first; without memory for the threads' vertex
     ** caches, the threads stay as they are. */
-    if (ff_batch_use_threads(&ctx->batch, threads) != 0) return;
-    ff_bins_use_workers(&ctx->bins, NULL);
-    ff_workers_destroy(ctx->workers);
-    ctx->workers = ff_workers_create(threads, 0);
+    if (ff__batch_use_threads(&ctx->batch, threads) != 0) return;
+    ff__bins_use_workers(&ctx->bins, NULL);
+    ff__workers_destroy(ctx->workers);
+    ctx->workers = ff__workers_create(threads, 0);
     ctx->threads = ctx->workers ? threads : 0;
-    ff_bins_use_workers(&ctx->bins, ctx->workers);
+    ff__bins_use_workers(&ctx->bins, ctx->workers);
 }

@@ -46,9 +46,9 @@ struct ff_context {
 };
 
 /* GL's initial state (state.c). */
-void ff_state_defaults(ff_context *ctx);
+void ff__state_defaults(ff_context *ctx);
 /* Everything a draw call made now needs, from the context's state
 ** (state.c): the only place the pipeline reads it. */
-void ff_state_snapshot(const ff_context *ctx, ff_vertex_state *vs);
+void ff__state_snapshot(const ff_context *ctx, ff_vertex_state *vs);
 
 #endif

@@ -25,7 +25,7 @@
 #include <emmintrin.h>
 #endif
 
-uint32_t ff_depth_lower_bound(const ff_plane *z, int x0, int y0, int x1, int y1)
+uint32_t ff__depth_lower_bound(const ff_plane *z, int x0, int y0, int x1, int y1)
 {
     /* The pixels are (x, y) with x0 <= x < x1, y0 <= y < y1 (centres at the
     ** integer coordinates the planes are written in, stages.h). A plane's
@@ -47,7 +47,7 @@ uint32_t ff_depth_lower_bound(const ff_plane *z, int x0, int y0, int x1, int y1)
     return scaled > 0.0 ? (uint32_t)scaled : 0;
 }
 
-uint32_t ff_depth_max(const uint32_t *depth, int width, const ff_rect *r)
+uint32_t ff__depth_max(const uint32_t *depth, int width, const ff_rect *r)
 {
     uint32_t top = 0;
 #if defined(__SSE2__)

@@ -18,7 +18,7 @@
 static float window_area(const ff_framebuffer *fb, const ff_clipvert *v[3])
 {
     float p[3][3];
-    for (int i = 0; i < 3; i++) ff_window_position(fb->width, fb->height, v[i], p[i]);
+    for (int i = 0; i < 3; i++) ff__window_position(fb->width, fb->height, v[i], p[i]);
     return (p[1][0] - p[0][0]) * (p[2][1] - p[0][1]) - (p[2][0] - p[0][0]) * (p[1][1] - p[0][1]);
 }
 
@@ -30,7 +30,7 @@ static void draw_triangle_edges(const ff_context *ctx, const ff_clipvert *v[3])
         if (!(v[0]->clip[3] > 0 && v[1]->clip[3] > 0 && v[2]->clip[3] > 0)) {
             /* Facing of a triangle crossing w = 0: from its clipped part. */
             ff_clipvert poly[FF_CLIP_MAX_VERTS];
-            const int n = ff_clip_triangle(v, poly);
+            const int n = ff__clip_triangle(v, poly);
             if (n < 3) return;      /* (w <= 0 somewhere: never FF_CLIP_INSIDE) */
             const ff_clipvert *pv[3] = { &poly[0], &poly[1], &poly[2] };
             if (window_area(&ctx->fb, pv) <= 0) return;
@@ -40,7 +40,7 @@ static void draw_triangle_edges(const ff_context *ctx, const ff_clipvert *v[3])
     }
     for (int k = 0; k < 3; k++) {
         ff_clipvert seg[2];
-        if (ff_clip_line(v[k], v[(k + 1) % 3], seg)) ff_line_draw(&ctx->fb, ctx->depth_test, &seg[0], &seg[1]);
+        if (ff__clip_line(v[k], v[(k + 1) % 3], seg)) ff__line_draw(&ctx->fb, ctx->depth_test, &seg[0], &seg[1]);
     }
 }
 
@@ -48,25 +48,25 @@ static void draw_triangle_edges(const ff_context *ctx, const ff_clipvert *v[3])
 static void draw_edges(ff_context *ctx, const ff_vertex_state *vs, size_t triangles,
                        const float *pos, const float *nrm, const float *uv)
 {
-    ff_batch_flush(&ctx->batch);
-    ff_bins_settle(&ctx->bins);     /* lines are drawn at once: keep the order */
-    ff_vertex_cache *cache = ff_vertex_caches_take(&ctx->batch.caches);
+    ff__batch_flush(&ctx->batch);
+    ff__bins_settle(&ctx->bins);     /* lines are drawn at once: keep the order */
+    ff_vertex_cache *cache = ff__vertex_caches_take(&ctx->batch.caches);
     const ff_vertex_input in = { pos, nrm, uv, NULL, 0 };
-    ff_vertex_cache_begin(cache, &in);
+    ff__vertex_cache_begin(cache, &in);
     for (size_t t = 0; t < triangles; t++) {
         ff_clipvert cv[3];
-        ff_vertex_cache_triangle(cache, vs, &in, t, cv);
+        ff__vertex_cache_triangle(cache, vs, &in, t, cv);
         const ff_clipvert *v[3] = { &cv[0], &cv[1], &cv[2] };
         draw_triangle_edges(ctx, v);
     }
-    ff_vertex_caches_give(&ctx->batch.caches, cache);
+    ff__vertex_caches_give(&ctx->batch.caches, cache);
 }
 
 void ff_draw_triangles(ff_context *ctx, size_t count, const float *pos, const float *nrm,
                        const float *uv)
 {
     ff_vertex_state vs;
-    ff_state_snapshot(ctx, &vs);
+    ff__state_snapshot(ctx, &vs);
     const size_t triangles = count / 3;
     if (ctx->polygon_mode == FF_LINE) {
         draw_edges(ctx, &vs, triangles, pos, nrm, uv);
@@ -76,23 +76,23 @@ void ff_draw_triangles(ff_context *ctx, size_t count, const float *pos, const fl
     ** (draw_index.c); with threads, the entry is held until the batch runs. */
     const ff_indexed_draw *indexed =
         triangles < FF_BATCH_SMALL_DRAW
-            ? ff_draw_index_find(&ctx->draw_index, 3 * triangles, pos, nrm, uv, ctx->workers != NULL)
+            ? ff__draw_index_find(&ctx->draw_index, 3 * triangles, pos, nrm, uv, ctx->workers != NULL)
             : NULL;
-    ff_batch_draw(&ctx->batch, &vs, triangles, indexed, pos, nrm, uv);
+    ff__batch_draw(&ctx->batch, &vs, triangles, indexed, pos, nrm, uv);
 }
 
 void ff_draw_lines(ff_context *ctx, size_t count, const float *pos, int loop)
 {
-    ff_batch_flush(&ctx->batch);
-    ff_bins_settle(&ctx->bins);     /* lines are drawn at once: keep the order */
+    ff__batch_flush(&ctx->batch);
+    ff__bins_settle(&ctx->bins);     /* lines are drawn at once: keep the order */
     ff_vertex_state vs;
-    ff_state_snapshot(ctx, &vs);
+    ff__state_snapshot(ctx, &vs);
     size_t segments = loop ? (count >= 2 ? count : 0) : count / 2;
     for (size_t i = 0; i < segments; i++) {
         size_t a = loop ? i : 2 * i, b = loop ? (i + 1) % count : 2 * i + 1;
         ff_clipvert va, vb, seg[2];
-        ff_vertex_run(&vs, pos + 3 * a, NULL, NULL, &va);
-        ff_vertex_run(&vs, pos + 3 * b, NULL, NULL, &vb);
-        if (ff_clip_line(&va, &vb, seg)) ff_line_draw(&ctx->fb, ctx->depth_test, &seg[0], &seg[1]);
+        ff__vertex_run(&vs, pos + 3 * a, NULL, NULL, &va);
+        ff__vertex_run(&vs, pos + 3 * b, NULL, NULL, &vb);
+        if (ff__clip_line(&va, &vb, seg)) ff__line_draw(&ctx->fb, ctx->depth_test, &seg[0], &seg[1]);
     }
 }

@@ -97,7 +97,7 @@ static void build(ff_indexed_draw *e, const float *pos, const float *nrm, const 
     e->distinct = distinct;
 }
 
-const ff_indexed_draw *ff_draw_index_find(ff_draw_index *di, size_t count, const float *pos,
+const ff_indexed_draw *ff__draw_index_find(ff_draw_index *di, size_t count, const float *pos,
                                           const float *nrm, const float *uv, int hold)
 {
     if (count == 0 || count > FF_DRAW_INDEX_MAX_VERTICES || !pos) return NULL;
@@ -149,12 +149,12 @@ const ff_indexed_draw *ff_draw_index_find(ff_draw_index *di, size_t count, const
     return victim;
 }
 
-void ff_draw_index_release(ff_draw_index *di)
+void ff__draw_index_release(ff_draw_index *di)
 {
     for (int i = 0; i < FF_DRAW_INDEX_ENTRIES; i++) di->entry[i].held = 0;
 }
 
-void ff_draw_index_free(ff_draw_index *di)
+void ff__draw_index_free(ff_draw_index *di)
 {
     for (int i = 0; i < FF_DRAW_INDEX_ENTRIES; i++) {
         free(di->entry[i].content);

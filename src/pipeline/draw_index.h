@@ -63,10 +63,10 @@ typedef struct ff_draw_index {
 /* The indexed form of the draw call (count vertices; nrm and uv may be NULL),
 ** made now if its content has not been seen lately; NULL when it is not
 ** indexed (too many vertices or distinct ones, out of memory, or every entry
-** held). With hold, the entry is kept unchanged until ff_draw_index_release. */
-const ff_indexed_draw *ff_draw_index_find(ff_draw_index *di, size_t count, const float *pos,
+** held). With hold, the entry is kept unchanged until ff__draw_index_release. */
+const ff_indexed_draw *ff__draw_index_find(ff_draw_index *di, size_t count, const float *pos,
                                           const float *nrm, const float *uv, int hold);
-void ff_draw_index_release(ff_draw_index *di);
-void ff_draw_index_free(ff_draw_index *di);
+void ff__draw_index_release(ff_draw_index *di);
+void ff__draw_index_free(ff_draw_index *di);
 
 #endif

@@ -44,7 +44,7 @@ static void shade(const ff_fragment_target *t, const ff_tri *tri, const quad_pla
         /* Texture coordinates at all four pixels: the level of detail needs them. */
         const v4f s = eval4(&qp->s, qx, qy) / q;
         const v4f tt = eval4(&qp->t, qx, qy) / q;
-        const v4u texels = ff_texture_sample_quad(&tri->sampler, s, tt, mask);
+        const v4u texels = ff__texture_sample_quad(&tri->sampler, s, tt, mask);
         const v4f tr = texel_channel(texels, 0), tg = texel_channel(texels, 1);
         const v4f tb = texel_channel(texels, 2);
         if (tri->tex_env == FF_REPLACE) {       /* GL_REPLACE: C = Ct */
@@ -209,7 +209,7 @@ static inline void untextured_block(ff_fragment_target *t, const ff_tri *tri, in
 ** against clearing all the tiles drawn in first, in long runs of rows), and
 ** the cells of a tile no triangle reaches are never written at all (most of
 ** those a planet's tiles hold). */
-void ff_fragment_clear_cells(ff_fragment_target *t, uint64_t cells)
+void ff__fragment_clear_cells(ff_fragment_target *t, uint64_t cells)
 {
     const size_t w = (size_t)t->width;
     const uint32_t rgba = t->clear_rgba;
@@ -260,7 +260,7 @@ static inline void fragment_block(void *target, const ff_tri *tri, int bx, int b
     ff_fragment_target *t = target;
     if (t->stale) {
         const uint64_t cells = cells_under(t, bx, by);
-        if (t->stale & cells) ff_fragment_clear_cells(t, cells);
+        if (t->stale & cells) ff__fragment_clear_cells(t, cells);
     }
     quad_planes qp;
     qp.z = quad_plane_of(&tri->z);
@@ -356,7 +356,7 @@ static inline void fragment_block(void *target, const ff_tri *tri, int bx, int b
 
 /* ---- the kernels, chosen once ------------------------------------------------ */
 
-void ff_fragment_block(void *target, const ff_tri *tri, int bx, int by, uint64_t covered)
+void ff__fragment_block(void *target, const ff_tri *tri, int bx, int by, uint64_t covered)
 {
     fragment_block(target, tri, bx, by, covered, 0);
 }
@@ -368,11 +368,11 @@ static void fragment_block_wide(void *target, const ff_tri *tri, int bx, int by,
 }
 #endif
 
-ff_block_fn ff_fragment_kernel(int wide)
+ff_block_fn ff__fragment_kernel(int wide)
 {
 #if FF_WIDE
     if (wide) return fragment_block_wide;
 #endif
     (void)wide;
-    return ff_fragment_block;
+    return ff__fragment_block;
 }

@@ -26,18 +26,18 @@ typedef struct ff_fragment_target {
 
 /* The ff_block_fn (raster.h) that shades and writes pixels into an
 ** ff_fragment_target, a quad at a time: the portable and SSE2 kernel. */
-void ff_fragment_block(void *target, const ff_tri *tri, int bx, int by, uint64_t covered);
+void ff__fragment_block(void *target, const ff_tri *tri, int bx, int by, uint64_t covered);
 
 /* The kernel to draw with, chosen once when the context is made: with
 ** wide (the processor has AVX2, and FF_SIMD=sse2 is not set), the one that
 ** shades the quads of a textured block two at a time (texture.h,
-** ff_texture_sample_quads2); else ff_fragment_block. Both give the same
+** ff__texture_sample_quads2); else ff__fragment_block. Both give the same
 ** bytes (doc/simd.md lists each twin and the test that proves it). */
-ff_block_fn ff_fragment_kernel(int wide);
+ff_block_fn ff__fragment_kernel(int wide);
 
 /* Clears those of `cells` (bits as in the target's stale) of t's tile that
 ** are stale, to the clear colour and FF_DEPTH_FAR, and marks them clean:
 ** by the thread drawing the tile, just before it draws there. */
-void ff_fragment_clear_cells(ff_fragment_target *t, uint64_t cells);
+void ff__fragment_clear_cells(ff_fragment_target *t, uint64_t cells);
 
 #endif

@@ -57,7 +57,7 @@ void ff__fragment_shade2(const ff_fragment_target *t, const ff_tri *tri, const q
     memcpy(sv, &s, sizeof sv);
     memcpy(tv, &tt, sizeof tv);
     v8u texels;
-    ff_texture_sample_quads2(&tri->sampler, sv, tv, mask_a, mask_b, (uint32_t *)&texels);
+    ff__texture_sample_quads2(&tri->sampler, sv, tv, mask_a, mask_b, (uint32_t *)&texels);
     const v8f tr = texel_channel8(texels, 0), tg = texel_channel8(texels, 1);
     const v8f tb = texel_channel8(texels, 2);
     if (tri->tex_env == FF_REPLACE) {

@@ -53,7 +53,7 @@ static float power(float x, float y)
     return (float)pow((double)x, (double)y);
 }
 
-void ff_light_prepare(const ff_light_state lights[FF_MAX_LIGHTS], const ff_material_state *material,
+void ff__light_prepare(const ff_light_state lights[FF_MAX_LIGHTS], const ff_material_state *material,
                       const float model_ambient[4], ff_lighting *lit)
 {
     lit->material = *material;
@@ -85,7 +85,7 @@ void ff_light_prepare(const ff_light_state lights[FF_MAX_LIGHTS], const ff_mater
     }
 }
 
-void ff_light_vertex(const ff_lighting *lit, const float V[3], const float n[3], float rgba[4])
+void ff__light_vertex(const ff_lighting *lit, const float V[3], const float n[3], float rgba[4])
 {
     const ff_material_state *m = &lit->material;
     float c[3];

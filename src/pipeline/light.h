@@ -45,11 +45,11 @@ typedef struct ff_lighting {
 
 /* Prepares the enabled ones of lights[0..FF_MAX_LIGHTS) with the material
 ** and the light model's ambient colour. */
-void ff_light_prepare(const ff_light_state lights[FF_MAX_LIGHTS], const ff_material_state *material,
+void ff__light_prepare(const ff_light_state lights[FF_MAX_LIGHTS], const ff_material_state *material,
                       const float model_ambient[4], ff_lighting *out);
 
 /* The GL lighting equation (FF §2) at eye position `eye` with unit (or, with
 ** normalisation off, as-transformed) normal `n`; writes clamped RGBA. */
-void ff_light_vertex(const ff_lighting *lit, const float eye[3], const float n[3], float rgba[4]);
+void ff__light_vertex(const ff_lighting *lit, const float eye[3], const float n[3], float rgba[4]);
 
 #endif

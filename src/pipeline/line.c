@@ -36,12 +36,12 @@ static void plot(const ff_framebuffer *fb, int depth_test, int fx, int fy, float
                       ff_unorm8(c[3]) << 24;
 }
 
-void ff_line_draw(const ff_framebuffer *fb, int depth_test, const ff_clipvert *a,
+void ff__line_draw(const ff_framebuffer *fb, int depth_test, const ff_clipvert *a,
                   const ff_clipvert *b)
 {
     float pa[3], pb[3];
-    ff_framebuffer_position(fb->width, fb->height, a, pa);
-    ff_framebuffer_position(fb->width, fb->height, b, pb);
+    ff__framebuffer_position(fb->width, fb->height, a, pa);
+    ff__framebuffer_position(fb->width, fb->height, b, pb);
     /* Clipping keeps both ends in the view in exact arithmetic; in float a
     ** huge coordinate can still overflow (a fuzzed scene found a NaN here):
     ** such a segment is not drawn. */

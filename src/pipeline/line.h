@@ -9,8 +9,8 @@
 
 /* Draws the clipped segment a-b into fb, depth-tested (GL_LESS) when
 ** depth_test is set. The framebuffer must hold every pixel's colour and
-** depth (ff_bins_settle). */
-void ff_line_draw(const ff_framebuffer *fb, int depth_test, const ff_clipvert *a,
+** depth (ff__bins_settle). */
+void ff__line_draw(const ff_framebuffer *fb, int depth_test, const ff_clipvert *a,
                   const ff_clipvert *b);
 
 #endif

@@ -110,7 +110,7 @@ static uint64_t block_bounds(int bx, int by, const ff_rect *r)
     return inside;
 }
 
-void ff_raster_triangle(const ff_tri *tri, const ff_rect *rect, ff_block_fn fn, void *user)
+void ff__raster_triangle(const ff_tri *tri, const ff_rect *rect, ff_block_fn fn, void *user)
 {
     const int x0 = tri->x0 > rect->x0 ? tri->x0 : rect->x0;
     const int y0 = tri->y0 > rect->y0 ? tri->y0 : rect->y0;

@@ -30,6 +30,6 @@ static inline unsigned ff_quad_row(unsigned upper, unsigned lower)
     return row;
 }
 
-void ff_raster_triangle(const ff_tri *tri, const ff_rect *rect, ff_block_fn fn, void *user);
+void ff__raster_triangle(const ff_tri *tri, const ff_rect *rect, ff_block_fn fn, void *user);
 
 #endif

@@ -152,12 +152,12 @@ static void read_band(void *arg, int item)
 ** bands are read. */
 void ff_read_rgb(ff_context *ctx, uint8_t *rgb)
 {
-    ff_batch_flush(&ctx->batch);
-    ff_bins_flush(&ctx->bins);
+    ff__batch_flush(&ctx->batch);
+    ff__bins_flush(&ctx->bins);
     const int bands = (ctx->fb.height + READ_BAND_ROWS - 1) / READ_BAND_ROWS;
-    read_job job = { &ctx->fb, &ctx->bins, rgb, ff_bins_rows_in_flight(&ctx->bins), 0 };
-    ff_workers_run(ctx->workers, read_band, &job, bands);
-    ff_workers_wait(ctx->workers);
+    read_job job = { &ctx->fb, &ctx->bins, rgb, ff__bins_rows_in_flight(&ctx->bins), 0 };
+    ff__workers_run(ctx->workers, read_band, &job, bands);
+    ff__workers_wait(ctx->workers);
     job.after = 1;
-    ff_workers_run(ctx->workers, read_band, &job, bands);
+    ff__workers_run(ctx->workers, read_band, &job, bands);
 }

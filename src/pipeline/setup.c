@@ -26,7 +26,7 @@
 #include <math.h>
 #include <string.h>
 
-void ff_window_position(int width, int height, const ff_clipvert *v, float out[3])
+void ff__window_position(int width, int height, const ff_clipvert *v, float out[3])
 {
     const float inv_w = 1.0f / v->clip[3];
     const float hw = (float)width * 0.5f, hh = (float)height * 0.5f;
@@ -47,7 +47,7 @@ static inline void framebuffer_position(int width, int height, const ff_clipvert
     out[2] = 0.5f * (v->clip[2] * inv_w) + 0.5f;
 }
 
-void ff_framebuffer_position(int width, int height, const ff_clipvert *v, float out[3])
+void ff__framebuffer_position(int width, int height, const ff_clipvert *v, float out[3])
 {
     framebuffer_position(width, height, v, 1.0f / v->clip[3], out);
 }
@@ -76,7 +76,7 @@ static inline void make_planes4(v4f a0, v4f a1, v4f a2, const float geo[7], ff_p
 static int64_t ceil_div256(int64_t x) { return -((-x) >> 8); }
 static int64_t floor_div256(int64_t x) { return x >> 8; }
 
-void ff_setup_vertex(const ff_raster_state *rs, const ff_clipvert *v, ff_window_vertex *out)
+void ff__setup_vertex(const ff_raster_state *rs, const ff_clipvert *v, ff_window_vertex *out)
 {
     out->q = 1.0f / v->clip[3];     /* also the divisor of the position: one division */
     framebuffer_position(rs->width, rs->height, v, out->q, out->win);
@@ -96,7 +96,7 @@ void ff_setup_vertex(const ff_raster_state *rs, const ff_clipvert *v, ff_window_
     out->Y = (int64_t)(rs->height - 1) * 256 - (int64_t)ry;
 }
 
-int ff_setup_coverage(const ff_raster_state *rs, const ff_window_vertex *w0,
+int ff__setup_coverage(const ff_raster_state *rs, const ff_window_vertex *w0,
                       const ff_window_vertex *w1, const ff_window_vertex *w2, ff_tri *tri,
                       ff_setup_geometry *g)
 {
@@ -181,7 +181,7 @@ int ff_setup_coverage(const ff_raster_state *rs, const ff_window_vertex *w0,
     return 1;
 }
 
-void ff_setup_attributes(const ff_setup_geometry *g, const ff_clipvert *v0, const ff_clipvert *v1,
+void ff__setup_attributes(const ff_setup_geometry *g, const ff_clipvert *v0, const ff_clipvert *v1,
                          const ff_clipvert *v2, ff_tri *tri)
 {
     const ff_clipvert *v[3] = { v0, v1, v2 };
@@ -198,15 +198,15 @@ void ff_setup_attributes(const ff_setup_geometry *g, const ff_clipvert *v0, cons
     make_planes4(ta * q0, tb * q1, tc * q2, g->geo, &tri->attr[FF_ATTR_S], 2);
 }
 
-int ff_setup_triangle(const ff_raster_state *rs, const ff_clipvert *v0, const ff_clipvert *v1,
+int ff__setup_triangle(const ff_raster_state *rs, const ff_clipvert *v0, const ff_clipvert *v1,
                       const ff_clipvert *v2, ff_tri *tri)
 {
     ff_window_vertex w[3];
-    ff_setup_vertex(rs, v0, &w[0]);
-    ff_setup_vertex(rs, v1, &w[1]);
-    ff_setup_vertex(rs, v2, &w[2]);
+    ff__setup_vertex(rs, v0, &w[0]);
+    ff__setup_vertex(rs, v1, &w[1]);
+    ff__setup_vertex(rs, v2, &w[2]);
     ff_setup_geometry g;
-    if (!ff_setup_coverage(rs, &w[0], &w[1], &w[2], tri, &g)) return 0;
-    ff_setup_attributes(&g, v0, v1, v2, tri);
+    if (!ff__setup_coverage(rs, &w[0], &w[1], &w[2], tri, &g)) return 0;
+    ff__setup_attributes(&g, v0, v1, v2, tri);
     return 1;
 }

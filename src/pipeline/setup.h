@@ -9,11 +9,11 @@
 
 /* Divides, maps to the window, snaps, culls, and fills `tri`. Returns 0 if
 ** nothing is to be drawn (zero area after snapping, culled, or outside). */
-int ff_setup_triangle(const ff_raster_state *rs, const ff_clipvert *v0, const ff_clipvert *v1,
+int ff__setup_triangle(const ff_raster_state *rs, const ff_clipvert *v0, const ff_clipvert *v1,
                       const ff_clipvert *v2, ff_tri *tri);
 
-/* ff_setup_triangle in two halves. The first looks at the window positions
-** only (ff_setup_vertex): it decides whether anything is drawn and fills all
+/* ff__setup_triangle in two halves. The first looks at the window positions
+** only (ff__setup_vertex): it decides whether anything is drawn and fills all
 ** of `tri` but the colour and texture planes, which the second adds from
 ** the vertices' colours and texture coordinates. So the vertex stage can
 ** leave lighting out for the many triangles that are culled or cover no
@@ -36,17 +36,17 @@ typedef struct ff_window_vertex {
     int ok;
 } ff_window_vertex;
 
-void ff_setup_vertex(const ff_raster_state *rs, const ff_clipvert *v, ff_window_vertex *out);
-int ff_setup_coverage(const ff_raster_state *rs, const ff_window_vertex *w0,
+void ff__setup_vertex(const ff_raster_state *rs, const ff_clipvert *v, ff_window_vertex *out);
+int ff__setup_coverage(const ff_raster_state *rs, const ff_window_vertex *w0,
                       const ff_window_vertex *w1, const ff_window_vertex *w2, ff_tri *tri,
                       ff_setup_geometry *g);
-void ff_setup_attributes(const ff_setup_geometry *g, const ff_clipvert *v0, const ff_clipvert *v1,
+void ff__setup_attributes(const ff_setup_geometry *g, const ff_clipvert *v0, const ff_clipvert *v1,
                          const ff_clipvert *v2, ff_tri *tri);
 
 /* Window-space (GL orientation) position of a clipped vertex in a
 ** width x height viewport: FF §4. */
-void ff_window_position(int width, int height, const ff_clipvert *v, float out[3]);
+void ff__window_position(int width, int height, const ff_clipvert *v, float out[3]);
 /* The same with y counted down from the top row (the framebuffer's rows). */
-void ff_framebuffer_position(int width, int height, const ff_clipvert *v, float out[3]);
+void ff__framebuffer_position(int width, int height, const ff_clipvert *v, float out[3]);
 
 #endif

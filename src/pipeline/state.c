@@ -1,7 +1,7 @@
 /*
 ** state.c: the context's GL state: matrices, enables, lights, material,
 ** colour, polygon mode, textures and their parameters; and the snapshot of
-** it that every draw call takes (ff_state_snapshot), the one place the
+** it that every draw call takes (ff__state_snapshot), the one place the
 ** pipeline reads it.
 */
 #include "context.h"
@@ -17,7 +17,7 @@ static void set4(float d[4], float a, float b, float c, float e)
 
 
 /* GL's initial state (FF §2 "Defaults"). */
-void ff_state_defaults(ff_context *ctx)
+void ff__state_defaults(ff_context *ctx)
 {
     for (int i = 0; i < 2; i++) {
         ctx->stack[i].depth = 0;
@@ -65,8 +65,8 @@ void ff_clear(ff_context *ctx)
     const float *c = ctx->clear_color;
     const uint32_t rgba = ff_unorm8(c[0]) | ff_unorm8(c[1]) << 8 | ff_unorm8(c[2]) << 16 |
                           ff_unorm8(c[3]) << 24;
-    ff_batch_flush(&ctx->batch);        /* what was drawn before the clear */
-    ff_bins_clear(&ctx->bins, rgba);    /* done on the threads at the next flush */
+    ff__batch_flush(&ctx->batch);        /* what was drawn before the clear */
+    ff__bins_clear(&ctx->bins, rgba);    /* done on the threads at the next flush */
 }
 
 /* ---- matrices -------------------------------------------------------------- */
@@ -227,7 +227,7 @@ int ff_texture_create(ff_context *ctx, int width, int height, const uint8_t *rgb
     }
     ff_texture *tex = calloc(1, sizeof *tex);
     if (!tex) return ff_fail(err, "out of memory for a texture");
-    if (ff_texture_init(tex, width, height, rgba, err) != 0) {
+    if (ff__texture_init(tex, width, height, rgba, err) != 0) {
         free(tex);
         return -1;
     }
@@ -269,7 +269,7 @@ void ff_tex_env_mode(ff_context *ctx, ff_tex_env mode) { ctx->tex_env = mode; }
 
 /* ---- the snapshot ------------------------------------------------------------ */
 
-void ff_state_snapshot(const ff_context *ctx, ff_vertex_state *vs)
+void ff__state_snapshot(const ff_context *ctx, ff_vertex_state *vs)
 {
     ff_raster_state *rs = &vs->raster;
     rs->width = ctx->fb.width;
@@ -283,7 +283,7 @@ void ff_state_snapshot(const ff_context *ctx, ff_vertex_state *vs)
     vs->lighting = ctx->lighting;
     vs->normalize = ctx->normalize;
     memcpy(vs->current_color, ctx->current_color, sizeof vs->current_color);
-    ff_vertex_prepare(vs, ff_get_matrix(ctx, FF_MODELVIEW), ff_get_matrix(ctx, FF_PROJECTION));
+    ff__vertex_prepare(vs, ff_get_matrix(ctx, FF_MODELVIEW), ff_get_matrix(ctx, FF_PROJECTION));
     if (vs->lighting)
-        ff_light_prepare(ctx->light, &ctx->material, ctx->light_model_ambient, &vs->lit);
+        ff__light_prepare(ctx->light, &ctx->material, ctx->light_model_ambient, &vs->lit);
 }

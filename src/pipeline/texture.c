@@ -56,7 +56,7 @@ static uint32_t sample_linear(const ff_mip_level *l, ff_wrap ws, ff_wrap wt, flo
     return linear_lane(l, ws, wt, u8 >> 8, v8 >> 8, (unsigned)u8 & 255, (unsigned)v8 & 255);
 }
 
-v4u ff_texture_sample_quad(const ff_sampler *smp, v4f s, v4f t, unsigned mask)
+v4u ff__texture_sample_quad(const ff_sampler *smp, v4f s, v4f t, unsigned mask)
 {
     float sv[4], tv[4];
     memcpy(sv, &s, sizeof sv);
@@ -64,7 +64,7 @@ v4u ff_texture_sample_quad(const ff_sampler *smp, v4f s, v4f t, unsigned mask)
     return sample_chosen(smp, choose_levels(smp, quad_rho2(smp, sv, tv)), s, t, mask);
 }
 
-int ff_texture_init(ff_texture *tex, int width, int height, const uint8_t *rgba,
+int ff__texture_init(ff_texture *tex, int width, int height, const uint8_t *rgba,
                     ff_error *err)
 {
     memset(tex, 0, sizeof *tex);
@@ -81,7 +81,7 @@ int ff_texture_init(ff_texture *tex, int width, int height, const uint8_t *rgba,
         l->height = h;
         l->texels = malloc((size_t)w * (size_t)h * 4);
         if (!l->texels) {
-            ff_texture_release(tex);
+            ff__texture_release(tex);
             return ff_fail(err, "out of memory for a %dx%d texture", width, height);
         }
         tex->level_count = L + 1;
@@ -108,7 +108,7 @@ int ff_texture_init(ff_texture *tex, int width, int height, const uint8_t *rgba,
     return 0;
 }
 
-void ff_texture_release(ff_texture *tex)
+void ff__texture_release(ff_texture *tex)
 {
     for (int L = 0; L < tex->level_count; L++) free(tex->level[L].texels);
     tex->level_count = 0;

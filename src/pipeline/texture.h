@@ -35,7 +35,7 @@ static inline ff_sampler ff_sampler_of(const ff_texture *tex)
 ** four are used for the level of detail); returns the RGBA8 result of each
 ** pixel in mask, packed as in the colour buffer (R in the low byte), and 0
 ** for the others. */
-v4u ff_texture_sample_quad(const ff_sampler *smp, v4f s, v4f t, unsigned mask);
+v4u ff__texture_sample_quad(const ff_sampler *smp, v4f s, v4f t, unsigned mask);
 
 /* Two quads at once on processors with AVX2 (FF_WIDE builds): fragment.c
 ** takes this path when its target's `wide` is set (ff_context_create sets
@@ -48,16 +48,16 @@ v4u ff_texture_sample_quad(const ff_sampler *smp, v4f s, v4f t, unsigned mask);
 #define FF_WIDE 0
 #endif
 #if FF_WIDE
-/* ff_texture_sample_quad of quad a (s[0..3], t[0..3]) into out[0..3] and
+/* ff__texture_sample_quad of quad a (s[0..3], t[0..3]) into out[0..3] and
 ** of quad b (s[4..7], t[4..7]) into out[4..7]. */
-void ff_texture_sample_quads2(const ff_sampler *smp, const float s[8], const float t[8],
+void ff__texture_sample_quads2(const ff_sampler *smp, const float s[8], const float t[8],
                               unsigned mask_a, unsigned mask_b, uint32_t out[8]);
 #endif
 
 /* Builds level 0 (copied) and the mipmap chain; the sampler state is GL's
 ** initial one (repeat, linear-mipmap-linear, linear). */
-int ff_texture_init(ff_texture *tex, int width, int height, const uint8_t *rgba,
+int ff__texture_init(ff_texture *tex, int width, int height, const uint8_t *rgba,
                     ff_error *err);
-void ff_texture_release(ff_texture *tex);
+void ff__texture_release(ff_texture *tex);
 
 #endif

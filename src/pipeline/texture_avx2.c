@@ -1,8 +1,8 @@
 /*
-** texture_avx2.c: ff_texture_sample_quads2, two quads at once (AVX2; see
+** texture_avx2.c: ff__texture_sample_quads2, two quads at once (AVX2; see
 ** doc/simd.md).
 **
-** The same steps as ff_texture_sample_quad and linear4_repeat_pow2 for two
+** The same steps as ff__texture_sample_quad and linear4_repeat_pow2 for two
 ** quads side by side, quad a in the lower 128 bits of each register and
 ** quad b in the upper: every AVX2 instruction used here works on each
 ** 128-bit half as its SSE2 namesake does on a whole register, so each quad
@@ -173,7 +173,7 @@ static inline void quad_rho2_both(const ff_sampler *smp, const float s[8], const
 }
 
 __attribute__((target("avx2")))
-void ff_texture_sample_quads2(const ff_sampler *smp, const float s[8], const float t[8],
+void ff__texture_sample_quads2(const ff_sampler *smp, const float s[8], const float t[8],
                               unsigned mask_a, unsigned mask_b, uint32_t out[8])
 {
     float rho2_a, rho2_b;

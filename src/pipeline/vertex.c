@@ -10,20 +10,20 @@
 
 #include <string.h>
 
-void ff_vertex_prepare(ff_vertex_state *vs, const ff_mat4 *modelview, const ff_mat4 *projection)
+void ff__vertex_prepare(ff_vertex_state *vs, const ff_mat4 *modelview, const ff_mat4 *projection)
 {
     vs->modelview = *modelview;
     ff_mat4_mul(&vs->mvp, projection, &vs->modelview);
     if (vs->lighting) ff_mat4_normal_matrix(&vs->modelview, vs->normal_matrix);
 }
 
-void ff_vertex_position(const ff_vertex_state *vs, const float pos[3], float clip[4])
+void ff__vertex_position(const ff_vertex_state *vs, const float pos[3], float clip[4])
 {
     const float p[4] = { pos[0], pos[1], pos[2], 1.0f };
     ff_mat4_apply(&vs->mvp, p, clip);
 }
 
-void ff_vertex_shade(const ff_vertex_state *vs, const float pos[3], const float *nrm,
+void ff__vertex_shade(const ff_vertex_state *vs, const float pos[3], const float *nrm,
                      const float *uv, ff_clipvert *out)
 {
     out->tex[0] = uv ? uv[0] : 0.0f;
@@ -50,12 +50,12 @@ void ff_vertex_shade(const ff_vertex_state *vs, const float pos[3], const float 
     float v[3] = { eye[0], eye[1], eye[2] };
     if (eye[3] != 1.0f && eye[3] != 0.0f)
         for (int r = 0; r < 3; r++) v[r] = eye[r] / eye[3];
-    ff_light_vertex(&vs->lit, v, ne, out->color);
+    ff__light_vertex(&vs->lit, v, ne, out->color);
 }
 
-void ff_vertex_run(const ff_vertex_state *vs, const float pos[3], const float *nrm,
+void ff__vertex_run(const ff_vertex_state *vs, const float pos[3], const float *nrm,
                    const float *uv, ff_clipvert *out)
 {
-    ff_vertex_position(vs, pos, out->clip);
-    ff_vertex_shade(vs, pos, nrm, uv, out);
+    ff__vertex_position(vs, pos, out->clip);
+    ff__vertex_shade(vs, pos, nrm, uv, out);
 }

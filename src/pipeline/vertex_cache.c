@@ -29,10 +29,10 @@
 
 /* Where the next set-up triangle is written (NULL when memory runs out),
 ** and then, if set-up drew it, queuing it. Written in place, not copied
-** (see ff_bins_next). */
+** (see ff__bins_next). */
 static ff_tri *sink_next(ff_tri_sink *sink)
 {
-    if (sink->bins) return ff_bins_next(sink->bins);
+    if (sink->bins) return ff__bins_next(sink->bins);
     if (sink->count == sink->cap) {
         const size_t cap = sink->cap ? 2 * sink->cap : 256;
         ff_tri *grown = realloc(sink->tris, cap * sizeof *grown);
@@ -48,7 +48,7 @@ static ff_tri *sink_next(ff_tri_sink *sink)
 
 static void sink_queue(ff_tri_sink *sink)
 {
-    if (sink->bins) ff_bins_queue(sink->bins);
+    if (sink->bins) ff__bins_queue(sink->bins);
     else sink->count++;
 }
 
@@ -56,7 +56,7 @@ static void setup_and_emit(const ff_vertex_state *vs, const ff_clipvert *a, cons
                            const ff_clipvert *c, ff_tri_sink *sink)
 {
     ff_tri *tri = sink_next(sink);
-    if (tri && ff_setup_triangle(&vs->raster, a, b, c, tri)) sink_queue(sink);
+    if (tri && ff__setup_triangle(&vs->raster, a, b, c, tri)) sink_queue(sink);
 }
 
 /* A .3d model is a triangle soup: a vertex that six triangles of a grid
@@ -81,7 +81,7 @@ static void cache_reset(ff_vertex_cache *cache, const ff_vertex_input *in)
     memset(cache->valid, 0, in->index ? in->distinct : FF_VERTEX_HASH_SLOTS);
 }
 
-ff_vertex_input ff_vertex_input_indexed(const ff_indexed_draw *d)
+ff_vertex_input ff__vertex_input_indexed(const ff_indexed_draw *d)
 {
     return (ff_vertex_input){ d->pos, d->has_nrm ? d->nrm : NULL, d->has_uv ? d->uv : NULL, d->index,
                               d->distinct };
@@ -98,9 +98,9 @@ static inline size_t input_element(const ff_vertex_input *in, size_t j)
 static unsigned vertex_position(const ff_vertex_state *vs, const float *pos, ff_clipvert *out,
                                 ff_window_vertex *win)
 {
-    ff_vertex_position(vs, pos, out->clip);
-    const unsigned code = ff_clip_outcode(out->clip);
-    if (code == 0) ff_setup_vertex(&vs->raster, out, win);
+    ff__vertex_position(vs, pos, out->clip);
+    const unsigned code = ff__clip_outcode(out->clip);
+    if (code == 0) ff__setup_vertex(&vs->raster, out, win);
     return code;
 }
 
@@ -209,7 +209,7 @@ static void shade3(ff_vertex_cache *cache, const ff_vertex_state *vs, const ff_v
         const int cached = tv->cv[k] == &cache->out[s];     /* not the triangle's own copy */
         if (cached && cache->shaded[s]) continue;
         const size_t j = input_element(in, 3 * t + (size_t)k);
-        ff_vertex_shade(vs, in->pos + 3 * j, in->nrm ? in->nrm + 3 * j : NULL,
+        ff__vertex_shade(vs, in->pos + 3 * j, in->nrm ? in->nrm + 3 * j : NULL,
                         in->uv ? in->uv + 2 * j : NULL, tv->cv[k]);
         if (cached) cache->shaded[s] = 1;
     }
@@ -217,7 +217,7 @@ static void shade3(ff_vertex_cache *cache, const ff_vertex_state *vs, const ff_v
 
 /* Triangles [first, last) of a draw call through the vertex stage, clipping
 ** and set-up (polygons filled). */
-void ff_vertex_cache_run(ff_vertex_cache *cache, const ff_vertex_state *vs, size_t first,
+void ff__vertex_cache_run(ff_vertex_cache *cache, const ff_vertex_state *vs, size_t first,
                          size_t last, ff_vertex_input in, ff_tri_sink *sink)
 {
         cache_reset(cache, &in);
@@ -226,35 +226,35 @@ void ff_vertex_cache_run(ff_vertex_cache *cache, const ff_vertex_state *vs, size
         positions3(cache, vs, &in, t, &tv);
         const unsigned *code = tv.code;
         const unsigned outside_any = code[0] | code[1] | code[2];
-        /* What ff_clip_triangle_coded decides from the outcodes alone. */
+        /* What ff__clip_triangle_coded decides from the outcodes alone. */
         if ((outside_any & FF_CLIP_NAN) || (code[0] & code[1] & code[2])) continue;
         if (!outside_any) {
             /* Wholly inside: set-up's first half decides before lighting. */
             ff_tri *tri = sink_next(sink);
             ff_setup_geometry g;
-            if (!tri || !ff_setup_coverage(&vs->raster, tv.win[0], tv.win[1], tv.win[2], tri, &g))
+            if (!tri || !ff__setup_coverage(&vs->raster, tv.win[0], tv.win[1], tv.win[2], tri, &g))
                 continue;
             shade3(cache, vs, &in, t, &tv);
-            ff_setup_attributes(&g, tv.cv[0], tv.cv[1], tv.cv[2], tri);
+            ff__setup_attributes(&g, tv.cv[0], tv.cv[1], tv.cv[2], tri);
             sink_queue(sink);
             continue;
         }
         shade3(cache, vs, &in, t, &tv);
         const ff_clipvert *v[3] = { tv.cv[0], tv.cv[1], tv.cv[2] };
         ff_clipvert poly[FF_CLIP_MAX_VERTS];
-        const int n = ff_clip_triangle_coded(v, code, poly);
+        const int n = ff__clip_triangle_coded(v, code, poly);
         /* The clipped polygon as the fan (p[k-1], p[k], p[0]), Mesa's order with
         ** the last-vertex provoking convention (FF §3 "Output"). */
         for (int k = 2; k < n; k++) setup_and_emit(vs, &poly[k - 1], &poly[k], &poly[0], sink);
     }
 }
 
-void ff_vertex_cache_begin(ff_vertex_cache *cache, const ff_vertex_input *in)
+void ff__vertex_cache_begin(ff_vertex_cache *cache, const ff_vertex_input *in)
 {
     cache_reset(cache, in);
 }
 
-void ff_vertex_cache_triangle(ff_vertex_cache *cache, const ff_vertex_state *vs,
+void ff__vertex_cache_triangle(ff_vertex_cache *cache, const ff_vertex_state *vs,
                               const ff_vertex_input *in, size_t t, ff_clipvert out[3])
 {
     tri_vertices tv;
@@ -265,20 +265,20 @@ void ff_vertex_cache_triangle(ff_vertex_cache *cache, const ff_vertex_state *vs,
 
 /* ---- one cache for each thread ---------------------------------------------- */
 
-int ff_vertex_caches_init(ff_vertex_caches *c, int count)
+int ff__vertex_caches_init(ff_vertex_caches *c, int count)
 {
     c->cache = malloc((size_t)count * sizeof *c->cache);
     c->taken = malloc((size_t)count * sizeof *c->taken);
     c->count = c->cache && c->taken ? count : 0;
     if (!c->count) {
-        ff_vertex_caches_free(c);
+        ff__vertex_caches_free(c);
         return -1;
     }
     for (int i = 0; i < count; i++) atomic_init(&c->taken[i], 0);
     return 0;
 }
 
-void ff_vertex_caches_free(ff_vertex_caches *c)
+void ff__vertex_caches_free(ff_vertex_caches *c)
 {
     free(c->cache);
     free(c->taken);
@@ -289,7 +289,7 @@ void ff_vertex_caches_free(ff_vertex_caches *c)
 
 /* No more threads run chunks at once than there are caches, so a free one
 ** is always found; which one a run gets changes no result. */
-ff_vertex_cache *ff_vertex_caches_take(ff_vertex_caches *c)
+ff_vertex_cache *ff__vertex_caches_take(ff_vertex_caches *c)
 {
     for (;;)
         for (int i = 0; i < c->count; i++)
@@ -298,7 +298,7 @@ ff_vertex_cache *ff_vertex_caches_take(ff_vertex_caches *c)
                 return &c->cache[i];
 }
 
-void ff_vertex_caches_give(ff_vertex_caches *c, ff_vertex_cache *cache)
+void ff__vertex_caches_give(ff_vertex_caches *c, ff_vertex_cache *cache)
 {
     atomic_store_explicit(&c->taken[cache - c->cache], 0, memory_order_release);
 }

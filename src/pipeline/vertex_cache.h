@@ -35,7 +35,7 @@ typedef struct ff_vertex_input {
 } ff_vertex_input;
 
 /* An indexed draw call's inputs: its distinct vertices. */
-ff_vertex_input ff_vertex_input_indexed(const ff_indexed_draw *d);
+ff_vertex_input ff__vertex_input_indexed(const ff_indexed_draw *d);
 
 /* Recent vertices' results, keyed by their inputs' bits (about 115 KB):
 ** vertex_cache.c says why. */
@@ -43,7 +43,7 @@ typedef struct ff_vertex_cache {
     uint32_t key[FF_VERTEX_CACHE_SIZE][8];
     ff_clipvert out[FF_VERTEX_CACHE_SIZE];
     ff_window_vertex win[FF_VERTEX_CACHE_SIZE]; /* set if code is 0 (inside the view) */
-    unsigned char code[FF_VERTEX_CACHE_SIZE];   /* ff_clip_outcode of out */
+    unsigned char code[FF_VERTEX_CACHE_SIZE];   /* ff__clip_outcode of out */
     unsigned char valid[FF_VERTEX_CACHE_SIZE];  /* out->clip and code are set */
     unsigned char shaded[FF_VERTEX_CACHE_SIZE]; /* so are out->color and out->tex */
 } ff_vertex_cache;
@@ -51,13 +51,13 @@ typedef struct ff_vertex_cache {
 /* Triangles [first, last) of a draw call through the vertex stage, clipping
 ** and set-up (polygons filled), into sink. The cache is emptied first, so
 ** which cache a run is given changes nothing. */
-void ff_vertex_cache_run(ff_vertex_cache *cache, const ff_vertex_state *vs, size_t first,
+void ff__vertex_cache_run(ff_vertex_cache *cache, const ff_vertex_state *vs, size_t first,
                          size_t last, ff_vertex_input in, ff_tri_sink *sink);
 
 /* For drawing edges (polygon mode line): the transformed and lit vertices
-** of triangle t, through the cache (emptied by ff_vertex_cache_begin). */
-void ff_vertex_cache_begin(ff_vertex_cache *cache, const ff_vertex_input *in);
-void ff_vertex_cache_triangle(ff_vertex_cache *cache, const ff_vertex_state *vs,
+** of triangle t, through the cache (emptied by ff__vertex_cache_begin). */
+void ff__vertex_cache_begin(ff_vertex_cache *cache, const ff_vertex_input *in);
+void ff__vertex_cache_triangle(ff_vertex_cache *cache, const ff_vertex_state *vs,
                               const ff_vertex_input *in, size_t t, ff_clipvert out[3]);
 
 /* Caches for the threads of a pool: one for each thread that may run a
@@ -70,9 +70,9 @@ typedef struct ff_vertex_caches {
     int count;
 } ff_vertex_caches;
 
-int ff_vertex_caches_init(ff_vertex_caches *c, int count);
-void ff_vertex_caches_free(ff_vertex_caches *c);
-ff_vertex_cache *ff_vertex_caches_take(ff_vertex_caches *c);
-void ff_vertex_caches_give(ff_vertex_caches *c, ff_vertex_cache *cache);
+int ff__vertex_caches_init(ff_vertex_caches *c, int count);
+void ff__vertex_caches_free(ff_vertex_caches *c);
+ff_vertex_cache *ff__vertex_caches_take(ff_vertex_caches *c);
+void ff__vertex_caches_give(ff_vertex_caches *c, ff_vertex_cache *cache);
 
 #endif

@@ -203,7 +203,7 @@ static void *thread_main(void *arg)
     return NULL;
 }
 
-ff_workers *ff_workers_create(int threads, int processors)
+ff_workers *ff__workers_create(int threads, int processors)
 {
     if (threads < 1) return NULL;
     ff_workers *w = calloc(1, sizeof *w);
@@ -229,7 +229,7 @@ ff_workers *ff_workers_create(int threads, int processors)
         w->count++;
     }
     if (w->count == 0) {
-        ff_workers_destroy(w);
+        ff__workers_destroy(w);
         return NULL;
     }
     return w;
@@ -251,7 +251,7 @@ static void begin(ff_workers *w, pool_job *j, ff_job_fn fn, void *ctx, int items
         pthread_cond_signal(&w->wake);
 }
 
-void ff_workers_run(ff_workers *w, ff_job_fn job, void *ctx, int items)
+void ff__workers_run(ff_workers *w, ff_job_fn job, void *ctx, int items)
 {
     if (!w || items <= 1) {
         for (int i = 0; i < items; i++) job(ctx, i);
@@ -263,7 +263,7 @@ void ff_workers_run(ff_workers *w, ff_job_fn job, void *ctx, int items)
     pthread_mutex_unlock(&w->lock);
 }
 
-void ff_workers_start(ff_workers *w, ff_job_fn job, void *ctx, int items)
+void ff__workers_start(ff_workers *w, ff_job_fn job, void *ctx, int items)
 {
     if (!w) {
         for (int i = 0; i < items; i++) job(ctx, i);
@@ -275,7 +275,7 @@ void ff_workers_start(ff_workers *w, ff_job_fn job, void *ctx, int items)
     pthread_mutex_unlock(&w->lock);
 }
 
-void ff_workers_wait(ff_workers *w)
+void ff__workers_wait(ff_workers *w)
 {
     if (!w) return;
     pthread_mutex_lock(&w->lock);
@@ -283,7 +283,7 @@ void ff_workers_wait(ff_workers *w)
     pthread_mutex_unlock(&w->lock);
 }
 
-void ff_workers_destroy(ff_workers *w)
+void ff__workers_destroy(ff_workers *w)
 {
     if (!w) return;
     pthread_mutex_lock(&w->lock);

@@ -26,18 +26,18 @@ typedef void (*ff_job_fn)(void *ctx, int item);
 ** the caller included, may be awake at once (< 1: the processors online);
 ** NULL if threads < 1 or none can be started, and then every job runs on
 ** the caller, at once. */
-ff_workers *ff_workers_create(int threads, int processors);
-void ff_workers_destroy(ff_workers *w);
+ff_workers *ff__workers_create(int threads, int processors);
+void ff__workers_destroy(ff_workers *w);
 
 /* Runs the job on the pool and the caller; returns when every item is done. */
-void ff_workers_run(ff_workers *w, ff_job_fn job, void *ctx, int items);
+void ff__workers_run(ff_workers *w, ff_job_fn job, void *ctx, int items);
 
 /* Starts the job in the background, on the pool only, and returns. One
 ** background job at a time: the previous one is waited for first. ctx must
-** stay valid, and what the job reads unchanged, until ff_workers_wait. */
-void ff_workers_start(ff_workers *w, ff_job_fn job, void *ctx, int items);
+** stay valid, and what the job reads unchanged, until ff__workers_wait. */
+void ff__workers_start(ff_workers *w, ff_job_fn job, void *ctx, int items);
 /* Returns when the background job (if any) is done; the caller takes its
 ** items that no thread has begun, rather than sit idle. */
-void ff_workers_wait(ff_workers *w);
+void ff__workers_wait(ff_workers *w);
 
 #endif

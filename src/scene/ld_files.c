@@ -74,11 +74,11 @@ static int inside(const char *real, const char *dir)
 static int sandbox_name(loader *ld, const xmlNode *node, const char *what, const char *file)
 {
     if (file[0] == '/')
-        return ld_fail(ld, node, "%s file '%s': an absolute name is not read with --sandbox",
+        return ff__ld_fail(ld, node, "%s file '%s': an absolute name is not read with --sandbox",
                        what, file);
     for (const char *c = file; (c = strstr(c, "..")) != NULL; c += 2)
         if ((c == file || c[-1] == '/') && (c[2] == '/' || c[2] == '\0'))
-            return ld_fail(ld, node, "%s file '%s': '..' is not followed with --sandbox", what,
+            return ff__ld_fail(ld, node, "%s file '%s': '..' is not followed with --sandbox", what,
                            file);
     return 0;
 }
@@ -91,7 +91,7 @@ static int sandboxed(loader *ld, const xmlNode *node, const char *what, const ch
     for (size_t k = 0; real && !ok && search_at(ld, k); k++) ok = inside(real, search_at(ld, k));
     free(real);
     if (!ok)
-        return ld_fail(ld, node, "%s file '%s' leads out of the scene's folder (a symbolic "
+        return ff__ld_fail(ld, node, "%s file '%s' leads out of the scene's folder (a symbolic "
                        "link?); not read with --sandbox", what, file);
     return 0;
 }
@@ -154,7 +154,7 @@ static int missing(loader *ld, const xmlNode *node, const char *what, const char
         /* The first in full, as the message is when it is the only one. */
         char looked[1024];
         where_looked(ld, looked, sizeof looked);
-        ld_fail(ld, node, "%s file '%s' not found (%s)%s", what, file, looked, hint);
+        ff__ld_fail(ld, node, "%s file '%s' not found (%s)%s", what, file, looked, hint);
         snprintf(ld->first_missing, sizeof ld->first_missing, "%s", ld->err ? ld->err->msg : file);
         snprintf(ld->looked, sizeof ld->looked, "%s", looked);
     }
@@ -176,11 +176,11 @@ static int find_file(loader *ld, const xmlNode *node, const char *what, const ch
     const char *why = NULL;
     if (ld->opt && ld->opt->sandbox && sandbox_name(ld, node, what, file) != 0) return -1;
     const int found = resolve(ld, file, path, size, &why);
-    if (found < 0) return ld_fail(ld, node, "%s file '%.64s...': %s", what, file, why);
+    if (found < 0) return ff__ld_fail(ld, node, "%s file '%.64s...': %s", what, file, why);
     if (found > 0) return missing(ld, node, what, file);
     if (ld->opt && ld->opt->sandbox && sandboxed(ld, node, what, file, path) != 0) return -1;
     struct stat st;
-    if (stat(path, &st) != 0) return ld_fail(ld, node, "%s: %s", path, strerror(errno));
+    if (stat(path, &st) != 0) return ff__ld_fail(ld, node, "%s: %s", path, strerror(errno));
     id->dev = (unsigned long long)st.st_dev;
     id->ino = (unsigned long long)st.st_ino;
     return 0;
@@ -199,7 +199,7 @@ static uint64_t budget(uint64_t set, uint64_t def)
     return set ? set : def;
 }
 
-int ld_mesh(loader *ld, const xmlNode *node, const char *file, size_t *index)
+int ff__ld_mesh(loader *ld, const xmlNode *node, const char *file, size_t *index)
 {
     char path[4096];
     ld_file_id id;
@@ -216,11 +216,11 @@ int ld_mesh(loader *ld, const xmlNode *node, const char *file, size_t *index)
     }
     ff_mesh m;
     ff_error e;
-    if (ff_mesh_read_file(&m, path, &e) != 0) return ld_fail(ld, node, "%s", e.msg);
+    if (ff_mesh_read_file(&m, path, &e) != 0) return ff__ld_fail(ld, node, "%s", e.msg);
     const uint64_t limit = budget(ld->opt ? ld->opt->max_vertices : 0, FF_SCENE_MAX_VERTICES);
     if (ld->vertices + m.count > limit) {
         ff_mesh_free(&m);
-        return ld_fail(ld, node, "%s: the scene's models would hold %llu vertices, over the "
+        return ff__ld_fail(ld, node, "%s: the scene's models would hold %llu vertices, over the "
                        "limit of %llu (--max-vertices raises it)", path,
                        (unsigned long long)(ld->vertices + m.count), (unsigned long long)limit);
     }
@@ -234,7 +234,7 @@ int ld_mesh(loader *ld, const xmlNode *node, const char *file, size_t *index)
     if (!grown || !names || !ids || !copy) {
         free(copy);
         ff_mesh_free(&m);
-        return ld_fail(ld, node, "out of memory");
+        return ff__ld_fail(ld, node, "out of memory");
     }
     ld->vertices += m.count;
     s->meshes[s->mesh_count] = m;
@@ -244,7 +244,7 @@ int ld_mesh(loader *ld, const xmlNode *node, const char *file, size_t *index)
     return 0;
 }
 
-int ld_texture(loader *ld, const xmlNode *node, const char *file, long *index)
+int ff__ld_texture(loader *ld, const xmlNode *node, const char *file, long *index)
 {
     char path[4096];
     ld_file_id id;
@@ -262,12 +262,12 @@ int ld_texture(loader *ld, const xmlNode *node, const char *file, long *index)
     ff_texture_image img;
     ff_error e;
     if (ff_image_load_texture(path, &img.width, &img.height, &img.rgba, &e) != 0)
-        return ld_fail(ld, node, "%s", e.msg);
+        return ff__ld_fail(ld, node, "%s", e.msg);
     const uint64_t texels = (uint64_t)img.width * (uint64_t)img.height;
     const uint64_t limit = budget(ld->opt ? ld->opt->max_texels : 0, FF_SCENE_MAX_TEXELS);
     if (ld->texels + texels > limit) {
         free(img.rgba);
-        return ld_fail(ld, node, "%s: the scene's textures would hold %llu texels, over the "
+        return ff__ld_fail(ld, node, "%s: the scene's textures would hold %llu texels, over the "
                        "limit of %llu (--max-texels raises it)", path,
                        (unsigned long long)(ld->texels + texels), (unsigned long long)limit);
     }
@@ -279,7 +279,7 @@ int ld_texture(loader *ld, const xmlNode *node, const char *file, long *index)
     if (!grown || !ids || !img.path) {
         free(img.rgba);
         free(img.path);
-        return ld_fail(ld, node, "out of memory");
+        return ff__ld_fail(ld, node, "out of memory");
     }
     ld->texels += texels;
     s->textures[s->texture_count] = img;

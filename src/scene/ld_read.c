@@ -31,7 +31,7 @@ static void format_at(loader *ld, const xmlNode *node, char *buf, size_t size,
 }
 
 /* Through ff_fail, so that the message is one line (ff_error.h). */
-int ld_fail(loader *ld, const xmlNode *node, const char *fmt, ...)
+int ff__ld_fail(loader *ld, const xmlNode *node, const char *fmt, ...)
 {
     char buf[sizeof ld->err->msg];
     va_list ap;
@@ -41,7 +41,7 @@ int ld_fail(loader *ld, const xmlNode *node, const char *fmt, ...)
     return ff_fail(ld->err, "%s", buf);
 }
 
-void ld_note(loader *ld, const char *message)
+void ff__ld_note(loader *ld, const char *message)
 {
     ff_scene *s = ld->scene;
     char **w = realloc(s->warnings, (s->warning_count + 1) * sizeof *w);
@@ -51,7 +51,7 @@ void ld_note(loader *ld, const char *message)
     if (s->warnings[s->warning_count]) s->warning_count++;
 }
 
-void ld_warn(loader *ld, const xmlNode *node, const char *fmt, ...)
+void ff__ld_warn(loader *ld, const xmlNode *node, const char *fmt, ...)
 {
     char buf[1024];
     va_list ap;
@@ -60,31 +60,31 @@ void ld_warn(loader *ld, const xmlNode *node, const char *fmt, ...)
     va_end(ap);
     ff_error line;
     ff_fail(&line, "%s", buf);
-    ld_note(ld, line.msg);
+    ff__ld_note(ld, line.msg);
 }
 
 /* ---- elements and attributes --------------------------------------------- */
 
-int ld_is(const xmlNode *node, const char *name)
+int ff__ld_is(const xmlNode *node, const char *name)
 {
     return node && node->type == XML_ELEMENT_NODE &&
            xmlStrcasecmp(node->name, (const xmlChar *)name) == 0;
 }
 
-const xmlNode *ld_next(loader *ld, const xmlNode *n)
+const xmlNode *ff__ld_next(loader *ld, const xmlNode *n)
 {
     for (; n; n = n->next) {
         if (n->type == XML_ELEMENT_NODE) return n;
         if (n->type == XML_TEXT_NODE && n->content) {
             const char *c = (const char *)n->content;
             while (*c == ' ' || *c == '\t' || *c == '\r' || *c == '\n') c++;
-            if (*c) ld_warn(ld, n->parent, "text '%.20s' inside the element is ignored", c);
+            if (*c) ff__ld_warn(ld, n->parent, "text '%.20s' inside the element is ignored", c);
         }
     }
     return NULL;
 }
 
-char *ld_attr(const xmlNode *node, const char *name)
+char *ff__ld_attr(const xmlNode *node, const char *name)
 {
     for (const xmlAttr *a = node->properties; a; a = a->next)
         if (xmlStrcasecmp(a->name, (const xmlChar *)name) == 0)
@@ -92,24 +92,24 @@ char *ld_attr(const xmlNode *node, const char *name)
     return NULL;
 }
 
-int ld_has(const xmlNode *node, const char *name)
+int ff__ld_has(const xmlNode *node, const char *name)
 {
     for (const xmlAttr *a = node->properties; a; a = a->next)
         if (xmlStrcasecmp(a->name, (const xmlChar *)name) == 0) return 1;
     return 0;
 }
 
-int ld_number(loader *ld, const xmlNode *node, const char *const *names, int required,
+int ff__ld_number(loader *ld, const xmlNode *node, const char *const *names, int required,
               double def, double *out)
 {
     for (int i = 0; names[i]; i++) {
-        char *v = ld_attr(node, names[i]);
+        char *v = ff__ld_attr(node, names[i]);
         if (!v) continue;
         double d = 0;
         const ff__number got = ff__string_double(v, 1, &d);
         const int bad = got == FF__NUMBER_NOT;
         if (got != FF__NUMBER_OK && got != FF__NUMBER_UNDERFLOW) {
-            ld_fail(ld, node, "attribute '%s' is not a %snumber: '%s'", names[i],
+            ff__ld_fail(ld, node, "attribute '%s' is not a %snumber: '%s'", names[i],
                     bad ? "" : "finite ", v);
             xmlFree(v);
             return -1;
@@ -118,21 +118,21 @@ int ld_number(loader *ld, const xmlNode *node, const char *const *names, int req
         *out = d;
         return 0;
     }
-    if (required) return ld_fail(ld, node, "missing attribute '%s'", names[0]);
+    if (required) return ff__ld_fail(ld, node, "missing attribute '%s'", names[0]);
     *out = def;
     return 0;
 }
 
-int ld_number1(loader *ld, const xmlNode *node, const char *name, int required, double def,
+int ff__ld_number1(loader *ld, const xmlNode *node, const char *name, int required, double def,
                double *out)
 {
     const char *names[2] = { name, NULL };
-    return ld_number(ld, node, names, required, def, out);
+    return ff__ld_number(ld, node, names, required, def, out);
 }
 
-int ld_bool(loader *ld, const xmlNode *node, const char *name, int def, int *out)
+int ff__ld_bool(loader *ld, const xmlNode *node, const char *name, int def, int *out)
 {
-    char *v = ld_attr(node, name);
+    char *v = ff__ld_attr(node, name);
     *out = def;
     if (!v) return 0;
     static const char *yes[] = { "true", "yes", "1", NULL }, *no[] = { "false", "no", "0", NULL };
@@ -142,7 +142,7 @@ int ld_bool(loader *ld, const xmlNode *node, const char *name, int def, int *out
     for (int i = 0; no[i]; i++)
         if (!xmlStrcasecmp((const xmlChar *)v, (const xmlChar *)no[i])) { *out = 0; found = 1; }
     if (!found) {
-        ld_fail(ld, node, "attribute '%s' must be true or false, got '%s'", name, v);
+        ff__ld_fail(ld, node, "attribute '%s' must be true or false, got '%s'", name, v);
         xmlFree(v);
         return -1;
     }
@@ -150,7 +150,7 @@ int ld_bool(loader *ld, const xmlNode *node, const char *name, int def, int *out
     return 0;
 }
 
-void ld_known_attrs(loader *ld, const xmlNode *node, const char *const *known)
+void ff__ld_known_attrs(loader *ld, const xmlNode *node, const char *const *known)
 {
     size_t n = 0;
     while (known[n]) n++;
@@ -161,10 +161,10 @@ void ld_known_attrs(loader *ld, const xmlNode *node, const char *const *known)
         if (ok) continue;
         const char *near = ff__suggest((const char *)a->name, known, n);
         if (near)
-            ld_warn(ld, node, "unknown attribute '%s' ignored; did you mean '%s'?",
+            ff__ld_warn(ld, node, "unknown attribute '%s' ignored; did you mean '%s'?",
                     (const char *)a->name, near);
         else
-            ld_warn(ld, node, "unknown attribute '%s' ignored", (const char *)a->name);
+            ff__ld_warn(ld, node, "unknown attribute '%s' ignored", (const char *)a->name);
     }
 }
 
@@ -176,20 +176,20 @@ static const char *const element_names[] = {
     "eixos", "axes", "skybox",
 };
 
-int ld_unexpected(loader *ld, const xmlNode *node, const char *parent)
+int ff__ld_unexpected(loader *ld, const xmlNode *node, const char *parent)
 {
     const char *near = ff__suggest((const char *)node->name, element_names,
                                    sizeof element_names / sizeof element_names[0]);
     if (near && xmlStrcasecmp(node->name, (const xmlChar *)near))
-        return ld_fail(ld, node, "unexpected element inside <%s>; did you mean <%s>?", parent, near);
-    return ld_fail(ld, node, "unexpected element inside <%s>", parent);
+        return ff__ld_fail(ld, node, "unexpected element inside <%s>; did you mean <%s>?", parent, near);
+    return ff__ld_fail(ld, node, "unexpected element inside <%s>", parent);
 }
 
-void *ld_push(loader *ld, void **array, size_t *count, size_t sz)
+void *ff__ld_push(loader *ld, void **array, size_t *count, size_t sz)
 {
     void *grown = realloc(*array, (*count + 1) * sz);
     if (!grown) {
-        ld_fail(ld, NULL, "out of memory");
+        ff__ld_fail(ld, NULL, "out of memory");
         return NULL;
     }
     *array = grown;
@@ -199,56 +199,56 @@ void *ld_push(loader *ld, void **array, size_t *count, size_t sz)
     return item;
 }
 
-int ld_enter_group(loader *ld, const xmlNode *node)
+int ff__ld_enter_group(loader *ld, const xmlNode *node)
 {
     if (ld->depth >= FF_MAX_GROUP_DEPTH)
-        return ld_fail(ld, node, "groups nested more than %d deep (the matrix stack holds %d)",
+        return ff__ld_fail(ld, node, "groups nested more than %d deep (the matrix stack holds %d)",
                        FF_MAX_GROUP_DEPTH, FF_MATRIX_STACK_DEPTH);
     ld->depth++;
     return 0;
 }
 
-int ld_light_slot(loader *ld, const xmlNode *node)
+int ff__ld_light_slot(loader *ld, const xmlNode *node)
 {
     if (ld->total_lights >= FF_MAX_LIGHTS)
-        return ld_fail(ld, node, "more than %d lights (GL_LIGHT0 to GL_LIGHT%d)",
+        return ff__ld_fail(ld, node, "more than %d lights (GL_LIGHT0 to GL_LIGHT%d)",
                        FF_MAX_LIGHTS, FF_MAX_LIGHTS - 1);
     ld->total_lights++;
     return 0;
 }
 
-int ld_light_type(loader *ld, const xmlNode *node, ff_light_desc *l, const char *spelling)
+int ff__ld_light_type(loader *ld, const xmlNode *node, ff_light_desc *l, const char *spelling)
 {
-    char *type = ld_attr(node, "type");
-    if (!type) return ld_fail(ld, node, "missing attribute 'type'");
+    char *type = ff__ld_attr(node, "type");
+    if (!type) return ff__ld_fail(ld, node, "missing attribute 'type'");
     const xmlChar *t = (const xmlChar *)type;
     int rc = 0;
     if (!xmlStrcasecmp(t, (const xmlChar *)"point")) l->kind = FF_LIGHT_POINT;
     else if (!xmlStrcasecmp(t, (const xmlChar *)"directional")) l->kind = FF_LIGHT_DIRECTIONAL;
     else if (!xmlStrcasecmp(t, (const xmlChar *)"spot") ||
              !xmlStrcasecmp(t, (const xmlChar *)"spotlight")) l->kind = FF_LIGHT_SPOT;
-    else rc = ld_fail(ld, node, "unknown light type '%s' (%s)", type, spelling);
+    else rc = ff__ld_fail(ld, node, "unknown light type '%s' (%s)", type, spelling);
     xmlFree(type);
     return rc;
 }
 
-int ld_spot(loader *ld, const xmlNode *node, ff_light_desc *l)
+int ff__ld_spot(loader *ld, const xmlNode *node, ff_light_desc *l)
 {
     double v;
     /* GL_SPOT_CUTOFF is 0..90 or 180 (no spot), GL_SPOT_EXPONENT 0..128
     ** (GL §2.14.1, GL_INVALID_VALUE outside); a spot light needs a cutoff. */
-    if (ld_number1(ld, node, "cutoff", 1, 0, &v)) return -1;
+    if (ff__ld_number1(ld, node, "cutoff", 1, 0, &v)) return -1;
     if (!(v >= 0 && v <= 90))
-        return ld_fail(ld, node, "cutoff must be from 0 to 90 degrees, got %g", v);
+        return ff__ld_fail(ld, node, "cutoff must be from 0 to 90 degrees, got %g", v);
     l->cutoff = (float)v;
-    if (ld_number1(ld, node, "exponent", 0, 0, &v)) return -1;
+    if (ff__ld_number1(ld, node, "exponent", 0, 0, &v)) return -1;
     if (!(v >= 0 && v <= 128))
-        return ld_fail(ld, node, "exponent must be from 0 to 128, got %g", v);
+        return ff__ld_fail(ld, node, "exponent must be from 0 to 128, got %g", v);
     l->exponent = (float)v;
     return 0;
 }
 
-void ld_light_defaults(ff_light_desc *l)
+void ff__ld_light_defaults(ff_light_desc *l)
 {
     memset(l, 0, sizeof *l);
     l->ambient[3] = 1;
@@ -259,70 +259,70 @@ void ld_light_defaults(ff_light_desc *l)
 
 /* ---- transforms ------------------------------------------------------------ */
 
-int ld_rotate(loader *ld, const xmlNode *node, const char *const axis[3], ff_transform *t)
+int ff__ld_rotate(loader *ld, const xmlNode *node, const char *const axis[3], ff_transform *t)
 {
     const char *ax[3][3] = { { axis[0], "x", NULL }, { axis[1], "y", NULL }, { axis[2], "z", NULL } };
     double a[3];
     for (int k = 0; k < 3; k++)
-        if (ld_number(ld, node, ax[k], 0, 0, &a[k])) return -1;
+        if (ff__ld_number(ld, node, ax[k], 0, 0, &a[k])) return -1;
     if (a[0] == 0 && a[1] == 0 && a[2] == 0)
-        return ld_fail(ld, node, "the rotation axis is zero");
+        return ff__ld_fail(ld, node, "the rotation axis is zero");
     t->line = line_of(node);
     for (int k = 0; k < 3; k++) t->v[k + 1] = (float)a[k];
-    if (ld_has(node, "time")) {
-        if (ld_has(node, "angle")) ld_warn(ld, node, "both 'time' and 'angle': 'angle' ignored");
-        if (ld_number1(ld, node, "time", 1, 0, &t->period)) return -1;
+    if (ff__ld_has(node, "time")) {
+        if (ff__ld_has(node, "angle")) ff__ld_warn(ld, node, "both 'time' and 'angle': 'angle' ignored");
+        if (ff__ld_number1(ld, node, "time", 1, 0, &t->period)) return -1;
         if (!(t->period > 0))
-            return ld_fail(ld, node, "attribute 'time' must be positive, got %g", t->period);
+            return ff__ld_fail(ld, node, "attribute 'time' must be positive, got %g", t->period);
         t->kind = FF_XF_TIMED_ROTATE;
         return 0;
     }
     double angle;
-    if (ld_number1(ld, node, "angle", 0, 0, &angle)) return -1;
-    if (!ld_has(node, "angle"))
-        ld_warn(ld, node, "a <rotate> with neither 'angle' nor 'time' turns by 0 degrees");
+    if (ff__ld_number1(ld, node, "angle", 0, 0, &angle)) return -1;
+    if (!ff__ld_has(node, "angle"))
+        ff__ld_warn(ld, node, "a <rotate> with neither 'angle' nor 'time' turns by 0 degrees");
     t->kind = FF_XF_ROTATE;
     t->v[0] = (float)angle;
     return 0;
 }
 
-int ld_translate(loader *ld, const xmlNode *node, ff_transform *t)
+int ff__ld_translate(loader *ld, const xmlNode *node, ff_transform *t)
 {
     t->line = line_of(node);
-    if (!ld_has(node, "time")) {
+    if (!ff__ld_has(node, "time")) {
         t->kind = FF_XF_TRANSLATE;
         const char *const names[3] = { "x", "y", "z" };
         for (int k = 0; k < 3; k++) {
             double v;
-            if (ld_number1(ld, node, names[k], 0, 0, &v)) return -1;
+            if (ff__ld_number1(ld, node, names[k], 0, 0, &v)) return -1;
             t->v[k] = (float)v;
         }
-        LD_EACH(ld, c, node) return ld_fail(ld, c, "points need a 'time' on their <translate>");
+        LD_EACH(ld, c, node) return ff__ld_fail(ld, c, "points need a 'time' on their <translate>");
         return 0;
     }
     t->kind = FF_XF_CURVE;
-    if (ld_number1(ld, node, "time", 1, 0, &t->period)) return -1;
+    if (ff__ld_number1(ld, node, "time", 1, 0, &t->period)) return -1;
     if (!(t->period > 0))
-        return ld_fail(ld, node, "attribute 'time' must be positive, got %g", t->period);
-    if (ld_bool(ld, node, "align", 0, &t->align) || ld_bool(ld, node, "draw", 0, &t->draw_path))
+        return ff__ld_fail(ld, node, "attribute 'time' must be positive, got %g", t->period);
+    if (ff__ld_bool(ld, node, "align", 0, &t->align) || ff__ld_bool(ld, node, "draw", 0, &t->draw_path))
         return -1;
-    if (ld_has(node, "x") || ld_has(node, "y") || ld_has(node, "z"))
-        ld_warn(ld, node, "x, y and z are ignored on a timed translate (the points define it)");
+    if (ff__ld_has(node, "x") || ff__ld_has(node, "y") || ff__ld_has(node, "z"))
+        ff__ld_warn(ld, node, "x, y and z are ignored on a timed translate (the points define it)");
     size_t n = 0;
     LD_EACH(ld, c, node) {
-        if (!ld_is(c, "point")) return ld_unexpected(ld, c, "translate");
+        if (!ff__ld_is(c, "point")) return ff__ld_unexpected(ld, c, "translate");
         n++;
     }
     if (n < 4)
-        return ld_fail(ld, node, "a timed translate needs at least 4 points, got %zu", n);
+        return ff__ld_fail(ld, node, "a timed translate needs at least 4 points, got %zu", n);
     t->points = malloc(n * 3 * sizeof *t->points);
-    if (!t->points) return ld_fail(ld, node, "out of memory");
+    if (!t->points) return ff__ld_fail(ld, node, "out of memory");
     static const char *known[] = { "x", "y", "z", NULL };
     LD_EACH(ld, c, node) {
-        ld_known_attrs(ld, c, known);
+        ff__ld_known_attrs(ld, c, known);
         for (int k = 0; k < 3; k++) {
             double v;
-            if (ld_number1(ld, c, known[k], 0, 0, &v)) return -1;
+            if (ff__ld_number1(ld, c, known[k], 0, 0, &v)) return -1;
             t->points[3 * t->point_count + (size_t)k] = (float)v;
         }
         t->point_count++;
@@ -330,20 +330,20 @@ int ld_translate(loader *ld, const xmlNode *node, ff_transform *t)
     return 0;
 }
 
-int ld_scale(loader *ld, const xmlNode *node, ff_transform *t)
+int ff__ld_scale(loader *ld, const xmlNode *node, ff_transform *t)
 {
     t->line = line_of(node);
     t->kind = FF_XF_SCALE;
     const char *const names[3] = { "x", "y", "z" };
     for (int k = 0; k < 3; k++) {
         double v;
-        if (ld_number1(ld, node, names[k], 0, 1, &v)) return -1;   /* missing: 1 */
+        if (ff__ld_number1(ld, node, names[k], 0, 1, &v)) return -1;   /* missing: 1 */
         t->v[k] = (float)v;
     }
     return 0;
 }
 
-int ld_one_of_each(loader *ld, const ff_group *g)
+int ff__ld_one_of_each(loader *ld, const ff_group *g)
 {
     static const char *names[] = { "translate", "rotate", "scale", "rotate", "translate" };
     int seen[3] = { 0, 0, 0 };
@@ -359,7 +359,7 @@ int ld_one_of_each(loader *ld, const ff_group *g)
             ff_fail_at(&note, ld->path, g->transforms[i].line,
                        "<%s>: a second <%s> in one group; applied in document order (the "
                        "assignment asks for one transform of each kind)", names[k], names[k]);
-            ld_note(ld, note.msg);
+            ff__ld_note(ld, note.msg);
         }
     }
     return 0;

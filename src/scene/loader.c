@@ -84,7 +84,7 @@ static char *lenient_repair(loader *ld, const char *in, size_t n, size_t *out_n)
             ((unsigned char)in[i + 2] == 0x9C || (unsigned char)in[i + 2] == 0x9D)) {
             out[o++] = '"';
             i += 2;
-            if (warned_line != line) ld_warn(ld, NULL, "line %ld: typographic quotes read as '\"'", line);
+            if (warned_line != line) ff__ld_warn(ld, NULL, "line %ld: typographic quotes read as '\"'", line);
             warned_line = line;
             continue;
         }
@@ -99,7 +99,7 @@ static char *lenient_repair(loader *ld, const char *in, size_t n, size_t *out_n)
                        in[j] != '>' && !(in[j] == '/' && j + 1 < n && in[j + 1] == '>'))
                     out[o++] = in[j++];
                 out[o++] = '"';
-                if (warned_line != line) ld_warn(ld, NULL, "line %ld: quoted an attribute value", line);
+                if (warned_line != line) ff__ld_warn(ld, NULL, "line %ld: quoted an attribute value", line);
                 warned_line = line;
             }
             i = j - 1;
@@ -252,7 +252,7 @@ static int load_buffer(ff_scene *s, const char *data, size_t size, const char *p
         snprintf(msg, sizeof msg, "%s", xe->message ? xe->message : "error");
         size_t n = strlen(msg);
         while (n && (msg[n - 1] == '\n' || msg[n - 1] == ' ')) msg[--n] = '\0';
-        ld_warn(&ld, NULL, "line %d: not well-formed XML, recovered (--lenient): %s", xe->line,
+        ff__ld_warn(&ld, NULL, "line %d: not well-formed XML, recovered (--lenient): %s", xe->line,
                 generic.used ? generic.first : msg);
     }
     if (doc->intSubset || doc->extSubset) {
@@ -264,19 +264,19 @@ static int load_buffer(ff_scene *s, const char *data, size_t size, const char *p
         ff_fail(err, "%s: the file has no root element", path);
         goto done;
     }
-    if (ld_is(root, "world")) {
+    if (ff__ld_is(root, "world")) {
         s->dialect = FF_DIALECT_WORLD;
-        rc = ld_read_world(&ld, root);
-    } else if (ld_is(root, "scene")) {
+        rc = ff__ld_read_world(&ld, root);
+    } else if (ff__ld_is(root, "scene")) {
         s->dialect = FF_DIALECT_SCENE;
-        rc = ld_read_scene(&ld, root);
+        rc = ff__ld_read_scene(&ld, root);
     } else {
-        ld_fail(&ld, root, "the root element must be <world> or <scene>");
+        ff__ld_fail(&ld, root, "the root element must be <world> or <scene>");
     }
     if (rc == 0 && ld.missing_count == 0) {
         size_t models, triangles;
         ff_scene_count(s, &models, &triangles);
-        if (models == 0) ld_warn(&ld, root, "the scene has no <model>: the frame is only the background");
+        if (models == 0) ff__ld_warn(&ld, root, "the scene has no <model>: the frame is only the background");
     }
     if (rc == 0 && ld.missing_count == 1) {
         ff_fail(err, "%s", ld.first_missing);

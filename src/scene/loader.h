@@ -5,7 +5,7 @@
 ** (root <world>) and ld_scene.c (root <scene>) read one dialect each;
 ** ld_read.c has the helpers for elements, attributes, numbers, lights and
 ** transforms; ld_files.c finds and loads the models and textures; scene.c
-** frees a scene. Internal names start with ld_; the public API is
+** frees a scene. Internal names start with ff__ld_; the public API is
 ** ff_scene.h's.
 **
 ** Every message has the form "FILE:LINE: <element>: what is wrong". Element
@@ -43,77 +43,77 @@ typedef struct loader {
 #define FF_MAX_GROUP_DEPTH (FF_MATRIX_STACK_DEPTH - 4)
 
 /* Enters a nested group: fails past FF_MAX_GROUP_DEPTH. */
-int ld_enter_group(loader *ld, const xmlNode *node);
+int ff__ld_enter_group(loader *ld, const xmlNode *node);
 
-int ld_fail(loader *ld, const xmlNode *node, const char *fmt, ...)
+int ff__ld_fail(loader *ld, const xmlNode *node, const char *fmt, ...)
     __attribute__((format(printf, 3, 4)));
-void ld_warn(loader *ld, const xmlNode *node, const char *fmt, ...)
+void ff__ld_warn(loader *ld, const xmlNode *node, const char *fmt, ...)
     __attribute__((format(printf, 3, 4)));
 /* Adds a warning already formatted (one line). */
-void ld_note(loader *ld, const char *message);
+void ff__ld_note(loader *ld, const char *message);
 
 /* Is node an element called name (any case)? */
-int ld_is(const xmlNode *node, const char *name);
+int ff__ld_is(const xmlNode *node, const char *name);
 /* The next element child from `from` on (NULL at the end); text other than
 ** white space is warned about. */
-const xmlNode *ld_next(loader *ld, const xmlNode *from);
+const xmlNode *ff__ld_next(loader *ld, const xmlNode *from);
 #define LD_EACH(ld, child, parent) \
-    for (const xmlNode *child = ld_next(ld, (parent)->children); child; \
-         child = ld_next(ld, child->next))
+    for (const xmlNode *child = ff__ld_next(ld, (parent)->children); child; \
+         child = ff__ld_next(ld, child->next))
 
 /* The value of attribute `name` (any case), or NULL; freed by the caller
 ** with xmlFree. */
-char *ld_attr(const xmlNode *node, const char *name);
-int ld_has(const xmlNode *node, const char *name);
+char *ff__ld_attr(const xmlNode *node, const char *name);
+int ff__ld_has(const xmlNode *node, const char *name);
 
 /* Number attributes. The first of the names present is read; if none is,
 ** *out = def, or an error when required. Values must be finite numbers,
 ** all of the attribute (spaces around are allowed). */
-int ld_number(loader *ld, const xmlNode *node, const char *const *names, int required,
+int ff__ld_number(loader *ld, const xmlNode *node, const char *const *names, int required,
               double def, double *out);
-int ld_number1(loader *ld, const xmlNode *node, const char *name, int required, double def,
+int ff__ld_number1(loader *ld, const xmlNode *node, const char *name, int required, double def,
                double *out);
 /* A yes/no attribute: true/false, yes/no, 1/0, any case. */
-int ld_bool(loader *ld, const xmlNode *node, const char *name, int def, int *out);
+int ff__ld_bool(loader *ld, const xmlNode *node, const char *name, int def, int *out);
 
 /* Fails on an element that has no place inside <parent>, suggesting the
 ** element name it is closest to. */
-int ld_unexpected(loader *ld, const xmlNode *node, const char *parent);
+int ff__ld_unexpected(loader *ld, const xmlNode *node, const char *parent);
 
 /* Warns about each attribute of node not in the NULL-terminated list
 ** (suggesting the closest one). */
-void ld_known_attrs(loader *ld, const xmlNode *node, const char *const *known);
+void ff__ld_known_attrs(loader *ld, const xmlNode *node, const char *const *known);
 
 /* Loads (once) the model or texture that `file` names, resolved against the
 ** scene's folder, then as given, then the search folder. */
-int ld_mesh(loader *ld, const xmlNode *node, const char *file, size_t *index);
-int ld_texture(loader *ld, const xmlNode *node, const char *file, long *index);
+int ff__ld_mesh(loader *ld, const xmlNode *node, const char *file, size_t *index);
+int ff__ld_texture(loader *ld, const xmlNode *node, const char *file, long *index);
 
 /* A spot light's cutoff (required, 0 to 90) and exponent (default 0, 0 to
 ** 128), the same in both dialects. */
-int ld_spot(loader *ld, const xmlNode *node, ff_light_desc *l);
+int ff__ld_spot(loader *ld, const xmlNode *node, ff_light_desc *l);
 
 /* Adds a light, counting against FF_MAX_LIGHTS. */
-int ld_light_slot(loader *ld, const xmlNode *node);
+int ff__ld_light_slot(loader *ld, const xmlNode *node);
 
 /* Appends to a growing array (element size sz); returns the new element. */
-void *ld_push(loader *ld, void **array, size_t *count, size_t sz);
+void *ff__ld_push(loader *ld, void **array, size_t *count, size_t sz);
 
 /* Reads a light's type attribute (point, directional, spot or spotlight, any
 ** case); `spelling` is the dialect's way of writing them, for the message. */
-int ld_light_type(loader *ld, const xmlNode *node, ff_light_desc *l, const char *spelling);
+int ff__ld_light_type(loader *ld, const xmlNode *node, ff_light_desc *l, const char *spelling);
 
 /* A light's defaults from the contract: ambient 0, diffuse 1, specular 1,
 ** attenuation (1,0,0), cutoff 180 (no spot), exponent 0. */
-void ld_light_defaults(ff_light_desc *l);
+void ff__ld_light_defaults(ff_light_desc *l);
 /* Reads the transforms of a group: one of each kind at most. */
-int ld_rotate(loader *ld, const xmlNode *node, const char *const axis[3], ff_transform *t);
-int ld_translate(loader *ld, const xmlNode *node, ff_transform *t);
-int ld_scale(loader *ld, const xmlNode *node, ff_transform *t);
+int ff__ld_rotate(loader *ld, const xmlNode *node, const char *const axis[3], ff_transform *t);
+int ff__ld_translate(loader *ld, const xmlNode *node, ff_transform *t);
+int ff__ld_scale(loader *ld, const xmlNode *node, ff_transform *t);
 /* Checks that a group has at most one transform of each kind. */
-int ld_one_of_each(loader *ld, const ff_group *g);
+int ff__ld_one_of_each(loader *ld, const ff_group *g);
 
-int ld_read_world(loader *ld, const xmlNode *root);
-int ld_read_scene(loader *ld, const xmlNode *root);
+int ff__ld_read_world(loader *ld, const xmlNode *root);
+int ff__ld_read_scene(loader *ld, const xmlNode *root);
 
 #endif

@@ -99,7 +99,7 @@ static void patch_eval(const void *ctx, double u, double v, shape_vertex *o)
     }
     cross(a, b, o->nrm);
     if (length(o->nrm) > 0) {
-        shape_normalize(o->nrm);
+        ff__shape_normalize(o->nrm);
     } else {
         o->nrm[0] = 0; o->nrm[1] = 0; o->nrm[2] = 1;
     }
@@ -110,7 +110,7 @@ int ff_patch_tessellate(const ff_patch_set *ps, int t, ff_mesh *m, ff_error *err
     if (t < 1 || t > FF_PATCH_MAX_TESSELLATION)
         return ff_fail(err, "tessellation must be a whole number from 1 to %d, got %d",
                        FF_PATCH_MAX_TESSELLATION, t);
-    size_t per = shape_grid_count(t, t, 0);
+    size_t per = ff__shape_grid_count(t, t, 0);
     if (ps->patch_count > FF_MESH_MAX_VERTICES / per)
         return ff_fail(err, "%zu patches at tessellation %d make more than %u vertices",
                        ps->patch_count, t, FF_MESH_MAX_VERTICES);
@@ -132,7 +132,7 @@ int ff_patch_tessellate(const ff_patch_set *ps, int t, ff_mesh *m, ff_error *err
             }
         double d[3] = { hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2] };
         pp.size2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
-        if (shape_grid(m, t, t, 0, patch_eval, &pp, err) != 0) {
+        if (ff__shape_grid(m, t, t, 0, patch_eval, &pp, err) != 0) {
             m->count = start;
             return -1;
         }

@@ -25,9 +25,9 @@ static void face_eval(const void *ctx, double u, double v, shape_vertex *o)
 
 int ff_shape_box(ff_mesh *m, double sx, double sy, double sz, int divisions, ff_error *err)
 {
-    if (shape_check_size("box size x", sx, err) || shape_check_size("box size y", sy, err) ||
-        shape_check_size("box size z", sz, err) ||
-        shape_check_divisions("box divisions", divisions, 1, err))
+    if (ff__shape_check_size("box size x", sx, err) || ff__shape_check_size("box size y", sy, err) ||
+        ff__shape_check_size("box size z", sz, err) ||
+        ff__shape_check_divisions("box divisions", divisions, 1, err))
         return -1;
     double x = sx / 2, y = sy / 2, z = sz / 2;
     const box_face faces[6] = {
@@ -40,10 +40,10 @@ int ff_shape_box(ff_mesh *m, double sx, double sy, double sz, int divisions, ff_
         { { -x, -y, -z }, {  sx, 0, 0 }, { 0, 0,  sz }, {  0, -1,  0 } },  /* bottom -y */
     };
     size_t start = m->count;
-    if (ff_mesh_reserve(m, 6 * shape_grid_count(divisions, divisions, 0), err) != 0)
+    if (ff_mesh_reserve(m, 6 * ff__shape_grid_count(divisions, divisions, 0), err) != 0)
         return -1;
     for (int i = 0; i < 6; i++)
-        if (shape_grid(m, divisions, divisions, 0, face_eval, &faces[i], err)) {
+        if (ff__shape_grid(m, divisions, divisions, 0, face_eval, &faces[i], err)) {
             m->count = start;
             return -1;
         }

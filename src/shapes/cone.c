@@ -20,7 +20,7 @@ static void cone_side_eval(const void *ctx, double u, double v, shape_vertex *o)
 {
     const cone_args *a = ctx;
     double s, c;
-    shape_turn(u, &s, &c);
+    ff__shape_turn(u, &s, &c);
     double rad = (1 - v) * a->r;
     o->pos[0] = rad * s;
     o->pos[1] = v * a->h;
@@ -28,7 +28,7 @@ static void cone_side_eval(const void *ctx, double u, double v, shape_vertex *o)
     o->nrm[0] = a->h * s;
     o->nrm[1] = a->r;
     o->nrm[2] = a->h * c;
-    shape_normalize(o->nrm);
+    ff__shape_normalize(o->nrm);
     o->uv[0] = u;
     o->uv[1] = v;
 }
@@ -37,7 +37,7 @@ static void cone_base_eval(const void *ctx, double u, double v, shape_vertex *o)
 {
     const cone_args *a = ctx;
     double s, c;
-    shape_turn(u, &s, &c);
+    ff__shape_turn(u, &s, &c);
     o->pos[0] = v * a->r * s;
     o->pos[1] = 0;
     o->pos[2] = v * a->r * c;
@@ -49,17 +49,17 @@ static void cone_base_eval(const void *ctx, double u, double v, shape_vertex *o)
 int ff_shape_cone(ff_mesh *m, double radius, double height, int slices, int stacks,
                   ff_error *err)
 {
-    if (shape_check_size("cone radius", radius, err) ||
-        shape_check_size("cone height", height, err) ||
-        shape_check_divisions("cone slices", slices, 3, err) ||
-        shape_check_divisions("cone stacks", stacks, 1, err))
+    if (ff__shape_check_size("cone radius", radius, err) ||
+        ff__shape_check_size("cone height", height, err) ||
+        ff__shape_check_divisions("cone slices", slices, 3, err) ||
+        ff__shape_check_divisions("cone stacks", stacks, 1, err))
         return -1;
     cone_args a = { radius, height };
     size_t start = m->count;
-    if (ff_mesh_reserve(m, shape_grid_count(slices, 1, GRID_COLLAPSE_V0) +
-                           shape_grid_count(slices, stacks, GRID_COLLAPSE_V1), err) ||
-        shape_grid(m, slices, 1, GRID_COLLAPSE_V0, cone_base_eval, &a, err) ||
-        shape_grid(m, slices, stacks, GRID_COLLAPSE_V1, cone_side_eval, &a, err)) {
+    if (ff_mesh_reserve(m, ff__shape_grid_count(slices, 1, GRID_COLLAPSE_V0) +
+                           ff__shape_grid_count(slices, stacks, GRID_COLLAPSE_V1), err) ||
+        ff__shape_grid(m, slices, 1, GRID_COLLAPSE_V0, cone_base_eval, &a, err) ||
+        ff__shape_grid(m, slices, stacks, GRID_COLLAPSE_V1, cone_side_eval, &a, err)) {
         m->count = start;
         return -1;
     }

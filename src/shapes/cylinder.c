@@ -15,7 +15,7 @@ static void cyl_side_eval(const void *ctx, double u, double v, shape_vertex *o)
 {
     const cyl_args *a = ctx;
     double s, c;
-    shape_turn(u, &s, &c);
+    ff__shape_turn(u, &s, &c);
     o->pos[0] = a->r * s;
     o->pos[1] = v * a->h;
     o->pos[2] = a->r * c;
@@ -38,7 +38,7 @@ static void disc(const cyl_args *a, double s, double c, double v, double y, doub
 static void cyl_bottom_eval(const void *ctx, double u, double v, shape_vertex *o)
 {
     double s, c;
-    shape_turn(u, &s, &c);
+    ff__shape_turn(u, &s, &c);
     disc(ctx, s, c, v, 0, -1, o);
 }
 
@@ -46,25 +46,25 @@ static void cyl_top_eval(const void *ctx, double u, double v, shape_vertex *o)
 {
     const cyl_args *a = ctx;
     double s, c;
-    shape_turn(-u, &s, &c);
+    ff__shape_turn(-u, &s, &c);
     disc(a, s, c, v, a->h, 1, o);
 }
 
 int ff_shape_cylinder(ff_mesh *m, double radius, double height, int slices, int stacks,
                       ff_error *err)
 {
-    if (shape_check_size("cylinder radius", radius, err) ||
-        shape_check_size("cylinder height", height, err) ||
-        shape_check_divisions("cylinder slices", slices, 3, err) ||
-        shape_check_divisions("cylinder stacks", stacks, 1, err))
+    if (ff__shape_check_size("cylinder radius", radius, err) ||
+        ff__shape_check_size("cylinder height", height, err) ||
+        ff__shape_check_divisions("cylinder slices", slices, 3, err) ||
+        ff__shape_check_divisions("cylinder stacks", stacks, 1, err))
         return -1;
     cyl_args a = { radius, height };
     size_t start = m->count;
-    size_t cap = shape_grid_count(slices, 1, GRID_COLLAPSE_V0);
-    if (ff_mesh_reserve(m, 2 * cap + shape_grid_count(slices, stacks, 0), err) ||
-        shape_grid(m, slices, 1, GRID_COLLAPSE_V0, cyl_bottom_eval, &a, err) ||
-        shape_grid(m, slices, stacks, 0, cyl_side_eval, &a, err) ||
-        shape_grid(m, slices, 1, GRID_COLLAPSE_V0, cyl_top_eval, &a, err)) {
+    size_t cap = ff__shape_grid_count(slices, 1, GRID_COLLAPSE_V0);
+    if (ff_mesh_reserve(m, 2 * cap + ff__shape_grid_count(slices, stacks, 0), err) ||
+        ff__shape_grid(m, slices, 1, GRID_COLLAPSE_V0, cyl_bottom_eval, &a, err) ||
+        ff__shape_grid(m, slices, stacks, 0, cyl_side_eval, &a, err) ||
+        ff__shape_grid(m, slices, 1, GRID_COLLAPSE_V0, cyl_top_eval, &a, err)) {
         m->count = start;
         return -1;
     }

@@ -7,7 +7,7 @@
 #include <math.h>
 #include "ff_shapes.h"
 
-size_t shape_grid_count(int nu, int nv, int flags)
+size_t ff__shape_grid_count(int nu, int nv, int flags)
 {
     size_t cells = (size_t)nu * (size_t)nv;
     size_t n = 6 * cells;
@@ -31,10 +31,10 @@ static void tri(ff_mesh *m, const shape_vertex *a, const shape_vertex *b, const 
     push(m, c);
 }
 
-int shape_grid(ff_mesh *m, int nu, int nv, int flags, shape_eval_fn eval,
+int ff__shape_grid(ff_mesh *m, int nu, int nv, int flags, shape_eval_fn eval,
                const void *ctx, ff_error *err)
 {
-    if (ff_mesh_reserve(m, shape_grid_count(nu, nv, flags), err) != 0)
+    if (ff_mesh_reserve(m, ff__shape_grid_count(nu, nv, flags), err) != 0)
         return -1;
     for (int j = 0; j < nv; j++) {
         double v0 = (double)j / nv, v1 = (double)(j + 1) / nv;
@@ -70,7 +70,7 @@ int shape_grid(ff_mesh *m, int nu, int nv, int flags, shape_eval_fn eval,
     return 0;
 }
 
-void shape_turn(double turns, double *s, double *c)
+void ff__shape_turn(double turns, double *s, double *c)
 {
     double f = turns - floor(turns);
     double q = f * 4.0;
@@ -86,7 +86,7 @@ void shape_turn(double turns, double *s, double *c)
     *c = cos(a);
 }
 
-void shape_normalize(double v[3])
+void ff__shape_normalize(double v[3])
 {
     double len = sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
     if (len > 0) {
@@ -96,7 +96,7 @@ void shape_normalize(double v[3])
     }
 }
 
-int shape_check_size(const char *what, double value, ff_error *err)
+int ff__shape_check_size(const char *what, double value, ff_error *err)
 {
     if (!isfinite(value) || value <= 0)
         return ff_fail(err, "%s must be a positive number, got %g", what, value);
@@ -108,7 +108,7 @@ int shape_check_size(const char *what, double value, ff_error *err)
     return 0;
 }
 
-int shape_check_divisions(const char *what, int value, int min, ff_error *err)
+int ff__shape_check_divisions(const char *what, int value, int min, ff_error *err)
 {
     if (value < min || value > FF_SHAPE_MAX_DIVISIONS)
         return ff_fail(err, "%s must be a whole number from %d to %d, got %d",

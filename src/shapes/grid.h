@@ -35,23 +35,23 @@ enum {
     GRID_COLLAPSE_V1 = 2     /* the row v = 1 is one point */
 };
 
-/* How many vertices shape_grid appends for these arguments. */
-size_t shape_grid_count(int nu, int nv, int flags);
+/* How many vertices ff__shape_grid appends for these arguments. */
+size_t ff__shape_grid_count(int nu, int nv, int flags);
 
 /* Appends the grid's triangles to m (reserving first). */
-int shape_grid(ff_mesh *m, int nu, int nv, int flags, shape_eval_fn eval,
+int ff__shape_grid(ff_mesh *m, int nu, int nv, int flags, shape_eval_fn eval,
                const void *ctx, ff_error *err);
 
 /* sin and cos of 2*pi*turns, exact at multiples of a quarter turn, so that a
 ** seam (turns = 1) lands on exactly the same point as turns = 0 and four
 ** slices sit exactly on the axes. */
-void shape_turn(double turns, double *s, double *c);
+void ff__shape_turn(double turns, double *s, double *c);
 
 /* Normalises v in place (left as is if it has zero length). */
-void shape_normalize(double v[3]);
+void ff__shape_normalize(double v[3]);
 
 /* Checks a size argument (> 0 and finite) and a division count. */
-int shape_check_size(const char *what, double value, ff_error *err);
-int shape_check_divisions(const char *what, int value, int min, ff_error *err);
+int ff__shape_check_size(const char *what, double value, ff_error *err);
+int ff__shape_check_divisions(const char *what, int value, int min, ff_error *err);
 
 #endif

@@ -24,10 +24,10 @@ static void plane_eval(const void *ctx, double u, double v, shape_vertex *o)
 
 int ff_shape_plane(ff_mesh *m, double length, int divisions, ff_error *err)
 {
-    if (shape_check_size("plane length", length, err) ||
-        shape_check_divisions("plane divisions", divisions, 1, err))
+    if (ff__shape_check_size("plane length", length, err) ||
+        ff__shape_check_divisions("plane divisions", divisions, 1, err))
         return -1;
     plane_args a = { length };
     /* The grid's diagonal, (u1,v0) to (u0,v1), runs from (+x,+z) to (-x,-z). */
-    return shape_grid(m, divisions, divisions, 0, plane_eval, &a, err);
+    return ff__shape_grid(m, divisions, divisions, 0, plane_eval, &a, err);
 }

@@ -15,7 +15,7 @@ static void ring_eval(const void *ctx, double u, double v, shape_vertex *o)
 {
     const ring_args *a = ctx;
     double s, c;
-    shape_turn(a->ny > 0 ? -u : u, &s, &c);
+    ff__shape_turn(a->ny > 0 ? -u : u, &s, &c);
     double rad = a->inner + v * (a->outer - a->inner);
     o->pos[0] = rad * s;
     o->pos[1] = 0;
@@ -27,18 +27,18 @@ static void ring_eval(const void *ctx, double u, double v, shape_vertex *o)
 
 int ff_shape_ring(ff_mesh *m, double inner, double outer, int slices, ff_error *err)
 {
-    if (shape_check_size("ring inner radius", inner, err) ||
-        shape_check_size("ring outer radius", outer, err) ||
-        shape_check_divisions("ring slices", slices, 3, err))
+    if (ff__shape_check_size("ring inner radius", inner, err) ||
+        ff__shape_check_size("ring outer radius", outer, err) ||
+        ff__shape_check_divisions("ring slices", slices, 3, err))
         return -1;
     if (outer <= inner)
         return ff_fail(err, "ring outer radius (%g) must be larger than the inner radius (%g)",
                        outer, inner);
     ring_args top = { inner, outer, 1 }, bottom = { inner, outer, -1 };
     size_t start = m->count;
-    if (ff_mesh_reserve(m, 2 * shape_grid_count(slices, 1, 0), err) ||
-        shape_grid(m, slices, 1, 0, ring_eval, &top, err) ||
-        shape_grid(m, slices, 1, 0, ring_eval, &bottom, err)) {
+    if (ff_mesh_reserve(m, 2 * ff__shape_grid_count(slices, 1, 0), err) ||
+        ff__shape_grid(m, slices, 1, 0, ring_eval, &top, err) ||
+        ff__shape_grid(m, slices, 1, 0, ring_eval, &bottom, err)) {
         m->count = start;
         return -1;
     }

@@ -16,8 +16,8 @@ static void sphere_eval(const void *ctx, double u, double v, shape_vertex *o)
 {
     const sphere_args *a = ctx;
     double st, ct, sp, cp;
-    shape_turn(u, &st, &ct);
-    shape_turn(v / 2 - 0.25, &sp, &cp);   /* phi = pi v - pi/2, exact at the poles */
+    ff__shape_turn(u, &st, &ct);
+    ff__shape_turn(v / 2 - 0.25, &sp, &cp);   /* phi = pi v - pi/2, exact at the poles */
     o->nrm[0] = cp * st;
     o->nrm[1] = sp;
     o->nrm[2] = cp * ct;
@@ -28,11 +28,11 @@ static void sphere_eval(const void *ctx, double u, double v, shape_vertex *o)
 
 int ff_shape_sphere(ff_mesh *m, double radius, int slices, int stacks, ff_error *err)
 {
-    if (shape_check_size("sphere radius", radius, err) ||
-        shape_check_divisions("sphere slices", slices, 3, err) ||
-        shape_check_divisions("sphere stacks", stacks, 2, err))
+    if (ff__shape_check_size("sphere radius", radius, err) ||
+        ff__shape_check_divisions("sphere slices", slices, 3, err) ||
+        ff__shape_check_divisions("sphere stacks", stacks, 2, err))
         return -1;
     sphere_args a = { radius };
-    return shape_grid(m, slices, stacks, GRID_COLLAPSE_V0 | GRID_COLLAPSE_V1, sphere_eval,
+    return ff__shape_grid(m, slices, stacks, GRID_COLLAPSE_V0 | GRID_COLLAPSE_V1, sphere_eval,
                       &a, err);
 }

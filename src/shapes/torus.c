@@ -18,8 +18,8 @@ static void torus_eval(const void *ctx, double u, double v, shape_vertex *o)
 {
     const torus_args *a = ctx;
     double st, ct, sp, cp;
-    shape_turn(u, &st, &ct);
-    shape_turn(v, &sp, &cp);
+    ff__shape_turn(u, &st, &ct);
+    ff__shape_turn(v, &sp, &cp);
     double rad = a->R + a->r * cp;
     o->pos[0] = rad * st;
     o->pos[1] = a->r * sp;
@@ -34,11 +34,11 @@ static void torus_eval(const void *ctx, double u, double v, shape_vertex *o)
 int ff_shape_torus(ff_mesh *m, double radius, double tube, int slices, int stacks,
                    ff_error *err)
 {
-    if (shape_check_size("torus radius", radius, err) ||
-        shape_check_size("torus tube radius", tube, err) ||
-        shape_check_divisions("torus slices", slices, 3, err) ||
-        shape_check_divisions("torus stacks", stacks, 2, err))
+    if (ff__shape_check_size("torus radius", radius, err) ||
+        ff__shape_check_size("torus tube radius", tube, err) ||
+        ff__shape_check_divisions("torus slices", slices, 3, err) ||
+        ff__shape_check_divisions("torus stacks", stacks, 2, err))
         return -1;
     torus_args a = { radius, tube };
-    return shape_grid(m, slices, stacks, 0, torus_eval, &a, err);
+    return ff__shape_grid(m, slices, stacks, 0, torus_eval, &a, err);
 }

@@ -38,7 +38,7 @@ LDLIBS  := -lm -lpthread
 # Third-party flags come from the deps step (scripts/deps.sh), which installs
 # what is missing; make builds $(BUILD)/config.mk first and re-reads it. The
 # programs need libxml2 and stb only; the tests' libraries (cmocka, OSMesa,
-# GLU: $(BUILD)/config-test.mk) are looked for only by the goals that build
+# GLU: $(BUILD)/config-test-$(MESA).mk) are looked for only by the goals that build
 # tests.
 NO_DEPS_GOALS := clean distclean help
 ifneq ($(filter-out $(NO_DEPS_GOALS),$(or $(MAKECMDGOALS),all)),)
@@ -46,17 +46,22 @@ include $(BUILD)/config.mk
 endif
 TEST_GOALS := test check check-% conformance bench $(BUILD)/tests/% $(BUILD)/conformance \
               $(BUILD)/bench
+# The Mesa the conformance program and the benchmark compare with, made
+# through OSMesa (Debian 12's Mesa 22) or EGL without a window system (what
+# Mesa 25.1 and later need: make MESA=egl); check-egl runs the conformance
+# program through EGL here too.
+MESA ?= osmesa
 ifneq ($(filter $(TEST_GOALS),$(MAKECMDGOALS)),)
-include $(BUILD)/config-test.mk
+include $(BUILD)/config-test-$(MESA).mk
 endif
 
 $(BUILD)/config.mk: scripts/deps.sh
 	@sh scripts/deps.sh $@
 
-$(BUILD)/config-test.mk: scripts/deps.sh
-	@sh scripts/deps.sh --test $@
+$(BUILD)/config-test-$(MESA).mk: scripts/deps.sh
+	@MESA=$(MESA) sh scripts/deps.sh --test $@
 
-.PHONY: all deps install-strip uninstall dist distclean check-models examples test check check-determinism check-aarch64 check-asan check-tsan check-valgrind check-vertex-cache check-portable check-narrow fuzz fuzz-ci fuzz-deps conformance bench demo clean install help textures models golden
+.PHONY: check-egl all deps install-strip uninstall dist distclean check-models examples test check check-determinism check-aarch64 check-asan check-tsan check-valgrind check-vertex-cache check-portable check-narrow fuzz fuzz-ci fuzz-deps conformance bench demo clean install help textures models golden
 
 PROGRAMS := $(BUILD)/generator $(BUILD)/render-frame $(BUILD)/ffcompare
 all: $(PROGRAMS) $(BUILD)/$(SHLIB)
@@ -174,36 +179,44 @@ TEST_SRC  := $(wildcard tests/test_*.c)
 TEST_BIN  := $(TEST_SRC:tests/%.c=$(BUILD)/tests/%)
 TEST_HELP := $(BUILD)/tests/testutil.o
 
-$(BUILD)/tests/%.o: tests/%.c | $(BUILD)/config.mk $(BUILD)/config-test.mk
+$(BUILD)/tests/%.o: tests/%.c | $(BUILD)/config.mk $(BUILD)/config-test-$(MESA).mk
 	@mkdir -p $(dir $@)
 	$(CC) $(ALL_CFLAGS) -Isrc $(CMOCKA_CFLAGS) $(STB_CFLAGS) $(ZLIB_CFLAGS) -MMD -MP -c $< -o $@
 
 $(BUILD)/tests/test_%: $(BUILD)/tests/test_%.o $(TEST_HELP) $(LIB)
 	$(CC) $(ALL_CFLAGS) $(LDFLAGS) $^ $(CMOCKA_LIBS) $(LIB_LIBS) -o $@
 
-# The conformance program: our pipeline against Mesa through OSMesa.
-CONF_SRC := $(wildcard tests/conformance/*.c)
+# The conformance program: our pipeline against Mesa (mesa_backend.h).
+MESA_SRC := tests/conformance/mesa_gl.c tests/conformance/$(MESA)_backend.c
+CONF_SRC := tests/conformance/cases.c tests/conformance/conformance.c $(MESA_SRC)
 CONF_OBJ := $(CONF_SRC:%.c=$(BUILD)/%.o)
 CONFORMANCE := $(BUILD)/conformance
 
-$(BUILD)/tests/conformance/%.o: tests/conformance/%.c | $(BUILD)/config.mk $(BUILD)/config-test.mk
+$(BUILD)/tests/conformance/%.o: tests/conformance/%.c | $(BUILD)/config.mk $(BUILD)/config-test-$(MESA).mk
 	@mkdir -p $(dir $@)
-	$(CC) $(ALL_CFLAGS) -Isrc $(OSMESA_CFLAGS) $(STB_CFLAGS) -MMD -MP -c $< -o $@
+	$(CC) $(ALL_CFLAGS) -Isrc $(MESA_CFLAGS) $(STB_CFLAGS) -MMD -MP -c $< -o $@
 
 $(CONFORMANCE): $(CONF_OBJ) $(LIB)
-	$(CC) $(ALL_CFLAGS) $(LDFLAGS) $^ $(OSMESA_LIBS) $(LIB_LIBS) -o $@
+	$(CC) $(ALL_CFLAGS) $(LDFLAGS) $^ $(MESA_LIBS) $(LIB_LIBS) -o $@
 
 conformance: $(CONFORMANCE)
 	./$(CONFORMANCE) --out $(BUILD)/conformance-out
 
+# The conformance program built with MESA=egl in a folder of its own, and
+# run as make test runs it.
+check-egl:
+	$(MAKE) -s BUILD=$(BUILD)/egl MESA=egl $(BUILD)/egl/conformance
+	ASAN_OPTIONS=detect_leaks=0 ./$(BUILD)/egl/conformance --quiet --out $(BUILD)/egl/conformance-out \
+	    --scenes tests/conformance_scenes.txt --peers $(FF_SHARED)/peers --search $(BUILD)/peers-assets/a/b
+
 # The benchmark: ours against Mesa llvmpipe and softpipe (not part of test).
-BENCH_OBJ := $(BUILD)/tests/bench/bench.o $(BUILD)/tests/conformance/osmesa_backend.o
-$(BUILD)/tests/bench/%.o: tests/bench/%.c | $(BUILD)/config.mk $(BUILD)/config-test.mk
+BENCH_OBJ := $(BUILD)/tests/bench/bench.o $(MESA_SRC:%.c=$(BUILD)/%.o)
+$(BUILD)/tests/bench/%.o: tests/bench/%.c | $(BUILD)/config.mk $(BUILD)/config-test-$(MESA).mk
 	@mkdir -p $(dir $@)
-	$(CC) $(ALL_CFLAGS) -Isrc $(OSMESA_CFLAGS) -MMD -MP -c $< -o $@
+	$(CC) $(ALL_CFLAGS) -Isrc $(MESA_CFLAGS) -MMD -MP -c $< -o $@
 
 $(BUILD)/bench: $(BENCH_OBJ) $(LIB)
-	$(CC) $(ALL_CFLAGS) $(LDFLAGS) $^ $(OSMESA_LIBS) $(LIB_LIBS) -o $@
+	$(CC) $(ALL_CFLAGS) $(LDFLAGS) $^ $(MESA_LIBS) $(LIB_LIBS) -o $@
 
 bench: $(BUILD)/bench $(BUILD)/render-frame
 	@echo "bench: 1 thread"

@@ -3,7 +3,7 @@
 # the libraries, writes a makefile fragment with their flags.
 #
 #   deps.sh OUT            the programs' libraries (libxml2, stb, zlib): OUT
-#   deps.sh --test OUT     the tests' libraries (cmocka, OSMesa, GLU): OUT
+#   deps.sh --test OUT     the tests' libraries (cmocka, OSMesa or EGL as MESA says, GLU): OUT
 #   deps.sh --fuzz         clang with libFuzzer (the fuzzers, check-determinism)
 #   deps.sh --aarch64      the arm64 cross compiler, the arm64 libraries
 #                          (multiarch) and qemu-user (make check-aarch64)
@@ -56,8 +56,14 @@ case "${1:-}" in
     exit 0 ;;
 --test)
     out=$2
-    modules="cmocka osmesa glu"
-    packages="pkg-config libcmocka-dev libosmesa6-dev libglu1-mesa-dev"
+    # The Mesa to compare with: OSMesa (MESA=osmesa, the default) or EGL
+    # without a window system (MESA=egl; Mesa 25.1 and later have no OSMesa).
+    case ${MESA:-osmesa} in
+    egl) modules="cmocka egl opengl glu"
+         packages="pkg-config libcmocka-dev libegl-dev libegl-mesa0 libopengl-dev libglu1-mesa-dev" ;;
+    *)   modules="cmocka osmesa glu"
+         packages="pkg-config libcmocka-dev libosmesa6-dev libglu1-mesa-dev" ;;
+    esac
     why="the tests" ;;
 *)
     out=$1
@@ -96,9 +102,14 @@ mkdir -p "$(dirname "$out")"
     --test)
         echo "CMOCKA_CFLAGS := $("$pkg_config" --cflags cmocka)"
         echo "CMOCKA_LIBS := $("$pkg_config" --libs cmocka)"
-        echo "OSMESA_CFLAGS := $("$pkg_config" --cflags osmesa)"
-        echo "OSMESA_LIBS := $("$pkg_config" --libs osmesa glu)"
-        echo "OSMESA_VERSION := $("$pkg_config" --modversion osmesa)" ;;
+        case ${MESA:-osmesa} in
+        egl)
+            echo "MESA_CFLAGS := $("$pkg_config" --cflags egl opengl glu)"
+            echo "MESA_LIBS := $("$pkg_config" --libs egl opengl glu)" ;;
+        *)
+            echo "MESA_CFLAGS := $("$pkg_config" --cflags osmesa glu)"
+            echo "MESA_LIBS := $("$pkg_config" --libs osmesa glu)" ;;
+        esac ;;
     *)
         # stb's headers are third-party: included as system headers, so that
         # our -Wall -Wextra -Wpedantic -Werror applies to our code only.

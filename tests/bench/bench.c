@@ -46,7 +46,7 @@
 #include "ff_mesh.h"
 #include "ff_scene.h"
 #include "ff_shapes.h"
-#include "../conformance/osmesa_backend.h"
+#include "../conformance/mesa_backend.h"
 
 typedef struct workload {
     const char *name;
@@ -317,7 +317,7 @@ static int serve(void)
     int frames;
     double cpu = 0;
     const workload *current = NULL;
-    osmesa_backend *b = NULL;
+    mesa_backend *b = NULL;
     ff_gl gl;
     prepared p;
     uint8_t *rgb = NULL;
@@ -329,10 +329,10 @@ static int serve(void)
         if (w != current) {
             if (b) {
                 ff_scene_textures_free(&p.solar_tex);
-                osmesa_backend_destroy(b);
+                mesa_backend_destroy(b);
                 free(rgb);
             }
-            if (!(b = osmesa_backend_create(w->width, w->height, &gl))) return 1;
+            if (!(b = mesa_backend_create(w->width, w->height, &gl))) return 1;
             upload(&gl, &p);
             rgb = malloc((size_t)w->width * (size_t)w->height * 3);
             if (!rgb) return 1;

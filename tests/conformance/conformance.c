@@ -1,5 +1,5 @@
 /*
-** conformance: renders every case on our pipeline and on Mesa (OSMesa) at
+** conformance: renders every case on our pipeline and on Mesa (OSMesa or EGL, mesa_backend.h) at
 ** several sizes and compares the frames under the project's rule
 ** (doc/matching.md, ff_compare.h): a frame matches when at least 99.9 % of
 ** its pixels are within 2/255 of Mesa's on every channel and the mean
@@ -29,7 +29,7 @@
 #include "ff_compare.h"
 #include "ff_gl.h"
 #include "ff_scene.h"
-#include "osmesa_backend.h"
+#include "mesa_backend.h"
 
 /* The Mesa build the reference figures were taken with (Debian 12). */
 #define PINNED_MESA "Mesa 22.3.6"
@@ -96,11 +96,11 @@ static int render_ours(const conformance_case *c, int w, int h, uint8_t *rgb)
 static int render_mesa(const conformance_case *c, int w, int h, uint8_t *rgb)
 {
     ff_gl gl;
-    osmesa_backend *b = osmesa_backend_create(w, h, &gl);
+    mesa_backend *b = mesa_backend_create(w, h, &gl);
     if (!b) return -1;
     c->draw(&gl);
     gl.read_rgb(gl.self, rgb);
-    osmesa_backend_destroy(b);
+    mesa_backend_destroy(b);
     return 0;
 }
 
@@ -139,10 +139,10 @@ static int scene_ours(const scene_job *job, uint8_t *rgb)
 static int scene_mesa(const scene_job *job, uint8_t *rgb)
 {
     ff_gl gl;
-    osmesa_backend *b = osmesa_backend_create(job->frame.width, job->frame.height, &gl);
+    mesa_backend *b = mesa_backend_create(job->frame.width, job->frame.height, &gl);
     if (!b) return -1;
     const int rc = draw_scene(job, &gl, rgb);
-    osmesa_backend_destroy(b);
+    mesa_backend_destroy(b);
     return rc;
 }
 
@@ -180,14 +180,14 @@ int main(int argc, char **argv)
 
     /* A first context, to name the driver. */
     ff_gl probe;
-    osmesa_backend *pb = osmesa_backend_create(8, 8, &probe);
+    mesa_backend *pb = mesa_backend_create(8, 8, &probe);
     if (!pb) return 1;
-    const char *renderer = osmesa_backend_renderer(), *version = osmesa_backend_version();
-    printf("reference: %s, OpenGL %s\n", renderer, version);
+    const char *renderer = mesa_backend_renderer(), *version = mesa_backend_version();
+    printf("reference: %s, OpenGL %s, through %s\n", renderer, version, mesa_backend_kind());
     if (!strstr(version, PINNED_MESA))
         printf("warning: the reference figures were taken with %s; this is %s\n", PINNED_MESA,
                version);
-    osmesa_backend_destroy(pb);
+    mesa_backend_destroy(pb);
 
     printf("%-24s %-8s %8s %8s %8s %4s %6s %5s  %s\n", "case", "size", "=0", "<=1", "<=2",
            "max", "mean", "cov", "result");

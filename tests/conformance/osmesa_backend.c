@@ -1,191 +1,26 @@
 /*
-** osmesa_backend.c: the ff_gl table of real OpenGL on Mesa (see
-** osmesa_backend.h). Every entry is the GL 1.x call of the same meaning;
-** gluPerspective and gluLookAt come from libGLU itself, so that our own
-** matrix builders are checked against them rather than reused.
+** osmesa_backend.c: a Mesa context through OSMesa, drawing into a buffer
+** of ours (mesa_backend.h). Mesa 25.1 removed OSMesa: egl_backend.c is the
+** other way.
 */
-#include "osmesa_backend.h"
+#include "mesa_gl.h"
 
 #include <GL/osmesa.h>
-#include <GL/gl.h>
-#include <GL/glu.h>
 #include <stdio.h>
 #include <stdlib.h>
-#include <string.h>
 
-struct osmesa_backend {
+typedef struct osmesa_impl {
     OSMesaContext ctx;
-    int width, height;
     uint8_t *buffer;                    /* RGBA, rows bottom to top */
-    void (*generate_mipmap)(GLenum target);
-};
+} osmesa_impl;
 
-static GLenum cap_of(ff_cap cap)
+/* The pixels are in our buffer already: converted and flipped, no copy
+** through GL. */
+static void osmesa_read_rgb(mesa_backend *b, uint8_t *rgb)
 {
-    switch (cap) {
-    case FF_LIGHTING: return GL_LIGHTING;
-    case FF_CULL_FACE: return GL_CULL_FACE;
-    case FF_DEPTH_TEST: return GL_DEPTH_TEST;
-    case FF_TEXTURE_2D: return GL_TEXTURE_2D;
-    case FF_NORMALIZE: return GL_NORMALIZE;
-    default: return GL_LIGHT0 + (GLenum)(cap - FF_LIGHT0);
-    }
-}
-
-static GLenum param_of(ff_param p)
-{
-    switch (p) {
-    case FF_AMBIENT: return GL_AMBIENT;
-    case FF_DIFFUSE: return GL_DIFFUSE;
-    case FF_SPECULAR: return GL_SPECULAR;
-    case FF_EMISSION: return GL_EMISSION;
-    case FF_SHININESS: return GL_SHININESS;
-    case FF_POSITION: return GL_POSITION;
-    case FF_SPOT_DIRECTION: return GL_SPOT_DIRECTION;
-    case FF_SPOT_EXPONENT: return GL_SPOT_EXPONENT;
-    case FF_SPOT_CUTOFF: return GL_SPOT_CUTOFF;
-    case FF_CONSTANT_ATTENUATION: return GL_CONSTANT_ATTENUATION;
-    case FF_LINEAR_ATTENUATION: return GL_LINEAR_ATTENUATION;
-    default: return GL_QUADRATIC_ATTENUATION;
-    }
-}
-
-static GLint filter_of(ff_filter f)
-{
-    static const GLint map[] = { GL_NEAREST, GL_LINEAR, GL_NEAREST_MIPMAP_NEAREST,
-                                 GL_LINEAR_MIPMAP_NEAREST, GL_NEAREST_MIPMAP_LINEAR,
-                                 GL_LINEAR_MIPMAP_LINEAR };
-    return map[f];
-}
-
-static GLint wrap_of(ff_wrap w) { return w == FF_REPEAT ? GL_REPEAT : GL_CLAMP_TO_EDGE; }
-
-static void m_clear_color(void *s, float r, float g, float b, float a) { (void)s; glClearColor(r, g, b, a); }
-static void m_clear(void *s) { (void)s; glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT); }
-static void m_matrix_mode(void *s, ff_matrix_mode m)
-{
-    (void)s;
-    glMatrixMode(m == FF_PROJECTION ? GL_PROJECTION : GL_MODELVIEW);
-}
-static void m_load_identity(void *s) { (void)s; glLoadIdentity(); }
-static void m_push_matrix(void *s) { (void)s; glPushMatrix(); }
-static void m_pop_matrix(void *s) { (void)s; glPopMatrix(); }
-static void m_mult_matrix(void *s, const float m[16]) { (void)s; glMultMatrixf(m); }
-static void m_translate(void *s, float x, float y, float z) { (void)s; glTranslatef(x, y, z); }
-static void m_rotate(void *s, float a, float x, float y, float z) { (void)s; glRotatef(a, x, y, z); }
-static void m_scale(void *s, float x, float y, float z) { (void)s; glScalef(x, y, z); }
-static void m_perspective(void *s, double f, double a, double n, double far)
-{
-    (void)s;
-    gluPerspective(f, a, n, far);
-}
-static void m_look_at(void *s, double ex, double ey, double ez, double cx, double cy, double cz,
-                      double ux, double uy, double uz)
-{
-    (void)s;
-    gluLookAt(ex, ey, ez, cx, cy, cz, ux, uy, uz);
-}
-static void m_enable(void *s, ff_cap c, int on)
-{
-    (void)s;
-    if (on) glEnable(cap_of(c)); else glDisable(cap_of(c));
-}
-static void m_light(void *s, int i, ff_param p, const float *v)
-{
-    (void)s;
-    glLightfv(GL_LIGHT0 + (GLenum)i, param_of(p), v);
-}
-static void m_light_model_ambient(void *s, const float c[4])
-{
-    (void)s;
-    glLightModelfv(GL_LIGHT_MODEL_AMBIENT, c);
-}
-static void m_material(void *s, ff_param p, const float *v)
-{
-    (void)s;
-    glMaterialfv(GL_FRONT_AND_BACK, param_of(p), v);
-}
-static void m_color(void *s, float r, float g, float b, float a) { (void)s; glColor4f(r, g, b, a); }
-static void m_polygon_mode(void *s, ff_polygon_mode m)
-{
-    (void)s;
-    glPolygonMode(GL_FRONT_AND_BACK, m == FF_LINE ? GL_LINE : GL_FILL);
-}
-static unsigned m_texture_create(void *s, int w, int h, const uint8_t *rgba)
-{
-    osmesa_backend *b = s;
-    GLint previous = 0;
-    glGetIntegerv(GL_TEXTURE_BINDING_2D, &previous);
-    GLuint id = 0;
-    glGenTextures(1, &id);
-    glBindTexture(GL_TEXTURE_2D, id);
-    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, w, h, 0, GL_RGBA, GL_UNSIGNED_BYTE, rgba);
-    b->generate_mipmap(GL_TEXTURE_2D);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-    glBindTexture(GL_TEXTURE_2D, (GLuint)previous);
-    return id;
-}
-static void m_bind_texture(void *s, unsigned id) { (void)s; glBindTexture(GL_TEXTURE_2D, id); }
-static void m_tex_wrap(void *s, ff_wrap ws, ff_wrap wt)
-{
-    (void)s;
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, wrap_of(ws));
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, wrap_of(wt));
-}
-static void m_tex_filter(void *s, ff_filter mn, ff_filter mg)
-{
-    (void)s;
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, filter_of(mn));
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, filter_of(mg));
-}
-static void m_tex_env_mode(void *s, ff_tex_env m)
-{
-    (void)s;
-    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, m == FF_REPLACE ? GL_REPLACE : GL_MODULATE);
-}
-static void m_draw_triangles(void *s, size_t n, const float *p, const float *nr, const float *uv)
-{
-    (void)s;
-    glEnableClientState(GL_VERTEX_ARRAY);
-    glVertexPointer(3, GL_FLOAT, 0, p);
-    if (nr) {
-        glEnableClientState(GL_NORMAL_ARRAY);
-        glNormalPointer(GL_FLOAT, 0, nr);
-    } else {
-        glDisableClientState(GL_NORMAL_ARRAY);
-        glNormal3f(0, 0, 1);
-    }
-    if (uv) {
-        glEnableClientState(GL_TEXTURE_COORD_ARRAY);
-        glTexCoordPointer(2, GL_FLOAT, 0, uv);
-    } else {
-        glDisableClientState(GL_TEXTURE_COORD_ARRAY);
-        glTexCoord2f(0, 0);
-    }
-    glDrawArrays(GL_TRIANGLES, 0, (GLsizei)(n - n % 3));
-    glDisableClientState(GL_VERTEX_ARRAY);
-    glDisableClientState(GL_NORMAL_ARRAY);
-    glDisableClientState(GL_TEXTURE_COORD_ARRAY);
-}
-static void m_draw_lines(void *s, size_t n, const float *p, int loop)
-{
-    (void)s;
-    glEnableClientState(GL_VERTEX_ARRAY);
-    glVertexPointer(3, GL_FLOAT, 0, p);
-    glNormal3f(0, 0, 1);
-    glDrawArrays(loop ? GL_LINE_LOOP : GL_LINES, 0, (GLsizei)n);
-    glDisableClientState(GL_VERTEX_ARRAY);
-}
-static void m_read_rgb(void *s, uint8_t *rgb)
-{
-    osmesa_backend *b = s;
-    glFinish();
+    const osmesa_impl *o = b->impl;
     for (int y = 0; y < b->height; y++) {
-        const uint8_t *src = b->buffer + 4 * (size_t)(b->height - 1 - y) * (size_t)b->width;
+        const uint8_t *src = o->buffer + 4 * (size_t)(b->height - 1 - y) * (size_t)b->width;
         uint8_t *dst = rgb + 3 * (size_t)y * (size_t)b->width;
         for (int x = 0; x < b->width; x++) {
             dst[3 * x] = src[4 * x];
@@ -195,55 +30,51 @@ static void m_read_rgb(void *s, uint8_t *rgb)
     }
 }
 
-osmesa_backend *osmesa_backend_create(int width, int height, ff_gl *gl)
+mesa_backend *mesa_backend_create(int width, int height, ff_gl *gl)
 {
-    osmesa_backend *b = calloc(1, sizeof *b);
-    if (!b) return NULL;
-    b->width = width;
-    b->height = height;
-    b->buffer = malloc((size_t)width * (size_t)height * 4);
-    b->ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, NULL);
-    if (!b->buffer || !b->ctx) {
-        fprintf(stderr, "osmesa: cannot create a context\n");
-        osmesa_backend_destroy(b);
+    mesa_backend *b = calloc(1, sizeof *b);
+    osmesa_impl *o = calloc(1, sizeof *o);
+    if (!b || !o) {
+        free(b);
+        free(o);
         return NULL;
     }
-    osmesa_backend_make_current(b);
+    b->width = width;
+    b->height = height;
+    b->impl = o;
+    b->read_rgb = osmesa_read_rgb;
+    o->buffer = malloc((size_t)width * (size_t)height * 4);
+    o->ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, NULL);
+    if (!o->buffer || !o->ctx) {
+        fprintf(stderr, "osmesa: cannot create a context\n");
+        mesa_backend_destroy(b);
+        return NULL;
+    }
+    mesa_backend_make_current(b);
     b->generate_mipmap = (void (*)(GLenum))OSMesaGetProcAddress("glGenerateMipmap");
     if (!b->generate_mipmap) {
         fprintf(stderr, "osmesa: no glGenerateMipmap\n");
-        osmesa_backend_destroy(b);
+        mesa_backend_destroy(b);
         return NULL;
     }
-    glViewport(0, 0, width, height);
-    *gl = (ff_gl){
-        .self = b, .name = "mesa", .width = width, .height = height,
-        .clear_color = m_clear_color, .clear = m_clear, .matrix_mode = m_matrix_mode,
-        .load_identity = m_load_identity, .push_matrix = m_push_matrix,
-        .pop_matrix = m_pop_matrix, .mult_matrix = m_mult_matrix, .translate = m_translate,
-        .rotate = m_rotate, .scale = m_scale, .perspective = m_perspective,
-        .look_at = m_look_at, .enable = m_enable, .light = m_light,
-        .light_model_ambient = m_light_model_ambient, .material = m_material,
-        .color = m_color, .polygon_mode = m_polygon_mode,
-        .texture_create = m_texture_create, .bind_texture = m_bind_texture,
-        .tex_wrap = m_tex_wrap, .tex_filter = m_tex_filter, .tex_env_mode = m_tex_env_mode,
-        .draw_triangles = m_draw_triangles, .draw_lines = m_draw_lines, .read_rgb = m_read_rgb,
-    };
+    mesa_gl_fill(b, gl);
     return b;
 }
 
-void osmesa_backend_make_current(osmesa_backend *b)
+void mesa_backend_make_current(mesa_backend *b)
 {
-    OSMesaMakeCurrent(b->ctx, b->buffer, GL_UNSIGNED_BYTE, b->width, b->height);
+    osmesa_impl *o = b->impl;
+    OSMesaMakeCurrent(o->ctx, o->buffer, GL_UNSIGNED_BYTE, b->width, b->height);
 }
 
-void osmesa_backend_destroy(osmesa_backend *b)
+void mesa_backend_destroy(mesa_backend *b)
 {
     if (!b) return;
-    if (b->ctx) OSMesaDestroyContext(b->ctx);
-    free(b->buffer);
+    osmesa_impl *o = b->impl;
+    if (o->ctx) OSMesaDestroyContext(o->ctx);
+    free(o->buffer);
+    free(o);
     free(b);
 }
 
-const char *osmesa_backend_renderer(void) { return (const char *)glGetString(GL_RENDERER); }
-const char *osmesa_backend_version(void) { return (const char *)glGetString(GL_VERSION); }
+const char *mesa_backend_kind(void) { return "OSMesa"; }

@@ -28,7 +28,7 @@ FF_MAJOR   := $(firstword $(subst ., ,$(FF_VERSION)))
 SONAME     := libffraster.so.$(FF_MAJOR)
 SHLIB      := libffraster.so.$(FF_VERSION)
 
-# Determinism (spec/fixed-function.md section 8): no contraction into FMA, no
+# Determinism (doc/pipeline.md §8): no contraction into FMA, no
 # fast-math, SSE arithmetic on x86 (the x86-64 default).
 CFLAGS  ?= -O2 -g
 WARN    := -Wall -Wextra -Wpedantic $(if $(CI),-Werror,)
@@ -259,6 +259,8 @@ test check: $(TEST_BIN) $(BUILD)/generator $(BUILD)/render-frame $(CONFORMANCE) 
 	sh tests/install.sh $(BUILD) || failed=$$((failed + 1)); \
 	echo "== the shipped models, made again by this build's generator"; \
 	$(MAKE) -s check-models || failed=$$((failed + 1)); \
+	echo "== citations: every doc/ page and section the sources cite exists (tests/citations.sh)"; \
+	sh tests/citations.sh || failed=$$((failed + 1)); \
 	echo "== the pipeline's structure: no circles (tests/structure.sh)"; \
 	sh tests/structure.sh $(BUILD) || failed=$$((failed + 1)); \
 	echo "== options: --help, man pages and README agree (tests/options.sh)"; \

@@ -1,5 +1,5 @@
 /*
-** test_animate.c: the timed transforms (render-contract section 4): the
+** test_animate.c: the timed transforms (doc/scene-contract.md §4): the
 ** Catmull-Rom loop passes through its control points at segment boundaries,
 ** its derivative agrees with finite differences, the align frame is
 ** orthonormal and right-handed, and timed transforms repeat with their period.

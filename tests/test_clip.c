@@ -1,5 +1,5 @@
 /*
-** test_clip.c: homogeneous clipping (GL 2.12, fixed-function.md section 3).
+** test_clip.c: homogeneous clipping (GL 2.12, doc/pipeline.md §3).
 */
 #include <math.h>
 #include <setjmp.h>

@@ -1,6 +1,6 @@
 /*
 ** test_matrix.c: the GL matrix builders against results worked out by hand
-** (spec/fixed-function.md section 1).
+** (doc/pipeline.md §1).
 */
 #define _DEFAULT_SOURCE
 #include <math.h>

@@ -1,5 +1,5 @@
 /*
-** test_mesh3d.c: the `.3d` reader and writer (render-contract §7).
+** test_mesh3d.c: the `.3d` reader and writer (doc/scene-contract.md §7).
 */
 #include <math.h>
 #include <setjmp.h>

@@ -1,7 +1,7 @@
 /*
 ** test_raster.c: coverage (fill rule, exactly-once on shared edges, tiling),
 ** degenerate triangles, perspective-correct interpolation against the
-** analytic value, and depth ordering (fixed-function.md sections 4 and 5).
+** analytic value, and depth ordering (doc/pipeline.md §4 and §5).
 */
 #define _DEFAULT_SOURCE
 #include <math.h>
@@ -83,7 +83,8 @@ static int count_at(int i, int j) { return counts[(H - 1 - j) * W + i]; }
 static void test_square_ties(void **state)
 {
     (void)state;
-    /* FF §4 [M]: the square [1.5, 5.5]^2 as two triangles covers x, y = 1..4,
+    /* doc/pipeline.md §4, measured on llvmpipe: the square [1.5, 5.5]^2 as
+    ** two triangles covers x, y = 1..4,
     ** each pixel once: left and bottom edges in, right and top out. */
     memset(counts, 0, sizeof counts);
     raster(1.5f, 1.5f, 5.5f, 1.5f, 5.5f, 5.5f);
@@ -108,7 +109,8 @@ static void test_right_triangle_ties(void **state)
 static void test_snapping_tie(void **state)
 {
     (void)state;
-    /* FF §4 [M]: a left edge at x = 2.5 + d covers column 2 iff d <= 1/512:
+    /* doc/pipeline.md §4, measured on llvmpipe: a left edge at x = 2.5 + d
+    ** covers column 2 iff d <= 1/512:
     ** the snapped position rounds half to even. */
     memset(counts, 0, sizeof counts);
     raster(2.5f + 1.0f / 512, 1, 8, 1, 2.5f + 1.0f / 512, 8);
@@ -677,7 +679,7 @@ static void test_hidden_layers(void **state)
 static void test_unorm8_rounding(void **state)
 {
     (void)state;
-    /* FF §7: 255 c rounded half to even; 0.5 -> 128 (127.5 is a tie). */
+    /* doc/pipeline.md §7: 255 c rounded half to even; 0.5 -> 128 (127.5 is a tie). */
     assert_int_equal(ff_unorm8(0.5f), 128);
     assert_int_equal(ff_unorm8(1.5f / 255), 2);
     assert_int_equal(ff_unorm8(2.5f / 255), 2);

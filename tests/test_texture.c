@@ -1,6 +1,6 @@
 /*
 ** test_texture.c: mipmap generation, wrapping, filtering and level of detail
-** (fixed-function.md section 6), with the values measured on llvmpipe where
+** (doc/pipeline.md §6), with the values measured on llvmpipe where
 ** the spec records them.
 */
 #define _POSIX_C_SOURCE 200809L
@@ -113,7 +113,8 @@ static void test_wrap_and_bilinear(void **state)
     ff_texture t;
     int row[4] = { 0, 100, 200, 250 };
     make(&t, 4, 1, row);
-    /* FF §6 [M]: s = 1 is the average of the last and the first texel. */
+    /* doc/pipeline.md §6, measured on llvmpipe: s = 1 is the average of
+    ** the last and the first texel. */
     assert_int_equal(sample(&t, 1.0f), 125);
     /* Texel centres give the texels. */
     assert_int_equal(sample(&t, 0.375f), 100);

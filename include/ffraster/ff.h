@@ -5,8 +5,8 @@
 ** the modelview and projection matrix stacks, 8 lights, the material, the
 ** current colour, texture objects and a few switches. Calls mean what the
 ** GL calls of the same name mean (OpenGL 2.1, compatibility features), for
-** the subset that spec/render-contract.md fixes; the maths of every stage is
-** in spec/fixed-function.md, cited as FF §n in the sources.
+** the subset that doc/scene-contract.md fixes; the maths of every stage is
+** in doc/pipeline.md, cited as "doc/pipeline.md §n" in the sources.
 **
 ** The pipeline, one file per stage under src/pipeline/:
 **   vertex.c   transform to eye and clip space, per-vertex lighting (light.c)

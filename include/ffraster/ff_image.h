@@ -25,7 +25,7 @@ extern "C" {
 
 /* Loads an image as RGBA with its rows bottom to top: the first row of the
 ** file (the top of the picture) ends up last, at t = 1, as glTexImage2D
-** wants it (render-contract section 5). Free *rgba with free(). */
+** wants it (doc/scene-contract.md §5). Free *rgba with free(). */
 int ff_image_load_texture(const char *path, int *width, int *height, uint8_t **rgba,
                           ff_error *err);
 

@@ -4,7 +4,7 @@
 ** Matrices are column-major, m[col * 4 + row], as GL stores them. Every
 ** builder post-multiplies (C = C * T: the call written last acts first on a
 ** vertex), and each reproduces the arithmetic of Mesa or libGLU so that our
-** matrices equal theirs bit for bit (spec/fixed-function.md section 1):
+** matrices equal theirs bit for bit (doc/pipeline.md §1):
 **   - products in float, (i,j) = ((a_i0 b_0j + a_i1 b_1j) + a_i2 b_2j) + a_i3 b_3j;
 **   - rotate as Mesa's _math_matrix_rotate (axis cases, 1e-4 threshold);
 **   - perspective computed in double and stored as float (gluPerspective);

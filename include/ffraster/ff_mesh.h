@@ -1,5 +1,5 @@
 /*
-** ff_mesh.h: a triangle list and the `.3d` file format (render-contract §7).
+** ff_mesh.h: a triangle list and the `.3d` file format (doc/scene-contract.md §7).
 **
 ** A mesh is what a `.3d` file holds and what the generator makes: `count`
 ** vertices, every three one triangle, counter-clockwise seen from the front.

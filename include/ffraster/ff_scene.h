@@ -1,6 +1,6 @@
 /*
 ** ff_scene.h: scenes of the assignment's engine, in both XML dialects, and
-** drawing them at a time t through any ff_gl (render-contract sections 2-6).
+** drawing them at a time t through any ff_gl (doc/scene-contract.md §2 to §6).
 **
 ** Loading parses the XML (libxml2, no network, no DTD) into plain structs,
 ** loads each `.3d` model and each texture once however often it is used,
@@ -173,7 +173,7 @@ int ff_scene_upload(const ff_scene *scene, const ff_gl *gl, ff_scene_textures *t
                     ff_error *err);
 void ff_scene_textures_free(ff_scene_textures *tex);
 
-/* Draws one frame: the state of render-contract section 2, the camera, the
+/* Draws one frame: the state of doc/scene-contract.md §2, the camera, the
 ** lights, the groups, and the optional overlays of section 9. */
 void ff_scene_draw(const ff_scene *scene, const ff_gl *gl, const ff_scene_textures *tex,
                    const ff_frame *frame);

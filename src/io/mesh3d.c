@@ -1,6 +1,6 @@
 /*
 ** mesh3d.c: the triangle-list container and the `.3d` reader and writer
-** (render-contract §7).
+** (doc/scene-contract.md §7).
 **
 ** The reader works line by line over a buffer and is strict on purpose: a
 ** model that loads at all loads exactly as written, and anything else is

@@ -1,5 +1,5 @@
 /*
-** mat4.c: GL and GLU matrix builders (see ff_math.h, fixed-function.md §1).
+** mat4.c: GL and GLU matrix builders (see ff_math.h, doc/pipeline.md §1).
 **
 ** The arithmetic is written out in the order Mesa and libGLU use, in float
 ** unless they use double, so that the matrices agree with theirs bit for bit.

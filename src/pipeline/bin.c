@@ -11,7 +11,7 @@
 ** next flush. A flush hands each non-empty tile to one thread, which
 ** rasterises its triangles in that order within the tile's rectangle: as
 ** tiles are disjoint and each is drawn in submission order, the pixels are
-** the same whatever the number of threads (fixed-function.md section 8).
+** the same whatever the number of threads (doc/pipeline.md §8).
 ** A tile's colour and depth (64 x 64 x 8 bytes) stay in cache meanwhile.
 **
 ** A flush is drawn in the background, as llvmpipe does: the caller goes on

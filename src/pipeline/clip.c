@@ -1,6 +1,6 @@
 /*
 ** clip.c: clipping in homogeneous clip space, before any division (GL §2.12,
-** FF §3). The view volume is -w <= x, y, z <= w.
+** doc/pipeline.md §3). The view volume is -w <= x, y, z <= w.
 **
 ** Triangles: one Sutherland-Hodgman pass per plane, in Mesa's order
 ** x <= w, x >= -w, y <= w, y >= -w, z >= -w (near), z <= w (far). A vertex is

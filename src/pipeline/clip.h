@@ -1,6 +1,6 @@
 /*
 ** clip.h: clipping triangles and segments against the view volume
-** -w <= x, y, z <= w (clip.c; FF §3).
+** -w <= x, y, z <= w (clip.c; doc/pipeline.md §3).
 */
 #ifndef FF_PIPELINE_CLIP_H
 #define FF_PIPELINE_CLIP_H

@@ -9,7 +9,7 @@
 ** If the smallest depth a triangle can have in the tile is at or above the
 ** bound, none of its pixels can pass and the tile's rasteriser skips it.
 ** The skip is exact: it leaves out only work whose every pixel would fail,
-** so no byte changes (fixed-function.md section 8).
+** so no byte changes (doc/pipeline.md §8).
 **
 ** The smallest depth comes from the triangle's depth plane at the corners
 ** of the rectangle it may touch, less a margin for the float rounding of

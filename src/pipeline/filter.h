@@ -1,5 +1,5 @@
 /*
-** filter.h: the 8-bit texel filter (FF §6), on RGBA8 texels packed in a
+** filter.h: the 8-bit texel filter (doc/pipeline.md §6), on RGBA8 texels packed in a
 ** uint32_t with R in the low byte (the colour buffer's layout).
 **
 ** The arithmetic is llvmpipe's (lp_bld_sample_aos.c): each linear step is

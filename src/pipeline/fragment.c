@@ -1,5 +1,5 @@
 /*
-** fragment.c: shading the 2x2 quads of a block (FF §5, §6, §7).
+** fragment.c: shading the 2x2 quads of a block (doc/pipeline.md §5, §6, §7).
 **
 ** For each pixel centre (x + 1/2, y + 1/2) in GL window coordinates, every
 ** attribute comes from the triangle's planes by one fixed expression,

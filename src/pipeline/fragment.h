@@ -1,6 +1,6 @@
 /*
 ** fragment.h: the fragment stage: the covered pixels of a block shaded
-** (colour, texels), depth-tested and written (fragment.c; FF §5, §6, §7).
+** (colour, texels), depth-tested and written (fragment.c; doc/pipeline.md §5, §6, §7).
 */
 #ifndef FF_PIPELINE_FRAGMENT_H
 #define FF_PIPELINE_FRAGMENT_H

@@ -57,7 +57,7 @@ static inline int no_slope(const ff_plane *p)
 }
 
 /* Window depth to the 24-bit stored value: clamped to [0,1], scaled and
-** rounded to nearest even (FF §5). */
+** rounded to nearest even (doc/pipeline.md §5). */
 static inline v4i depth24(v4f z)
 {
     return v4_rint_to_int(v4_clamp(z, 1.0f) * V4F(FF_DEPTH_SCALE));

@@ -1,6 +1,6 @@
 /*
 ** light.c: the GL 2.1 lighting equation, per vertex in eye space
-** (GL §2.14.1; FF §2). With local viewer off, one colour, one-sided:
+** (GL §2.14.1; doc/pipeline.md §2). With local viewer off, one colour, one-sided:
 **
 **   c = e_m + a_m * a_lm + sum_i att_i * spot_i * (a_m * a_i
 **                          + max(n.L_i, 0) * d_m * d_i
@@ -13,7 +13,7 @@
 ** Known deviation from Mesa: with shininess 0, 0^0 = 1 here as the
 ** specification says; Mesa computes (n.L)^(n.L) instead when the light is a
 ** spot or is attenuated (its ffvertex_prog.c), so such highlights are up to
-** 20 % brighter here than in Mesa (FF §2 "Mesa quirk").
+** 20 % brighter here than in Mesa (doc/pipeline.md §2 "Mesa quirk").
 */
 #include "light.h"
 #include "ff_math.h"
@@ -107,7 +107,7 @@ void ff__light_vertex(const ff_lighting *lit, const float V[3], const float n[3]
         float spot = 1.0f;
         if (l->spot) {
             /* The cone test uses -L against the spot direction; outside the
-            ** cone the light adds nothing, ambient included (FF §2). */
+            ** cone the light adds nothing, ambient included (doc/pipeline.md §2). */
             const float t = -dot3(L, l->spot_dir);
             spot = t >= l->cos_cutoff ? power(t, l->spot_exponent) : 0.0f;
         }

@@ -1,5 +1,5 @@
 /*
-** light.h: the GL lighting equation, per vertex (light.c; FF §2).
+** light.h: the GL lighting equation, per vertex (light.c; doc/pipeline.md §2).
 */
 #ifndef FF_PIPELINE_LIGHT_H
 #define FF_PIPELINE_LIGHT_H
@@ -48,7 +48,7 @@ typedef struct ff_lighting {
 void ff__light_prepare(const ff_light_state lights[FF_MAX_LIGHTS], const ff_material_state *material,
                       const float model_ambient[4], ff_lighting *out);
 
-/* The GL lighting equation (FF §2) at eye position `eye` with unit (or, with
+/* The GL lighting equation (doc/pipeline.md §2) at eye position `eye` with unit (or, with
 ** normalisation off, as-transformed) normal `n`; writes clamped RGBA. */
 void ff__light_vertex(const ff_lighting *lit, const float eye[3], const float n[3], float rgba[4]);
 

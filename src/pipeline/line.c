@@ -1,6 +1,6 @@
 /*
 ** line.c: width-1 line segments (GL §3.4), for the assignment's axes and
-** wireframe overlays (render-contract §9).
+** wireframe overlays (doc/scene-contract.md §9).
 **
 ** GL's "diamond exit" rule, in the usual form for width 1: an x-major segment
 ** (|dx| >= |dy|) lights one pixel per column whose centre x + 1/2 lies in the

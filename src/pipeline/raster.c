@@ -9,7 +9,7 @@
 **
 ** The edge functions are stepped in int64, which is exact: the same pixels
 ** are covered whatever the rectangle, its origin or the order of the walk,
-** and so whatever the tiling or thread count (FF §8).
+** and so whatever the tiling or thread count (doc/pipeline.md §8).
 */
 #include "raster.h"
 #if defined(__SSE2__)

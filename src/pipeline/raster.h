@@ -1,6 +1,6 @@
 /*
 ** raster.h: rasterisation: which pixels of a tile a set-up triangle
-** covers, handed on in 8x8 blocks of 2x2 quads (raster.c; FF §4).
+** covers, handed on in 8x8 blocks of 2x2 quads (raster.c; doc/pipeline.md §4).
 */
 #ifndef FF_PIPELINE_RASTER_H
 #define FF_PIPELINE_RASTER_H

@@ -1,5 +1,5 @@
 /*
-** setup.c: triangle set-up (FF §4, §5). From three clipped vertices to an
+** setup.c: triangle set-up (doc/pipeline.md §4, §5). From three clipped vertices to an
 ** ff_tri record that holds everything a rasteriser needs, so that any
 ** rectangle of the framebuffer can be rasterised from it alone.
 **

@@ -1,6 +1,6 @@
 /*
 ** setup.h: triangle set-up: from three clipped vertices to a
-** self-contained ff_tri (setup.c; FF §4, §5).
+** self-contained ff_tri (setup.c; doc/pipeline.md §4, §5).
 */
 #ifndef FF_PIPELINE_SETUP_H
 #define FF_PIPELINE_SETUP_H
@@ -26,7 +26,7 @@ typedef struct ff_setup_geometry {
 
 /* A vertex as set-up's first half needs it: its framebuffer position (x,
 ** y down from the top row, depth), q = 1/w, and x and y snapped to 1/256
-** pixel (FF §4); ok = 0 when it cannot be snapped (NaN, or far outside,
+** pixel (doc/pipeline.md §4); ok = 0 when it cannot be snapped (NaN, or far outside,
 ** which clipping rules out). A function of the clip position alone, so the
 ** vertex cache keeps it too. */
 typedef struct ff_window_vertex {
@@ -44,7 +44,7 @@ void ff__setup_attributes(const ff_setup_geometry *g, const ff_clipvert *v0, con
                          const ff_clipvert *v2, ff_tri *tri);
 
 /* Window-space (GL orientation) position of a clipped vertex in a
-** width x height viewport: FF §4. */
+** width x height viewport: doc/pipeline.md §4. */
 void ff__window_position(int width, int height, const ff_clipvert *v, float out[3]);
 /* The same with y counted down from the top row (the framebuffer's rows). */
 void ff__framebuffer_position(int width, int height, const ff_clipvert *v, float out[3]);

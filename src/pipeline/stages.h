@@ -38,7 +38,7 @@
 /* ---- numbers every stage agrees on ------------------------------------------ */
 
 /* Depth is stored in 24 bits: window depth z in [0,1] as round(z (2^24 - 1))
-** (FF §5). FF_DEPTH_FAR is the value of z = 1, the
+** (doc/pipeline.md §5). FF_DEPTH_FAR is the value of z = 1, the
 ** cleared depth. */
 #define FF_DEPTH_BITS 24
 #define FF_DEPTH_FAR 0xFFFFFFu
@@ -61,7 +61,7 @@ typedef struct ff_framebuffer {
 } ff_framebuffer;
 
 /* 255 c rounded half to even, after clamping to [0,1] (NaN gives 0):
-** FF §7. */
+** doc/pipeline.md §7. */
 static inline uint32_t ff_unorm8(float c)
 {
     c = c > 0.0f ? (c < 1.0f ? c : 1.0f) : 0.0f;

@@ -16,7 +16,7 @@ static void set4(float d[4], float a, float b, float c, float e)
 }
 
 
-/* GL's initial state (FF §2 "Defaults"). */
+/* GL's initial state (doc/pipeline.md §2 "Defaults"). */
 void ff__state_defaults(ff_context *ctx)
 {
     for (int i = 0; i < 2; i++) {
@@ -166,7 +166,7 @@ void ff_light(ff_context *ctx, int i, ff_param pname, const float *v)
     case FF_AMBIENT: memcpy(l->ambient, v, 4 * sizeof *v); break;
     case FF_DIFFUSE: memcpy(l->diffuse, v, 4 * sizeof *v); break;
     case FF_SPECULAR: memcpy(l->specular, v, 4 * sizeof *v); break;
-    case FF_POSITION: ff_mat4_apply(mv, v, l->position); break;      /* FF §1 "Lights" */
+    case FF_POSITION: ff_mat4_apply(mv, v, l->position); break;      /* doc/pipeline.md §1 "Lights" */
     case FF_SPOT_DIRECTION: {
         /* The plain upper 3x3 of the modelview, not its inverse transpose. */
         const float *m = mv->m;

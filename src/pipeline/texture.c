@@ -1,6 +1,6 @@
 /*
 ** texture.c: texture objects, their mipmap chain, and sampling (GL §3.8,
-** FF §6).
+** doc/pipeline.md §6).
 **
 ** Filtering follows llvmpipe's 8-bit path (lp_bld_sample_aos.c), which the
 ** GL spec leaves free: texel coordinates go to fixed point with 8 fraction

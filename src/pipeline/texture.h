@@ -1,6 +1,6 @@
 /*
 ** texture.h: textures: the mipmap chain, and sampling four pixels (a quad)
-** at a time with GL's level of detail and filters (texture.c; FF §6).
+** at a time with GL's level of detail and filters (texture.c; doc/pipeline.md §6).
 */
 #ifndef FF_PIPELINE_TEXTURE_H
 #define FF_PIPELINE_TEXTURE_H

@@ -208,7 +208,7 @@ static inline v4u sample_level4(const ff_sampler *smp, int level, int linear, v4
     return r;
 }
 
-/* Which levels a quad samples, and how (FF §6). */
+/* Which levels a quad samples, and how (doc/pipeline.md §6). */
 typedef struct level_choice {
     int level_a, level_b;       /* level_b < 0: one level only */
     int blend;                  /* 8-bit weight of level_b */

@@ -1,6 +1,6 @@
 /*
 ** vertex.c: the vertex stage. Object space to clip space, normals to eye
-** space, per-vertex colour (FF §1, §2).
+** space, per-vertex colour (doc/pipeline.md §1, §2).
 **
 ** Mesa forms the product projection * modelview once per draw, in float,
 ** and transforms positions by it; lighting uses the eye-space position
@@ -42,7 +42,7 @@ void ff__vertex_shade(const ff_vertex_state *vs, const float pos[3], const float
     float ne[3];
     for (int r = 0; r < 3; r++) ne[r] = N[r] * n[0] + N[3 + r] * n[1] + N[6 + r] * n[2];
     if (vs->normalize) {
-        /* n * rsqrt(n.n): a zero normal gives NaN, as in GL (FF §1). */
+        /* n * rsqrt(n.n): a zero normal gives NaN, as in GL (doc/pipeline.md §1). */
         const float inv = 1.0f / sqrtf(ne[0] * ne[0] + ne[1] * ne[1] + ne[2] * ne[2]);
         for (int r = 0; r < 3; r++) ne[r] *= inv;
     }

@@ -1,6 +1,6 @@
 /*
 ** vertex.h: the vertex stage: object space to clip space, normals to eye
-** space, the vertex's colour and texture coordinates (vertex.c; FF §1, §2).
+** space, the vertex's colour and texture coordinates (vertex.c; doc/pipeline.md §1, §2).
 */
 #ifndef FF_PIPELINE_VERTEX_H
 #define FF_PIPELINE_VERTEX_H

@@ -244,7 +244,7 @@ void ff__vertex_cache_run(ff_vertex_cache *cache, const ff_vertex_state *vs, siz
         ff_clipvert poly[FF_CLIP_MAX_VERTS];
         const int n = ff__clip_triangle_coded(v, code, poly);
         /* The clipped polygon as the fan (p[k-1], p[k], p[0]), Mesa's order with
-        ** the last-vertex provoking convention (FF §3 "Output"). */
+        ** the last-vertex provoking convention (doc/pipeline.md §3 "Output"). */
         for (int k = 2; k < n; k++) setup_and_emit(vs, &poly[k - 1], &poly[k], &poly[0], sink);
     }
 }

@@ -1,5 +1,5 @@
 /*
-** animate.c: the timed transforms of render-contract section 4.
+** animate.c: the timed transforms of doc/scene-contract.md §4.
 **
 ** A closed Catmull-Rom loop through n >= 4 points: the global parameter
 ** gt = fmod(t, T) / T in [0,1) falls in segment i = floor(gt n) at local

@@ -1,5 +1,5 @@
 /*
-** ld_scene.c: the older dialect, root <scene> (render-contract section 6).
+** ld_scene.c: the older dialect, root <scene> (doc/scene-contract.md §6).
 **
 **   <scene>
 **     <lights> <light type="POINT|DIRECTIONAL|SPOT" posX posY posZ dirX ... /> </lights>

@@ -1,5 +1,5 @@
 /*
-** ld_world.c: the newer dialect, root <world> (render-contract section 6).
+** ld_world.c: the newer dialect, root <world> (doc/scene-contract.md §6).
 **
 **   <world>
 **     <window width height/>

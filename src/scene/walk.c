@@ -1,6 +1,6 @@
 /*
-** walk.c: drawing a scene at time t through an ff_gl (render-contract
-** sections 2 to 5 and 9), and the automatic camera.
+** walk.c: drawing a scene at time t through an ff_gl (doc/scene-contract.md
+** §2 to §5 and §9), and the automatic camera.
 **
 ** A group is push, its transforms in document order, its models, its child
 ** groups, pop. Each transform becomes one or two primitive operations
@@ -259,7 +259,7 @@ void ff_scene_draw(const ff_scene *scene, const ff_gl *gl, const ff_scene_textur
 {
     void *s = gl->self;
     const ff_camera_desc *c = &frame->camera;
-    /* Frame set-up, render-contract section 2. */
+    /* Frame set-up, doc/scene-contract.md §2. */
     gl->clear_color(s, frame->background[0], frame->background[1], frame->background[2], 1);
     gl->clear(s);
     gl->enable(s, FF_DEPTH_TEST, 1);

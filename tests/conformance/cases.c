@@ -1,6 +1,6 @@
 /*
 ** cases.c: the conformance cases (see cases.h). Every case starts from the
-** frame set-up of render-contract §2 and then exercises one feature.
+** frame set-up of doc/scene-contract.md §2 and then exercises one feature.
 */
 #include "cases.h"
 

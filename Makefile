@@ -70,7 +70,7 @@ deps: $(BUILD)/config.mk
 	@echo "deps: all libraries present (flags in $(BUILD)/config.mk)"
 
 # ---- the library -----------------------------------------------------------
-LIB_SRC := src/version.c $(wildcard src/math/*.c src/pipeline/*.c src/scene/*.c src/shapes/*.c src/io/*.c)
+LIB_SRC := src/version.c $(wildcard src/math/*.c src/pipeline/*.c src/reference/*.c src/scene/*.c src/shapes/*.c src/io/*.c)
 LIB_OBJ := $(LIB_SRC:%.c=$(BUILD)/%.o)
 LIB     := $(BUILD)/libffraster.a
 LIB_LIBS = $(XML_LIBS) $(STB_LIBS) $(ZLIB_LIBS) $(LDLIBS)
@@ -256,7 +256,7 @@ test check: $(TEST_BIN) $(BUILD)/generator $(BUILD)/render-frame $(CONFORMANCE) 
 	echo "== golden frames"; \
 	sh tests/golden.sh $(BUILD) || failed=$$((failed + 1)); \
 	echo "== the installed library: examples in C and C++, symbols (tests/install.sh)"; \
-	sh tests/install.sh $(BUILD) || failed=$$((failed + 1)); \
+	FF_SAN="$(SAN)" sh tests/install.sh $(BUILD) || failed=$$((failed + 1)); \
 	echo "== the shipped models, made again by this build's generator"; \
 	$(MAKE) -s check-models || failed=$$((failed + 1)); \
 	echo "== citations: every doc/ page and section the sources cite exists (tests/citations.sh)"; \

@@ -3,8 +3,9 @@
 # every section they cite exists. A citation is "doc/NAME.md §N" (also
 # "§N and §M", "§N to §M", "§N, §M"), optionally followed by a quoted
 # heading ("doc/pipeline.md §2 \"Defaults\""), which must be a heading of
-# that page. The workbench's names (FF §n, spec/..., render-contract,
-# fixed-function.md) must not appear: a clone does not have that folder.
+# that page. The names the workbench's specification went by (its files in
+# a spec folder, and "FF" with a section sign) must not appear: a clone
+# does not have that folder.
 # Also every relative link of README.md and doc/*.md leads to a file.
 set -u
 name=citations

@@ -57,6 +57,25 @@ for threads in 0 1 2 3 8; do
         fail=$((fail + 1))
     fi
 done
+# The reference pipeline (src/reference/) draws every golden frame to the
+# same bytes as the fast one.
+same=1
+while read -r name scene time size opts; do
+    case $name in ''|'#'*) continue ;; esac
+    # shellcheck disable=SC2086
+    $run "$build/render-frame" "scenes/$scene" --time "$time" --size "$size" $opts -q \
+        --reference -o "$out/$name-ref.png" &&
+        $run "$build/ffcompare" -q --exact "$out/$name-ref.png" "golden/$name.png" || {
+            echo "golden: $name differs drawn by the reference pipeline"
+            same=0
+        }
+done < golden/golden.txt
+if [ $same -eq 1 ]; then
+    echo "golden: every frame identical drawn by the reference pipeline (--reference)"
+    pass=$((pass + 1))
+else
+    fail=$((fail + 1))
+fi
 # Both dialects of the Solar System give the same frame.
 if cmp -s golden/solar_t7.5.png golden/solar_scene_t7.5.png; then
     echo "golden: both dialects identical"

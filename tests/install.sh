@@ -9,6 +9,11 @@ set -u
 name=install
 . "$(dirname "$0")/report.sh"
 build=$1
+if [ -n "${FF_SAN:-}" ]; then
+    skipped "a sanitizer build ($FF_SAN): programs linking the installed library would need its runtime; the normal build checks the installation"
+    report_end
+    exit 0
+fi
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 prefix=$tmp/prefix

@@ -98,6 +98,13 @@ int ff_context_height(const ff_context *ctx);
 ** takes turns. Output bytes do not depend on it. */
 void ff_set_threads(ff_context *ctx, int threads);
 
+/* Draws filled triangles from now on with the reference pipeline (on != 0,
+** src/reference/reference.c: one triangle and one pixel at a time, plain
+** scalar C, on the calling thread) or the fast one (0, the default). The
+** two give the same bytes; the reference one is for reading and for
+** checking the other. */
+void ff_set_reference(ff_context *ctx, int on);
+
 void ff_clear_color(ff_context *ctx, float r, float g, float b, float a);
 /* Clears colour and depth (to 1.0). */
 void ff_clear(ff_context *ctx);

@@ -80,6 +80,9 @@ static const char usage_more[] =
     "                       LP_NUM_THREADS (default: the number of cores); 0: all\n"
     "                       on one thread. At most as many at work at once as\n"
     "                       there are cores. The output is the same bytes for any N\n"
+    "      --reference      draw with the reference pipeline (src/reference/): one\n"
+    "                       triangle and one pixel at a time, plain C, one thread;\n"
+    "                       slow, and the same bytes\n"
     "files:\n"
     "  -I, --search DIR     another folder to look for models and textures in (may\n"
     "                       be given more than once; looked in in that order)\n"
@@ -116,7 +119,7 @@ static const char usage_more[] =
 enum {
     OPT_SIZE = 256, OPT_FRAMES, OPT_FPS, OPT_RANGE, OPT_START, OPT_END, OPT_STEP, OPT_FRAME,
     OPT_OFFSET, OPT_SHARD, OPT_CONTIGUOUS, OPT_SKIP, OPT_MANIFEST, OPT_QUALITY, OPT_EYE, OPT_AT,
-    OPT_UP, OPT_FOV, OPT_NEAR, OPT_FAR, OPT_AXES, OPT_NO_AXES, OPT_WIREFRAME, OPT_BACKGROUND,
+    OPT_UP, OPT_FOV, OPT_NEAR, OPT_FAR, OPT_AXES, OPT_NO_AXES, OPT_WIREFRAME, OPT_REFERENCE, OPT_BACKGROUND,
     OPT_THREADS, OPT_LENIENT, OPT_STRICT, OPT_SANDBOX, OPT_MAX_TEXELS, OPT_MAX_VERTICES, OPT_CHECK,
     OPT_PNG_LEVEL, OPT_Y4M,
 };
@@ -138,6 +141,7 @@ static const struct option long_options[] = {
     { "near", required_argument, NULL, OPT_NEAR },   { "far", required_argument, NULL, OPT_FAR },
     { "axes", no_argument, NULL, OPT_AXES },         { "no-axes", no_argument, NULL, OPT_NO_AXES },
     { "wireframe", no_argument, NULL, OPT_WIREFRAME },
+    { "reference", no_argument, NULL, OPT_REFERENCE },
     { "background", required_argument, NULL, OPT_BACKGROUND },
     { "threads", required_argument, NULL, OPT_THREADS },
     { "search", required_argument, NULL, 'I' },      { "lenient", no_argument, NULL, OPT_LENIENT },
@@ -153,7 +157,7 @@ typedef struct options {
     const char *scene, *output, *check, *manifest;
     const char **search;
     size_t search_count;
-    int width, height, quality, png_level, lenient, strict, sandbox, quiet, verbose, axes, wireframe;
+    int width, height, quality, png_level, lenient, strict, sandbox, quiet, verbose, axes, wireframe, reference;
     int threads, threads_set, contiguous, skip_existing, y4m;
     unsigned long long max_texels, max_vertices;
     double time, fps, offset, range[3];
@@ -314,6 +318,7 @@ static int take_option(options *o, int c, const char *v)
     case OPT_AXES: o->axes = 1; break;
     case OPT_NO_AXES: o->axes = 0; break;
     case OPT_WIREFRAME: o->wireframe = 1; break;
+    case OPT_REFERENCE: o->reference = 1; break;
     case OPT_BACKGROUND: {
         double col[3];
         if (parse_vec3(v, col) || col[0] < 0 || col[0] > 1 || col[1] < 0 || col[1] > 1 || col[2] < 0 ||
@@ -796,6 +801,7 @@ int main(int argc, char **argv)
     }
     const long cores = sysconf(_SC_NPROCESSORS_ONLN);
     ff_set_threads(r.ctx, o->threads_set ? o->threads : (int)(cores > 0 ? (cores < 64 ? cores : 64) : 1));
+    ff_set_reference(r.ctx, o->reference);
     ff_gl gl;
     ff_gl_ours(&gl, r.ctx);
     if (ff_scene_upload(&r.scene, &gl, &r.tex, &err) != 0) {

@@ -73,3 +73,5 @@ void ff_set_threads(ff_context *ctx, int threads)
     ctx->threads = ctx->workers ? threads : 0;
     ff__bins_use_workers(&ctx->bins, ctx->workers);
 }
+
+void ff_set_reference(ff_context *ctx, int on) { ctx->reference = on != 0; }

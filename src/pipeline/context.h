@@ -28,6 +28,7 @@ struct ff_context {
     ff_batch batch;             /* draw calls on the threads */
     ff_bins bins;
     int wide;                   /* the fragment stage's two-quad path (fragment.h) */
+    int reference;              /* filled triangles by the reference pipeline (ff_set_reference) */
 
     /* GL state (state.c). */
     float clear_color[4];

@@ -10,6 +10,7 @@
 #include "line.h"
 #include "setup.h"
 #include "vertex_cache.h"
+#include "../reference/reference.h"
 
 #include <stdlib.h>
 
@@ -70,6 +71,14 @@ void ff_draw_triangles(ff_context *ctx, size_t count, const float *pos, const fl
     const size_t triangles = count / 3;
     if (ctx->polygon_mode == FF_LINE) {
         draw_edges(ctx, &vs, triangles, pos, nrm, uv);
+        return;
+    }
+    if (ctx->reference) {
+        /* Straight into the buffers, after what waits, with the lazy
+        ** clear made real first. */
+        ff__batch_flush(&ctx->batch);
+        ff__bins_settle(&ctx->bins);
+        ff__reference_triangles(&ctx->fb, &vs, 3 * triangles, pos, nrm, uv);
         return;
     }
     /* A small draw call is drawn from its distinct vertices when it has few

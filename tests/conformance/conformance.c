@@ -77,7 +77,8 @@ static int matches(const uint8_t *ours, const uint8_t *mesa, int w, int h)
     return ff_compare_holds(&rule, &st);
 }
 
-static int render_ours(const conformance_case *c, int w, int h, uint8_t *rgb)
+/* Ours, through the fast pipeline, or the reference one (reference). */
+static int render_ours(const conformance_case *c, int w, int h, uint8_t *rgb, int reference)
 {
     ff_context *ctx;
     ff_error err;
@@ -85,6 +86,7 @@ static int render_ours(const conformance_case *c, int w, int h, uint8_t *rgb)
         fprintf(stderr, "conformance: %s\n", err.msg);
         return -1;
     }
+    ff_set_reference(ctx, reference);
     ff_gl gl;
     ff_gl_ours(&gl, ctx);
     c->draw(&gl);
@@ -124,11 +126,12 @@ static int draw_scene(const scene_job *job, const ff_gl *gl, uint8_t *rgb)
     return 0;
 }
 
-static int scene_ours(const scene_job *job, uint8_t *rgb)
+static int scene_ours(const scene_job *job, uint8_t *rgb, int reference)
 {
     ff_context *ctx;
     ff_error err;
     if (ff_context_create(&ctx, job->frame.width, job->frame.height, &err) != 0) return -1;
+    ff_set_reference(ctx, reference);
     ff_gl gl;
     ff_gl_ours(&gl, ctx);
     const int rc = draw_scene(job, &gl, rgb);
@@ -191,7 +194,7 @@ int main(int argc, char **argv)
 
     printf("%-24s %-8s %8s %8s %8s %4s %6s %5s  %s\n", "case", "size", "=0", "<=1", "<=2",
            "max", "mean", "cov", "result");
-    int failed = 0, passed = 0, deviations = 0, skipped = 0;
+    int failed = 0, passed = 0, deviations = 0, skipped = 0, reference_same = 0;
     char *list = strdup(sizes);
     for (int ci = 0; ci < conformance_case_count; ci++) {
         const conformance_case *c = &conformance_cases[ci];
@@ -204,8 +207,18 @@ int main(int argc, char **argv)
                 return 2;
             }
             size_t n = (size_t)w * (size_t)h * 3;
-            uint8_t *ours = malloc(n), *mesa = malloc(n), *diff = malloc(n);
-            if (render_ours(c, w, h, ours) || render_mesa(c, w, h, mesa)) return 1;
+            uint8_t *ours = malloc(n), *mesa = malloc(n), *diff = malloc(n), *ref = malloc(n);
+            if (render_ours(c, w, h, ours, 0) || render_ours(c, w, h, ref, 1) ||
+                render_mesa(c, w, h, mesa))
+                return 1;
+            /* The reference pipeline gives the fast one's bytes. */
+            if (memcmp(ours, ref, n) != 0) {
+                printf("%-24s %-8s the reference pipeline differs from the fast one\n", c->name, tok);
+                failed++;
+            } else {
+                reference_same++;
+            }
+            free(ref);
             compare_stats st;
             compare(ours, mesa, w, h, &st, diff);
             const int ok = matches(ours, mesa, w, h);
@@ -278,8 +291,15 @@ int main(int argc, char **argv)
         scene_job job = { &scene, { .time = t, .width = w, .height = h, .axes = axes, .wireframe = wire } };
         ff_scene_default_camera(&scene, t, (double)w / h, &job.frame.camera);
         size_t n = (size_t)w * (size_t)h * 3;
-        uint8_t *ours = malloc(n), *mesa = malloc(n), *diff = malloc(n);
-        if (scene_ours(&job, ours) || scene_mesa(&job, mesa)) return 1;
+        uint8_t *ours = malloc(n), *mesa = malloc(n), *diff = malloc(n), *ref = malloc(n);
+        if (scene_ours(&job, ours, 0) || scene_ours(&job, ref, 1) || scene_mesa(&job, mesa)) return 1;
+        if (memcmp(ours, ref, n) != 0) {
+            printf("%-24s %-8s the reference pipeline differs from the fast one\n", rel, size);
+            failed++;
+        } else {
+            reference_same++;
+        }
+        free(ref);
         compare_stats st;
         compare(ours, mesa, w, h, &st, diff);
         const int ok = matches(ours, mesa, w, h);
@@ -310,6 +330,7 @@ int main(int argc, char **argv)
                "(pass --peers DIR, or set FF_SHARED for make test)\n", skipped, peers);
     printf("conformance: %d passed, %d failed, %d known deviations (images of failures in %s)\n",
            passed, failed, deviations, out_dir);
+    printf("conformance: %d frames the same bytes through the reference pipeline\n", reference_same);
     if (skipped) printf("%d passed, %d failed, %d skipped\n", passed + deviations, failed, skipped);
     else printf("%d passed, %d failed\n", passed + deviations, failed);
     return failed ? 1 : 0;

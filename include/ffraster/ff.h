@@ -34,6 +34,7 @@
 
 #include <stddef.h>
 #include <stdint.h>
+#include <stdio.h>
 #include "ff_error.h"
 #include "ff_math.h"
 
@@ -104,6 +105,17 @@ void ff_set_threads(ff_context *ctx, int threads);
 ** two give the same bytes; the reference one is for reading and for
 ** checking the other. */
 void ff_set_reference(ff_context *ctx, int on);
+
+/* A pixel's history: from now on filled triangles are drawn by the
+** reference pipeline, and every fragment it makes at pixel (x, y) (columns
+** from the left, rows from the top) is described on out as it is made:
+** the triangle, its vertices in each space, the barycentric weights, the
+** depth test, the colour, the texture lookup, what is written. out NULL:
+** no more. */
+void ff_explain_pixel(ff_context *ctx, int x, int y, FILE *out);
+/* Names what the draw calls that follow draw (a model's file), for a
+** pixel's history. */
+void ff_label(ff_context *ctx, const char *what);
 
 void ff_clear_color(ff_context *ctx, float r, float g, float b, float a);
 /* Clears colour and depth (to 1.0). */

@@ -51,6 +51,9 @@ typedef struct ff_gl {
     void (*draw_lines)(void *self, size_t count, const float *pos, int loop);
     /* The frame as 8-bit RGB, rows top to bottom. */
     void (*read_rgb)(void *self, uint8_t *rgb);
+    /* Names what the next draw calls draw (a model's file), for a pixel's
+    ** history (ff_label); NULL when the renderer keeps no such thing. */
+    void (*label)(void *self, const char *what);
 } ff_gl;
 
 /* A table that forwards to ctx. As in GL, a push onto a full stack or a pop

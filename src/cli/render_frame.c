@@ -80,6 +80,10 @@ static const char usage_more[] =
     "                       LP_NUM_THREADS (default: the number of cores); 0: all\n"
     "                       on one thread. At most as many at work at once as\n"
     "                       there are cores. The output is the same bytes for any N\n"
+    "      --explain X,Y    the history of pixel X,Y (from the top-left): every\n"
+    "                       fragment that reached it, with the numbers of each\n"
+    "                       stage, on standard output (drawn by the reference\n"
+    "                       pipeline; standard error if the image goes there)\n"
     "      --reference      draw with the reference pipeline (src/reference/): one\n"
     "                       triangle and one pixel at a time, plain C, one thread;\n"
     "                       slow, and the same bytes\n"
@@ -119,7 +123,7 @@ static const char usage_more[] =
 enum {
     OPT_SIZE = 256, OPT_FRAMES, OPT_FPS, OPT_RANGE, OPT_START, OPT_END, OPT_STEP, OPT_FRAME,
     OPT_OFFSET, OPT_SHARD, OPT_CONTIGUOUS, OPT_SKIP, OPT_MANIFEST, OPT_QUALITY, OPT_EYE, OPT_AT,
-    OPT_UP, OPT_FOV, OPT_NEAR, OPT_FAR, OPT_AXES, OPT_NO_AXES, OPT_WIREFRAME, OPT_REFERENCE, OPT_BACKGROUND,
+    OPT_UP, OPT_FOV, OPT_NEAR, OPT_FAR, OPT_AXES, OPT_NO_AXES, OPT_WIREFRAME, OPT_REFERENCE, OPT_EXPLAIN, OPT_BACKGROUND,
     OPT_THREADS, OPT_LENIENT, OPT_STRICT, OPT_SANDBOX, OPT_MAX_TEXELS, OPT_MAX_VERTICES, OPT_CHECK,
     OPT_PNG_LEVEL, OPT_Y4M,
 };
@@ -142,6 +146,7 @@ static const struct option long_options[] = {
     { "axes", no_argument, NULL, OPT_AXES },         { "no-axes", no_argument, NULL, OPT_NO_AXES },
     { "wireframe", no_argument, NULL, OPT_WIREFRAME },
     { "reference", no_argument, NULL, OPT_REFERENCE },
+    { "explain", required_argument, NULL, OPT_EXPLAIN },
     { "background", required_argument, NULL, OPT_BACKGROUND },
     { "threads", required_argument, NULL, OPT_THREADS },
     { "search", required_argument, NULL, 'I' },      { "lenient", no_argument, NULL, OPT_LENIENT },
@@ -158,6 +163,7 @@ typedef struct options {
     const char **search;
     size_t search_count;
     int width, height, quality, png_level, lenient, strict, sandbox, quiet, verbose, axes, wireframe, reference;
+    int explain, explain_x, explain_y;
     int threads, threads_set, contiguous, skip_existing, y4m;
     unsigned long long max_texels, max_vertices;
     double time, fps, offset, range[3];
@@ -319,6 +325,18 @@ static int take_option(options *o, int c, const char *v)
     case OPT_NO_AXES: o->axes = 0; break;
     case OPT_WIREFRAME: o->wireframe = 1; break;
     case OPT_REFERENCE: o->reference = 1; break;
+    case OPT_EXPLAIN: {
+        long x, y;
+        char buf[64];
+        const char *comma = strchr(v, ',');
+        if (!comma || (size_t)(comma - v) >= sizeof buf) return usage_error("--explain '%s' needs X,Y", v);
+        memcpy(buf, v, (size_t)(comma - v));
+        buf[comma - v] = '\0';
+        if (parse_long(buf, 0, FF_MAX_SIZE - 1, &x) || parse_long(comma + 1, 0, FF_MAX_SIZE - 1, &y))
+            return usage_error("--explain '%s' needs X,Y, two whole numbers (pixels from the top-left)", v);
+        o->explain = 1, o->explain_x = (int)x, o->explain_y = (int)y;
+        break;
+    }
     case OPT_BACKGROUND: {
         double col[3];
         if (parse_vec3(v, col) || col[0] < 0 || col[0] > 1 || col[1] < 0 || col[1] > 1 || col[2] < 0 ||
@@ -802,6 +820,15 @@ int main(int argc, char **argv)
     const long cores = sysconf(_SC_NPROCESSORS_ONLN);
     ff_set_threads(r.ctx, o->threads_set ? o->threads : (int)(cores > 0 ? (cores < 64 ? cores : 64) : 1));
     ff_set_reference(r.ctx, o->reference);
+    if (o->explain) {
+        if (o->explain_x >= W || o->explain_y >= H) {
+            fprintf(stderr, "render-frame: --explain %d,%d is outside the %dx%d frame\n", o->explain_x,
+                    o->explain_y, W, H);
+            free(skip);
+            return finish(&r, 2);
+        }
+        ff_explain_pixel(r.ctx, o->explain_x, o->explain_y, to_stdout ? stderr : stdout);
+    }
     ff_gl gl;
     ff_gl_ours(&gl, r.ctx);
     if (ff_scene_upload(&r.scene, &gl, &r.tex, &err) != 0) {

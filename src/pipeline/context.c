@@ -6,6 +6,7 @@
 #include "context.h"
 #include "workers.h"
 
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -75,3 +76,15 @@ void ff_set_threads(ff_context *ctx, int threads)
 }
 
 void ff_set_reference(ff_context *ctx, int on) { ctx->reference = on != 0; }
+
+void ff_explain_pixel(ff_context *ctx, int x, int y, FILE *out)
+{
+    ctx->explainer.out = out;
+    ctx->probe = (ff__probe){ x, y, out ? ff__explain_fragment : NULL, &ctx->explainer };
+    if (out) ctx->reference = 1;
+}
+
+void ff_label(ff_context *ctx, const char *what)
+{
+    snprintf(ctx->explainer.label, sizeof ctx->explainer.label, "%s", what ? what : "");
+}

@@ -12,6 +12,7 @@
 #include "stages.h"
 #include "texture.h"
 #include "vertex.h"
+#include "../reference/explain.h"
 
 typedef struct ff_matrix_stack {
     int depth;                  /* index of the current matrix */
@@ -29,6 +30,8 @@ struct ff_context {
     ff_bins bins;
     int wide;                   /* the fragment stage's two-quad path (fragment.h) */
     int reference;              /* filled triangles by the reference pipeline (ff_set_reference) */
+    ff__probe probe;            /* a pixel's history (ff_explain_pixel): probe.fn non-NULL */
+    ff__explainer explainer;
 
     /* GL state (state.c). */
     float clear_color[4];

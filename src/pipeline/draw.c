@@ -78,7 +78,9 @@ void ff_draw_triangles(ff_context *ctx, size_t count, const float *pos, const fl
         ** clear made real first. */
         ff__batch_flush(&ctx->batch);
         ff__bins_settle(&ctx->bins);
-        ff__reference_triangles(&ctx->fb, &vs, 3 * triangles, pos, nrm, uv);
+        ctx->explainer.draw_call++;
+        ff__reference_triangles(&ctx->fb, &vs, 3 * triangles, pos, nrm, uv,
+                                ctx->probe.fn ? &ctx->probe : NULL);
         return;
     }
     /* A small draw call is drawn from its distinct vertices when it has few

@@ -46,6 +46,8 @@ static void o_draw_triangles(void *s, size_t n, const float *p, const float *nr,
 static void o_draw_lines(void *s, size_t n, const float *p, int loop) { ff_draw_lines(s, n, p, loop); }
 static void o_read_rgb(void *s, uint8_t *rgb) { ff_read_rgb(s, rgb); }
 
+static void o_label(void *s, const char *what) { ff_label(s, what); }
+
 void ff_gl_ours(ff_gl *gl, ff_context *ctx)
 {
     *gl = (ff_gl){
@@ -61,5 +63,6 @@ void ff_gl_ours(ff_gl *gl, ff_context *ctx)
         .texture_create = o_texture_create, .bind_texture = o_bind_texture,
         .tex_wrap = o_tex_wrap, .tex_filter = o_tex_filter, .tex_env_mode = o_tex_env_mode,
         .draw_triangles = o_draw_triangles, .draw_lines = o_draw_lines, .read_rgb = o_read_rgb,
+        .label = o_label,
     };
 }

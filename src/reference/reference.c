@@ -202,14 +202,17 @@ static uint32_t texel_at(const ff_mip_level *l, int i, int j)
 }
 
 /* Level `level` at (s, t), already wrapped into [0, 1]: the texel that
-** holds the point, or the four around it blended with 8-bit weights. */
-static uint32_t sample_level(const ff_sampler *smp, int level, int linear, float s, float t)
+** holds the point, or the four around it blended with 8-bit weights. (A
+** trace records, as fetch k, the texel and weights used.) */
+static uint32_t sample_level(const ff_sampler *smp, int level, int linear, float s, float t,
+                             ff__fragment_trace *trace, int k)
 {
     const ff_mip_level *l = &smp->image->level[level];
     const float u = s * (float)l->width, v = t * (float)l->height;
     if (!linear) {
         const float fu = floorf(u), fv = floorf(v);
         const int i = (int)(fu < 1e9f ? fu : 1e9f), j = (int)(fv < 1e9f ? fv : 1e9f);
+        if (trace) trace->texel_i[k] = i, trace->texel_j[k] = j, trace->weight_u[k] = trace->weight_v[k] = 0;
         return texel_at(l, wrap(i, l->width, smp->wrap_s), wrap(j, l->height, smp->wrap_t));
     }
     /* Fixed point: 8 fraction bits, less the half texel. */
@@ -218,6 +221,7 @@ static uint32_t sample_level(const ff_sampler *smp, int level, int linear, float
     const int v8 = (int)rintf(sv < 1e9f ? sv : 1e9f) - 128;
     const int i0 = u8 >> 8, j0 = v8 >> 8;
     const unsigned wu = (unsigned)u8 & 255, wv = (unsigned)v8 & 255;
+    if (trace) trace->texel_i[k] = i0, trace->texel_j[k] = j0, trace->weight_u[k] = wu, trace->weight_v[k] = wv;
     const int ia = wrap(i0, l->width, smp->wrap_s), ib = wrap(i0 + 1, l->width, smp->wrap_s);
     const int ja = wrap(j0, l->height, smp->wrap_t), jb = wrap(j0 + 1, l->height, smp->wrap_t);
     const uint32_t lower = lerp_texel(texel_at(l, ia, ja), texel_at(l, ib, ja), wu);
@@ -237,7 +241,8 @@ static float fast_log2(float x)
 
 /* The texel for pixel (fx, fy): the level of detail from the texture
 ** coordinates at the four pixels of its quad, then the filter. */
-static uint32_t texture(const triangle *tri, const ff_sampler *smp, int fx, int fy)
+static uint32_t texture(const triangle *tri, const ff_sampler *smp, int fx, int fy,
+                        ff__fragment_trace *trace)
 {
     const int qx = fx & ~1, qy = fy & ~1;
     float s[4], t[4];                           /* top-left, top-right, bottom-left, bottom-right */
@@ -277,18 +282,27 @@ static uint32_t texture(const triangle *tri, const ff_sampler *smp, int fx, int 
     else ps = ps > 0.0f ? (ps < 1.0f ? ps : 1.0f) : 0.0f;
     if (smp->wrap_t == FF_REPEAT) pt -= floorf(pt);
     else pt = pt > 0.0f ? (pt < 1.0f ? pt : 1.0f) : 0.0f;
-    const uint32_t a = sample_level(smp, level_a, linear, ps, pt);
+    if (trace) {
+        memcpy(trace->s, s, sizeof s);
+        memcpy(trace->t, t, sizeof t);
+        trace->rho2 = rho2;
+        trace->lambda = rho2 > 1.0f ? 0.5f * fast_log2(rho2) : 0.0f;
+        trace->level_a = level_a, trace->level_b = level_b, trace->blend = blend;
+        trace->linear = linear;
+    }
+    const uint32_t a = sample_level(smp, level_a, linear, ps, pt, trace, 0);
     if (level_b < 0 || blend == 0) return a;
-    return lerp_texel(a, sample_level(smp, level_b, linear, ps, pt), (unsigned)blend);
+    return lerp_texel(a, sample_level(smp, level_b, linear, ps, pt, trace, 1), (unsigned)blend);
 }
 
 /* ---- depth test and write (doc/pipeline.md §5, §7) ----------------------------------- */
 
 /* GL_LESS against the stored 24-bit depth; the passing value is stored. */
-static int depth_test(const ff_framebuffer *fb, size_t pixel, float z)
+static int depth_test(const ff_framebuffer *fb, size_t pixel, float z, ff__fragment_trace *trace)
 {
     z = z > 0.0f ? (z < 1.0f ? z : 1.0f) : 0.0f;
     const uint32_t Z = (uint32_t)rintf(z * FF_DEPTH_SCALE);
+    if (trace) trace->z_value = Z, trace->z_stored = fb->depth[pixel];
     if (!(Z < fb->depth[pixel])) return 0;
     fb->depth[pixel] = Z;
     return 1;
@@ -302,8 +316,23 @@ static void write(const ff_framebuffer *fb, size_t pixel, const float rgb[3])
 
 /* ---- one triangle, pixel by pixel ------------------------------------------------------ */
 
+/* The pixel's screen-space barycentric weights, for a history only (the
+** pipeline itself works with planes). */
+static void weights_at(const triangle *tri, int fx, int fy, float w[3])
+{
+    const float px = (float)fx + 0.5f, py = (float)fy + 0.5f;
+    float area[3];
+    for (int k = 0; k < 3; k++) {
+        const window_vertex *a = tri->v[(k + 1) % 3], *b = tri->v[(k + 2) % 3];
+        area[k] = (b->x - a->x) * (py - a->y) - (b->y - a->y) * (px - a->x);
+    }
+    const float sum = area[0] + area[1] + area[2];
+    for (int k = 0; k < 3; k++) w[k] = sum != 0.0f ? area[k] / sum : 0.0f;
+}
+
 static void draw_triangle(const ff_framebuffer *fb, const ff_raster_state *rs,
-                          const ff_clipvert *a, const ff_clipvert *b, const ff_clipvert *c)
+                          const ff_clipvert *a, const ff_clipvert *b, const ff_clipvert *c,
+                          const ff__probe *probe, ff__fragment_trace *trace)
 {
     const window_vertex w[3] = { divide_and_snap(a, fb->width, fb->height),
                                  divide_and_snap(b, fb->width, fb->height),
@@ -313,24 +342,46 @@ static void draw_triangle(const ff_framebuffer *fb, const ff_raster_state *rs,
     for (int fy = tri.y0; fy < tri.y1; fy++)
         for (int fx = tri.x0; fx < tri.x1; fx++) {
             if (!covers(&tri, fx, fy, fb->height)) continue;
+            /* A pixel whose history is asked for is traced. */
+            ff__fragment_trace *tr = probe && fx == probe->x && fy == probe->y ? trace : NULL;
             const size_t pixel = (size_t)fy * (size_t)fb->width + (size_t)fx;
-            if (rs->depth_test && !depth_test(fb, pixel, interpolate(&tri.z, fx, fy))) continue;
+            const float z = interpolate(&tri.z, fx, fy);
+            const int passed = !rs->depth_test || depth_test(fb, pixel, z, tr);
             float rgb[3];
             for (int ch = 0; ch < 3; ch++) rgb[ch] = perspective(&tri.color[ch], &tri.q, fx, fy);
-            if (rs->sampler.image) {
-                const uint32_t texel = texture(&tri, &rs->sampler, fx, fy);
+            if (tr) memcpy(tr->rgb, rgb, sizeof rgb);
+            if (passed && rs->sampler.image) {
+                const uint32_t texel = texture(&tri, &rs->sampler, fx, fy, tr);
+                if (tr) tr->texel = texel;
                 for (int ch = 0; ch < 3; ch++) {
                     const float tc = (float)(texel >> (8 * ch) & 255) / 255.0f;
                     rgb[ch] = rs->tex_env == FF_REPLACE ? tc : rgb[ch] * tc;  /* MODULATE */
                 }
             }
-            write(fb, pixel, rgb);
+            if (passed) write(fb, pixel, rgb);
+            if (tr) {
+                tr->drawn[0] = *a, tr->drawn[1] = *b, tr->drawn[2] = *c;
+                for (int k = 0; k < 3; k++) {
+                    tr->window[k][0] = w[k].x, tr->window[k][1] = w[k].y, tr->window[k][2] = w[k].z;
+                    tr->snapped[k][0] = w[k].X, tr->snapped[k][1] = w[k].Y;
+                }
+                weights_at(&tri, fx, fy, tr->weights);
+                tr->z = z;
+                tr->depth_tested = rs->depth_test;
+                tr->passed = passed;
+                tr->q = interpolate(&tri.q, fx, fy);
+                tr->textured = rs->sampler.image != NULL;
+                tr->written = passed ? fb->color[pixel] : 0;
+                probe->fn(probe->user, tr);
+            }
         }
 }
 
 void ff__reference_triangles(const ff_framebuffer *fb, const ff_vertex_state *vs, size_t count,
-                             const float *pos, const float *nrm, const float *uv)
+                             const float *pos, const float *nrm, const float *uv,
+                             const ff__probe *probe)
 {
+    ff__fragment_trace trace;
     for (size_t t = 0; t + 3 <= count; t += 3) {
         /* transform and light (doc/pipeline.md §1, §2) */
         ff_clipvert v[3];
@@ -342,10 +393,26 @@ void ff__reference_triangles(const ff_framebuffer *fb, const ff_vertex_state *vs
         const ff_clipvert *in[3] = { &v[0], &v[1], &v[2] };
         ff_clipvert poly[FF_CLIP_MAX_VERTS];
         const int n = ff__clip_triangle(in, poly);
+        if (probe) {                            /* what a history shows of the input */
+            memset(&trace, 0, sizeof trace);
+            trace.triangle = t / 3;
+            for (int k = 0; k < 3; k++) {
+                const float *p = pos + 3 * (t + (size_t)k);
+                const float p4[4] = { p[0], p[1], p[2], 1.0f };
+                memcpy(trace.object[k], p, sizeof trace.object[k]);
+                ff_mat4_apply(&vs->modelview, p4, trace.eye[k]);
+                trace.clip[k] = v[k];
+            }
+            trace.pieces = n == FF_CLIP_INSIDE ? 1 : n > 2 ? n - 2 : 0;
+        }
         if (n == FF_CLIP_INSIDE) {
-            draw_triangle(fb, &vs->raster, &v[0], &v[1], &v[2]);
+            trace.piece = 1;
+            draw_triangle(fb, &vs->raster, &v[0], &v[1], &v[2], probe, &trace);
             continue;
         }
-        for (int k = 2; k < n; k++) draw_triangle(fb, &vs->raster, &poly[k - 1], &poly[k], &poly[0]);
+        for (int k = 2; k < n; k++) {
+            trace.piece = k - 1;
+            draw_triangle(fb, &vs->raster, &poly[k - 1], &poly[k], &poly[0], probe, &trace);
+        }
     }
 }

@@ -157,6 +157,7 @@ static void draw_model(const walk *w, const ff_model *m, const float color[4])
     const ff_gl *gl = w->gl;
     void *s = gl->self;
     const ff_mesh *mesh = &w->scene->meshes[m->mesh];
+    if (gl->label) gl->label(s, w->scene->mesh_paths[m->mesh]);
     if (w->frame->wireframe) {
         gl->color(s, 1, 1, 1, 1);
         gl->draw_triangles(s, mesh->count, mesh->pos, NULL, NULL);

@@ -61,7 +61,7 @@ $(BUILD)/config.mk: scripts/deps.sh
 $(BUILD)/config-test-$(MESA).mk: scripts/deps.sh
 	@MESA=$(MESA) sh scripts/deps.sh --test $@
 
-.PHONY: check-egl all deps install-strip uninstall dist distclean check-models examples test check check-determinism check-aarch64 check-asan check-tsan check-valgrind check-vertex-cache check-portable check-narrow fuzz fuzz-ci fuzz-deps conformance bench demo clean install help textures models golden
+.PHONY: docs check-egl all deps install-strip uninstall dist distclean check-models examples test check check-determinism check-aarch64 check-asan check-tsan check-valgrind check-vertex-cache check-portable check-narrow fuzz fuzz-ci fuzz-deps conformance bench demo clean install help textures models golden
 
 PROGRAMS := $(BUILD)/generator $(BUILD)/render-frame $(BUILD)/ffcompare
 all: $(PROGRAMS) $(BUILD)/$(SHLIB)
@@ -259,6 +259,8 @@ test check: $(TEST_BIN) $(BUILD)/generator $(BUILD)/render-frame $(CONFORMANCE) 
 	FF_SAN="$(SAN)" sh tests/install.sh $(BUILD) || failed=$$((failed + 1)); \
 	echo "== the shipped models, made again by this build's generator"; \
 	$(MAKE) -s check-models || failed=$$((failed + 1)); \
+	echo "== doc/'s figures and examples, made again by the tools (scripts/docs.sh --check)"; \
+	sh scripts/docs.sh $(BUILD) --check || failed=$$((failed + 1)); \
 	echo "== citations: every doc/ page and section the sources cite exists (tests/citations.sh)"; \
 	sh tests/citations.sh || failed=$$((failed + 1)); \
 	echo "== the pipeline's structure: no circles (tests/structure.sh)"; \
@@ -481,6 +483,10 @@ demo: $(BUILD)/generator $(BUILD)/render-frame
 	@echo "demo: the Solar System at t = 20 s is in $(BUILD)/demo/solar_system.png"
 	@echo "demo: (and every primitive, as .3d models, in $(BUILD)/demo/)"
 
+# ---- the documents' figures and examples, made by the tools -----------------
+docs: $(BUILD)/render-frame $(BUILD)/ffcompare
+	sh scripts/docs.sh $(BUILD)
+
 # ---- examples: the public API from C and C++ (make test builds them against
 # the installed copy, tests/install.sh) ---------------------------------------
 examples: $(BUILD)/examples/triangle $(BUILD)/examples/triangle-cpp
@@ -561,6 +567,7 @@ help:
 	@echo "                bindir, libdir, includedir, mandir, DESTDIR as GNU; install-strip; uninstall"
 	@echo "make dist       $(BUILD)/ffraster-VERSION.tar.gz, which builds and passes make check alone"
 	@echo "make models     make scenes/models/*.3d again with build/generator (check-models: compare)"
+	@echo "make docs       make doc/'s figures and examples again with the tools (make test checks them)"
 	@echo "make clean      remove $(BUILD) (distclean: the same)"
 
 -include $(LIB_OBJ:.o=.d) $(TEST_BIN:=.d) $(CONF_OBJ:.o=.d) $(FUZZ_LIB_OBJ:.o=.d) \

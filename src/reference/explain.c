@@ -59,7 +59,8 @@ void ff__explain_fragment(void *user, const ff__fragment_trace *t)
         for (int k = 0; k < fetches; k++)
             fprintf(out, "    level %d: texel (%d, %d)%s, weights %u/256 along s, %u/256 along t\n",
                     k ? t->level_b : t->level_a, t->texel_i[k], t->texel_j[k],
-                    t->linear ? " and its three neighbours" : "", t->weight_u[k], t->weight_v[k]);
+                    t->linear ? " (wrapped) and the three to its right and above" : "",
+                    t->weight_u[k], t->weight_v[k]);
         fprintf(out, "    texel (%u, %u, %u, %u)\n", (unsigned)(t->texel & 255),
                 (unsigned)(t->texel >> 8 & 255), (unsigned)(t->texel >> 16 & 255), (unsigned)(t->texel >> 24));
     }

@@ -212,8 +212,9 @@ static uint32_t sample_level(const ff_sampler *smp, int level, int linear, float
     if (!linear) {
         const float fu = floorf(u), fv = floorf(v);
         const int i = (int)(fu < 1e9f ? fu : 1e9f), j = (int)(fv < 1e9f ? fv : 1e9f);
-        if (trace) trace->texel_i[k] = i, trace->texel_j[k] = j, trace->weight_u[k] = trace->weight_v[k] = 0;
-        return texel_at(l, wrap(i, l->width, smp->wrap_s), wrap(j, l->height, smp->wrap_t));
+        const int iw = wrap(i, l->width, smp->wrap_s), jw = wrap(j, l->height, smp->wrap_t);
+        if (trace) trace->texel_i[k] = iw, trace->texel_j[k] = jw, trace->weight_u[k] = trace->weight_v[k] = 0;
+        return texel_at(l, iw, jw);
     }
     /* Fixed point: 8 fraction bits, less the half texel. */
     const float su = u * 256.0f, sv = v * 256.0f;
@@ -221,9 +222,9 @@ static uint32_t sample_level(const ff_sampler *smp, int level, int linear, float
     const int v8 = (int)rintf(sv < 1e9f ? sv : 1e9f) - 128;
     const int i0 = u8 >> 8, j0 = v8 >> 8;
     const unsigned wu = (unsigned)u8 & 255, wv = (unsigned)v8 & 255;
-    if (trace) trace->texel_i[k] = i0, trace->texel_j[k] = j0, trace->weight_u[k] = wu, trace->weight_v[k] = wv;
     const int ia = wrap(i0, l->width, smp->wrap_s), ib = wrap(i0 + 1, l->width, smp->wrap_s);
     const int ja = wrap(j0, l->height, smp->wrap_t), jb = wrap(j0 + 1, l->height, smp->wrap_t);
+    if (trace) trace->texel_i[k] = ia, trace->texel_j[k] = ja, trace->weight_u[k] = wu, trace->weight_v[k] = wv;
     const uint32_t lower = lerp_texel(texel_at(l, ia, ja), texel_at(l, ib, ja), wu);
     const uint32_t upper = lerp_texel(texel_at(l, ia, jb), texel_at(l, ib, jb), wu);
     return lerp_texel(lower, upper, wv);

@@ -32,7 +32,7 @@ typedef struct ff__fragment_trace {
     float s[4], t[4];           /* at the quad's four pixels (top-left first) */
     float rho2, lambda;
     int level_a, level_b, blend, linear;
-    int texel_i[2], texel_j[2]; /* the lower-left texel fetched on each level */
+    int texel_i[2], texel_j[2]; /* the (lower-left) texel fetched on each level, wrapped */
     unsigned weight_u[2], weight_v[2];
     uint32_t texel;             /* the filtered texel (R in the low byte) */
     uint32_t written;           /* the colour stored (R in the low byte), if passed */

@@ -1,0 +1,41 @@
+#!/bin/sh
+# docs.sh BUILD [--check]: makes the figures and examples of doc/ with the
+# tools themselves (make docs). With --check, makes them in BUILD/docs-check
+# instead and fails when a committed one differs (make test runs this), so
+# the documents cannot drift from the code.
+#   doc/figures/walkthrough.png   scenes/walkthrough.xml at 192x128
+#   doc/walkthrough.md            the history of pixel 96,96 of that frame,
+#                                 between the "explain" markers
+set -u
+build=$1
+check=${2:-}
+rf=$build/render-frame
+out=doc/figures
+[ "$check" = --check ] && out=$build/docs-check
+mkdir -p "$out"
+status=0
+"$rf" scenes/walkthrough.xml --size 192x128 --threads 0 --explain 96,96 -q \
+    -o "$out/walkthrough.png.tmp.png" > "$out/walkthrough-explain.txt" || exit 1
+mv "$out/walkthrough.png.tmp.png" "$out/walkthrough.png"
+# The transcript inside the page, between its markers.
+awk -v file="$out/walkthrough-explain.txt" '
+    /<!-- explain: begin -->/ { print; print "```"; while ((getline line < file) > 0) print line; print "```"; skip = 1; next }
+    /<!-- explain: end -->/ { skip = 0 }
+    !skip { print }' doc/walkthrough.md > "$out/walkthrough.md"
+if [ "$check" = --check ]; then
+    if ! "$build/ffcompare" -q --exact "$out/walkthrough.png" doc/figures/walkthrough.png; then
+        echo "docs: doc/figures/walkthrough.png is not what the tool makes now (make docs)"
+        status=1
+    fi
+    if ! cmp -s "$out/walkthrough.md" doc/walkthrough.md; then
+        echo "docs: the history in doc/walkthrough.md is not what --explain prints now (make docs):"
+        diff doc/walkthrough.md "$out/walkthrough.md" | head -n 10
+        status=1
+    fi
+    [ $status -eq 0 ] && echo "docs: every figure and example in doc/ is what the tools make"
+else
+    mv "$out/walkthrough.md" doc/walkthrough.md
+    rm -f "$out/walkthrough-explain.txt"
+    echo "docs: wrote doc/figures/walkthrough.png and the history in doc/walkthrough.md"
+fi
+exit $status

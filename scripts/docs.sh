@@ -6,6 +6,7 @@
 #   doc/figures/walkthrough.png   scenes/walkthrough.xml at 192x128
 #   doc/walkthrough.md            the history of pixel 96,96 of that frame,
 #                                 between the "explain" markers
+#   doc/figures/view-NAME.png     each view of doc/views.md (render-frame --view)
 set -u
 build=$1
 check=${2:-}
@@ -17,6 +18,17 @@ status=0
 "$rf" scenes/walkthrough.xml --size 192x128 --threads 0 --explain 96,96 -q \
     -o "$out/walkthrough.png.tmp.png" > "$out/walkthrough-explain.txt" || exit 1
 mv "$out/walkthrough.png.tmp.png" "$out/walkthrough.png"
+# The views: textures.xml for the geometric ones, lights.xml for the terms.
+for view in depth normals uv mip overdraw triangles ambient diffuse specular emission; do
+    case $view in ambient|diffuse|specular|emission) scene=lights ;; *) scene=textures ;; esac
+    "$rf" "scenes/$scene.xml" --size 240x150 --threads 0 --view "$view" -q \
+        -o "$out/view-$view.png.tmp.png" || exit 1
+    mv "$out/view-$view.png.tmp.png" "$out/view-$view.png"
+    if [ "$check" = --check ] && ! "$build/ffcompare" -q --exact "$out/view-$view.png" "doc/figures/view-$view.png"; then
+        echo "docs: doc/figures/view-$view.png is not what the tool makes now (make docs)"
+        status=1
+    fi
+done
 # The transcript inside the page, between its markers.
 awk -v file="$out/walkthrough-explain.txt" '
     /<!-- explain: begin -->/ { print; print "```"; while ((getline line < file) > 0) print line; print "```"; skip = 1; next }
@@ -36,6 +48,6 @@ if [ "$check" = --check ]; then
 else
     mv "$out/walkthrough.md" doc/walkthrough.md
     rm -f "$out/walkthrough-explain.txt"
-    echo "docs: wrote doc/figures/walkthrough.png and the history in doc/walkthrough.md"
+    echo "docs: wrote doc/figures/walkthrough.png, view-*.png and the history in doc/walkthrough.md"
 fi
 exit $status

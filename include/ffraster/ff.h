@@ -81,6 +81,22 @@ typedef enum { FF_REPEAT, FF_CLAMP_TO_EDGE } ff_wrap;
 typedef enum { FF_MODULATE, FF_REPLACE } ff_tex_env;
 typedef enum { FF_FILL, FF_LINE } ff_polygon_mode;
 
+/* Views of the stages (ff_set_view): what a pixel shows instead of its
+** colour. */
+typedef enum {
+    FF_VIEW_NONE,
+    FF_VIEW_DEPTH,              /* eye distance, linear: white nearest to black farthest */
+    FF_VIEW_NORMALS,            /* the eye-space normal, (n + 1) / 2 as RGB */
+    FF_VIEW_UV,                 /* the texture coordinates' fractions as red and green */
+    FF_VIEW_MIP,                /* the mipmap level sampled, a colour a level */
+    FF_VIEW_OVERDRAW,           /* fragments a pixel, depth test passed or not */
+    FF_VIEW_TRIANGLES,          /* each triangle a colour of its own */
+    FF_VIEW_AMBIENT,            /* one term of the lighting equation alone */
+    FF_VIEW_DIFFUSE,
+    FF_VIEW_SPECULAR,
+    FF_VIEW_EMISSION,
+} ff_view;
+
 /* ---- context and framebuffer ------------------------------------------ */
 
 /* A context with a width x height framebuffer, in the GL default state plus
@@ -116,6 +132,17 @@ void ff_explain_pixel(ff_context *ctx, int x, int y, FILE *out);
 /* Names what the draw calls that follow draw (a model's file), for a
 ** pixel's history. */
 void ff_label(ff_context *ctx, const char *what);
+
+/* Shows one stage instead of the colour (FF_VIEW_NONE: the colour again):
+** filled triangles from now on are drawn by the reference pipeline, and
+** ff_read_rgb gives the view. -1 when out of memory. */
+int ff_set_view(ff_context *ctx, ff_view view, ff_error *err);
+/* The names of the views, for a command line: "depth", "normals", ...;
+** ff_view_of returns FF_VIEW_NONE for an unknown name. */
+const char *ff_view_name(ff_view view);
+ff_view ff_view_of(const char *name);
+/* After ff_read_rgb: what the view's colours mean, one line (its legend). */
+void ff_view_legend(const ff_context *ctx, char *buf, size_t size);
 
 void ff_clear_color(ff_context *ctx, float r, float g, float b, float a);
 /* Clears colour and depth (to 1.0). */

@@ -80,6 +80,10 @@ static const char usage_more[] =
     "                       LP_NUM_THREADS (default: the number of cores); 0: all\n"
     "                       on one thread. At most as many at work at once as\n"
     "                       there are cores. The output is the same bytes for any N\n"
+    "      --view NAME      a stage instead of the colour: depth, normals, uv, mip,\n"
+    "                       overdraw, triangles, ambient, diffuse, specular,\n"
+    "                       emission (drawn by the reference pipeline; the legend\n"
+    "                       on standard error)\n"
     "      --explain X,Y    the history of pixel X,Y (from the top-left): every\n"
     "                       fragment that reached it, with the numbers of each\n"
     "                       stage, on standard output (drawn by the reference\n"
@@ -123,7 +127,7 @@ static const char usage_more[] =
 enum {
     OPT_SIZE = 256, OPT_FRAMES, OPT_FPS, OPT_RANGE, OPT_START, OPT_END, OPT_STEP, OPT_FRAME,
     OPT_OFFSET, OPT_SHARD, OPT_CONTIGUOUS, OPT_SKIP, OPT_MANIFEST, OPT_QUALITY, OPT_EYE, OPT_AT,
-    OPT_UP, OPT_FOV, OPT_NEAR, OPT_FAR, OPT_AXES, OPT_NO_AXES, OPT_WIREFRAME, OPT_REFERENCE, OPT_EXPLAIN, OPT_BACKGROUND,
+    OPT_UP, OPT_FOV, OPT_NEAR, OPT_FAR, OPT_AXES, OPT_NO_AXES, OPT_WIREFRAME, OPT_REFERENCE, OPT_EXPLAIN, OPT_VIEW, OPT_BACKGROUND,
     OPT_THREADS, OPT_LENIENT, OPT_STRICT, OPT_SANDBOX, OPT_MAX_TEXELS, OPT_MAX_VERTICES, OPT_CHECK,
     OPT_PNG_LEVEL, OPT_Y4M,
 };
@@ -147,6 +151,7 @@ static const struct option long_options[] = {
     { "wireframe", no_argument, NULL, OPT_WIREFRAME },
     { "reference", no_argument, NULL, OPT_REFERENCE },
     { "explain", required_argument, NULL, OPT_EXPLAIN },
+    { "view", required_argument, NULL, OPT_VIEW },
     { "background", required_argument, NULL, OPT_BACKGROUND },
     { "threads", required_argument, NULL, OPT_THREADS },
     { "search", required_argument, NULL, 'I' },      { "lenient", no_argument, NULL, OPT_LENIENT },
@@ -164,6 +169,7 @@ typedef struct options {
     size_t search_count;
     int width, height, quality, png_level, lenient, strict, sandbox, quiet, verbose, axes, wireframe, reference;
     int explain, explain_x, explain_y;
+    ff_view view;
     int threads, threads_set, contiguous, skip_existing, y4m;
     unsigned long long max_texels, max_vertices;
     double time, fps, offset, range[3];
@@ -325,6 +331,11 @@ static int take_option(options *o, int c, const char *v)
     case OPT_NO_AXES: o->axes = 0; break;
     case OPT_WIREFRAME: o->wireframe = 1; break;
     case OPT_REFERENCE: o->reference = 1; break;
+    case OPT_VIEW:
+        if ((o->view = ff_view_of(v)) == FF_VIEW_NONE)
+            return usage_error("--view '%s' must be one of depth, normals, uv, mip, overdraw, triangles, "
+                               "ambient, diffuse, specular, emission", v);
+        break;
     case OPT_EXPLAIN: {
         long x, y;
         char buf[64];
@@ -820,6 +831,11 @@ int main(int argc, char **argv)
     const long cores = sysconf(_SC_NPROCESSORS_ONLN);
     ff_set_threads(r.ctx, o->threads_set ? o->threads : (int)(cores > 0 ? (cores < 64 ? cores : 64) : 1));
     ff_set_reference(r.ctx, o->reference);
+    if (o->view != FF_VIEW_NONE && ff_set_view(r.ctx, o->view, &err) != 0) {
+        fprintf(stderr, "render-frame: %s\n", err.msg);
+        free(skip);
+        return finish(&r, 1);
+    }
     if (o->explain) {
         if (o->explain_x >= W || o->explain_y >= H) {
             fprintf(stderr, "render-frame: --explain %d,%d is outside the %dx%d frame\n", o->explain_x,
@@ -900,6 +916,11 @@ int main(int argc, char **argv)
         ff_scene_draw(&r.scene, &gl, &r.tex, &f);
         ff_read_rgb(r.ctx, rgb);
         const double t1 = now();
+        if (o->view != FF_VIEW_NONE && !o->quiet) {
+            char legend[512];
+            ff_view_legend(r.ctx, legend, sizeof legend);
+            fprintf(stderr, "render-frame: frame %ld: %s\n", number, legend);
+        }
         if (cli_interrupted()) break;       /* an interrupted frame is not written */
         if (r.ref) rc = check_frame(o, rgb, W, H, r.ref, ref_w, ref_h);
         if (!output) {

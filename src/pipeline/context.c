@@ -53,6 +53,7 @@ void ff_context_destroy(ff_context *ctx)
         free(ctx->textures[i]);
     }
     free(ctx->textures);
+    free(ctx->views.value);
     free(ctx->fb.color);
     free(ctx->fb.depth);
     free(ctx);
@@ -87,4 +88,38 @@ void ff_explain_pixel(ff_context *ctx, int x, int y, FILE *out)
 void ff_label(ff_context *ctx, const char *what)
 {
     snprintf(ctx->explainer.label, sizeof ctx->explainer.label, "%s", what ? what : "");
+}
+
+int ff_set_view(ff_context *ctx, ff_view view, ff_error *err)
+{
+    const size_t n = (size_t)ctx->fb.width * (size_t)ctx->fb.height;
+    if (view != FF_VIEW_NONE && !ctx->views.value) {
+        if (!(ctx->views.value = calloc(n, sizeof *ctx->views.value)))
+            return ff_fail(err, "out of memory for the %s view", ff_view_name(view));
+    }
+    ctx->views.view = view;
+    ctx->views.width = ctx->fb.width;
+    ctx->views.height = ctx->fb.height;
+    if (view != FF_VIEW_NONE) ctx->reference = 1;
+    return 0;
+}
+
+void ff_view_legend(const ff_context *ctx, char *buf, size_t size)
+{
+    const ff__views *v = &ctx->views;
+    switch (v->view) {
+    case FF_VIEW_DEPTH:
+        if (v->hi > 0) snprintf(buf, size, "depth: eye distance, white %.4g (nearest) to dark grey %.4g (farthest), linear; black: nothing drawn", (double)v->lo, (double)v->hi);
+        else snprintf(buf, size, "depth: nothing drawn");
+        break;
+    case FF_VIEW_NORMALS: snprintf(buf, size, "normals: the eye-space normal n as RGB (n + 1) / 2: +x red, +y green, towards the eye blue"); break;
+    case FF_VIEW_UV: snprintf(buf, size, "uv: the fractions of s (red) and t (green) at each pixel"); break;
+    case FF_VIEW_MIP: snprintf(buf, size, "mip: level 0 red, 1 orange, 2 yellow, 3 green, 4 cyan, 5 blue, 6 violet, 7+ white, blended as sampled; grey: untextured"); break;
+    case FF_VIEW_OVERDRAW: snprintf(buf, size, "overdraw: fragments a pixel (depth test passed or not): 0 black, 1 blue, 2 green, 3 yellow, 4 orange, 5 red, 6+ white; at most %.0f here", (double)v->hi); break;
+    case FF_VIEW_TRIANGLES: snprintf(buf, size, "triangles: each triangle of each draw call a colour of its own"); break;
+    case FF_VIEW_AMBIENT: case FF_VIEW_DIFFUSE: case FF_VIEW_SPECULAR: case FF_VIEW_EMISSION:
+        snprintf(buf, size, "%s: that term of the lighting equation alone, per vertex, untextured (unlit models keep their colour)", ff_view_name(v->view));
+        break;
+    default: snprintf(buf, size, "the colour"); break;
+    }
 }

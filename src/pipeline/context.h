@@ -13,6 +13,7 @@
 #include "texture.h"
 #include "vertex.h"
 #include "../reference/explain.h"
+#include "../reference/views.h"
 
 typedef struct ff_matrix_stack {
     int depth;                  /* index of the current matrix */
@@ -32,6 +33,7 @@ struct ff_context {
     int reference;              /* filled triangles by the reference pipeline (ff_set_reference) */
     ff__probe probe;            /* a pixel's history (ff_explain_pixel): probe.fn non-NULL */
     ff__explainer explainer;
+    ff__views views;            /* a view of a stage (ff_set_view): views.view != FF_VIEW_NONE */
 
     /* GL state (state.c). */
     float clear_color[4];

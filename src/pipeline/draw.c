@@ -79,8 +79,10 @@ void ff_draw_triangles(ff_context *ctx, size_t count, const float *pos, const fl
         ff__batch_flush(&ctx->batch);
         ff__bins_settle(&ctx->bins);
         ctx->explainer.draw_call++;
+        ctx->views.draw_call = ctx->explainer.draw_call;
         ff__reference_triangles(&ctx->fb, &vs, 3 * triangles, pos, nrm, uv,
-                                ctx->probe.fn ? &ctx->probe : NULL);
+                                ctx->probe.fn ? &ctx->probe : NULL,
+                                ctx->views.view != FF_VIEW_NONE ? &ctx->views : NULL);
         return;
     }
     /* A small draw call is drawn from its distinct vertices when it has few

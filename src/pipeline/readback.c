@@ -160,4 +160,5 @@ void ff_read_rgb(ff_context *ctx, uint8_t *rgb)
     ff__workers_wait(ctx->workers);
     job.after = 1;
     ff__workers_run(ctx->workers, read_band, &job, bands);
+    if (ctx->views.view != FF_VIEW_NONE) ff__views_finish(&ctx->views, rgb);
 }

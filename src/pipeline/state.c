@@ -67,6 +67,9 @@ void ff_clear(ff_context *ctx)
                           ff_unorm8(c[3]) << 24;
     ff__batch_flush(&ctx->batch);        /* what was drawn before the clear */
     ff__bins_clear(&ctx->bins, rgba);    /* done on the threads at the next flush */
+    if (ctx->views.value)                /* a view's values start again too */
+        memset(ctx->views.value, 0,
+               (size_t)ctx->fb.width * (size_t)ctx->fb.height * sizeof *ctx->views.value);
 }
 
 /* ---- matrices -------------------------------------------------------------- */

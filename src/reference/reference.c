@@ -30,6 +30,7 @@
 
 #include "../pipeline/clip.h"
 #include "../pipeline/texture.h"
+#include "views.h"
 
 /* ---- divide and snap (doc/pipeline.md §4) ---------------------------------------- */
 
@@ -333,7 +334,8 @@ static void weights_at(const triangle *tri, int fx, int fy, float w[3])
 
 static void draw_triangle(const ff_framebuffer *fb, const ff_raster_state *rs,
                           const ff_clipvert *a, const ff_clipvert *b, const ff_clipvert *c,
-                          const ff__probe *probe, ff__fragment_trace *trace)
+                          const ff__probe *probe, ff__fragment_trace *trace, ff__views *views,
+                          size_t number)
 {
     const window_vertex w[3] = { divide_and_snap(a, fb->width, fb->height),
                                  divide_and_snap(b, fb->width, fb->height),
@@ -351,13 +353,25 @@ static void draw_triangle(const ff_framebuffer *fb, const ff_raster_state *rs,
             float rgb[3];
             for (int ch = 0; ch < 3; ch++) rgb[ch] = perspective(&tri.color[ch], &tri.q, fx, fy);
             if (tr) memcpy(tr->rgb, rgb, sizeof rgb);
+            ff__fragment_trace seen;            /* what a view needs of the texture */
+            seen.level_a = -1;
             if (passed && rs->sampler.image) {
-                const uint32_t texel = texture(&tri, &rs->sampler, fx, fy, tr);
-                if (tr) tr->texel = texel;
-                for (int ch = 0; ch < 3; ch++) {
-                    const float tc = (float)(texel >> (8 * ch) & 255) / 255.0f;
-                    rgb[ch] = rs->tex_env == FF_REPLACE ? tc : rgb[ch] * tc;  /* MODULATE */
-                }
+                const uint32_t texel = texture(&tri, &rs->sampler, fx, fy, tr ? tr : views ? &seen : NULL);
+                if (tr) tr->texel = texel, seen = *tr;
+                if (!views)                     /* (a view shows its stage untextured) */
+                    for (int ch = 0; ch < 3; ch++) {
+                        const float tc = (float)(texel >> (8 * ch) & 255) / 255.0f;
+                        rgb[ch] = rs->tex_env == FF_REPLACE ? tc : rgb[ch] * tc;  /* MODULATE */
+                    }
+            }
+            if (views) {                        /* a view of a stage instead of the colour */
+                const int qx = fx & ~1, qy = fy & ~1;
+                const ff__view_fragment f = {
+                    fx, fy, passed, 1.0f / interpolate(&tri.q, fx, fy),
+                    seen.level_a >= 0 ? seen.s[(fx - qx) + 2 * (fy - qy)] : perspective(&tri.s, &tri.q, fx, fy),
+                    seen.level_a >= 0 ? seen.t[(fx - qx) + 2 * (fy - qy)] : perspective(&tri.t, &tri.q, fx, fy),
+                    seen.level_a, seen.level_b, seen.blend, number };
+                ff__views_fragment(views, &f, rgb);
             }
             if (passed) write(fb, pixel, rgb);
             if (tr) {
@@ -378,17 +392,21 @@ static void draw_triangle(const ff_framebuffer *fb, const ff_raster_state *rs,
         }
 }
 
-void ff__reference_triangles(const ff_framebuffer *fb, const ff_vertex_state *vs, size_t count,
+void ff__reference_triangles(const ff_framebuffer *fb, const ff_vertex_state *state, size_t count,
                              const float *pos, const float *nrm, const float *uv,
-                             const ff__probe *probe)
+                             const ff__probe *probe, ff__views *views)
 {
     ff__fragment_trace trace;
+    /* A view of one lighting term draws with the others taken out. */
+    const ff_vertex_state viewed = views ? ff__views_vertex_state(views, state) : *state;
+    const ff_vertex_state *vs = &viewed;
     for (size_t t = 0; t + 3 <= count; t += 3) {
         /* transform and light (doc/pipeline.md §1, §2) */
         ff_clipvert v[3];
         for (int k = 0; k < 3; k++) {
             const size_t j = t + (size_t)k;
             ff__vertex_run(vs, pos + 3 * j, nrm ? nrm + 3 * j : NULL, uv ? uv + 2 * j : NULL, &v[k]);
+            if (views) ff__views_vertex(views, vs, nrm ? nrm + 3 * j : NULL, &v[k]);
         }
         /* clip (doc/pipeline.md §3): the polygon left, as a fan */
         const ff_clipvert *in[3] = { &v[0], &v[1], &v[2] };
@@ -408,12 +426,13 @@ void ff__reference_triangles(const ff_framebuffer *fb, const ff_vertex_state *vs
         }
         if (n == FF_CLIP_INSIDE) {
             trace.piece = 1;
-            draw_triangle(fb, &vs->raster, &v[0], &v[1], &v[2], probe, &trace);
+            draw_triangle(fb, &vs->raster, &v[0], &v[1], &v[2], probe, &trace, views, t / 3);
             continue;
         }
         for (int k = 2; k < n; k++) {
             trace.piece = k - 1;
-            draw_triangle(fb, &vs->raster, &poly[k - 1], &poly[k], &poly[0], probe, &trace);
+            draw_triangle(fb, &vs->raster, &poly[k - 1], &poly[k], &poly[0], probe, &trace, views,
+                          t / 3);
         }
     }
 }

@@ -46,12 +46,14 @@ typedef struct ff__probe {
     void *user;
 } ff__probe;
 
+struct ff__views;
 /* Draws count / 3 triangles (pos, and nrm and uv when not NULL, as
 ** ff_draw_triangles takes them) with the state vs into fb, which must hold
 ** every pixel's colour and depth (no lazy clear pending). With a probe,
-** the fragments at its pixel are reported. */
+** the fragments at its pixel are reported; with views, a view of a stage
+** is drawn instead of the colour (views.h). */
 void ff__reference_triangles(const ff_framebuffer *fb, const ff_vertex_state *vs, size_t count,
                              const float *pos, const float *nrm, const float *uv,
-                             const ff__probe *probe);
+                             const ff__probe *probe, struct ff__views *views);
 
 #endif

@@ -570,5 +570,5 @@ help:
 	@echo "make docs       make doc/'s figures and examples again with the tools (make test checks them)"
 	@echo "make clean      remove $(BUILD) (distclean: the same)"
 
--include $(LIB_OBJ:.o=.d) $(TEST_BIN:=.d) $(CONF_OBJ:.o=.d) $(FUZZ_LIB_OBJ:.o=.d) \
+-include $(LIB_OBJ:.o=.d) $(PIC_OBJ:.o=.d) $(TEST_BIN:=.d) $(CONF_OBJ:.o=.d) $(FUZZ_LIB_OBJ:.o=.d) \
          $(BENCH_OBJ:.o=.d) $(wildcard $(BUILD)/src/cli/*.d $(BUILD)/tests/*.d)

@@ -133,6 +133,27 @@ void ff_explain_pixel(ff_context *ctx, int x, int y, FILE *out);
 ** pixel's history. */
 void ff_label(ff_context *ctx, const char *what);
 
+/* Classic mistakes (ff_set_mistake), each as an engine that makes it would
+** draw: so that a frame that looks wrong can be recognised. */
+typedef enum {
+    FF_MISTAKE_NONE,
+    FF_MISTAKE_AFFINE,                      /* attributes interpolated linearly in the window */
+    FF_MISTAKE_NORMALS_NO_INVERSE_TRANSPOSE,/* normals by the modelview, not its inverse transpose */
+    FF_MISTAKE_NORMALS_NOT_RENORMALISED,    /* no renormalisation after the modelview */
+    FF_MISTAKE_WRONG_WINDING,               /* front faces culled (triangles wound clockwise) */
+    FF_MISTAKE_NO_DEPTH_TEST,               /* the last triangle drawn wins */
+    FF_MISTAKE_TEXTURE_NOT_FLIPPED,         /* image rows not flipped on loading */
+    FF_MISTAKE_NO_MIPMAPS,                  /* minified textures sampled from level 0 */
+} ff_mistake;
+
+/* Draws filled triangles from now on with the reference pipeline making
+** that mistake (FF_MISTAKE_NONE: none). */
+void ff_set_mistake(ff_context *ctx, ff_mistake mistake);
+/* The mistakes' names ("affine-texturing", ...); ff_mistake_of returns
+** FF_MISTAKE_NONE for an unknown name. */
+const char *ff_mistake_name(ff_mistake mistake);
+ff_mistake ff_mistake_of(const char *name);
+
 /* Shows one stage instead of the colour (FF_VIEW_NONE: the colour again):
 ** filled triangles from now on are drawn by the reference pipeline, and
 ** ff_read_rgb gives the view. -1 when out of memory. */

@@ -84,6 +84,10 @@ static const char usage_more[] =
     "                       overdraw, triangles, ambient, diffuse, specular,\n"
     "                       emission (drawn by the reference pipeline; the legend\n"
     "                       on standard error)\n"
+    "      --mistake NAME   draw as an engine with a classic mistake would:\n"
+    "                       affine-texturing, normals-no-inverse-transpose,\n"
+    "                       normals-not-renormalised, wrong-winding, no-depth-test,\n"
+    "                       texture-not-flipped, no-mipmaps (doc/mistakes.md)\n"
     "      --explain X,Y    the history of pixel X,Y (from the top-left): every\n"
     "                       fragment that reached it, with the numbers of each\n"
     "                       stage, on standard output (drawn by the reference\n"
@@ -127,7 +131,7 @@ static const char usage_more[] =
 enum {
     OPT_SIZE = 256, OPT_FRAMES, OPT_FPS, OPT_RANGE, OPT_START, OPT_END, OPT_STEP, OPT_FRAME,
     OPT_OFFSET, OPT_SHARD, OPT_CONTIGUOUS, OPT_SKIP, OPT_MANIFEST, OPT_QUALITY, OPT_EYE, OPT_AT,
-    OPT_UP, OPT_FOV, OPT_NEAR, OPT_FAR, OPT_AXES, OPT_NO_AXES, OPT_WIREFRAME, OPT_REFERENCE, OPT_EXPLAIN, OPT_VIEW, OPT_BACKGROUND,
+    OPT_UP, OPT_FOV, OPT_NEAR, OPT_FAR, OPT_AXES, OPT_NO_AXES, OPT_WIREFRAME, OPT_REFERENCE, OPT_EXPLAIN, OPT_VIEW, OPT_MISTAKE, OPT_BACKGROUND,
     OPT_THREADS, OPT_LENIENT, OPT_STRICT, OPT_SANDBOX, OPT_MAX_TEXELS, OPT_MAX_VERTICES, OPT_CHECK,
     OPT_PNG_LEVEL, OPT_Y4M,
 };
@@ -152,6 +156,7 @@ static const struct option long_options[] = {
     { "reference", no_argument, NULL, OPT_REFERENCE },
     { "explain", required_argument, NULL, OPT_EXPLAIN },
     { "view", required_argument, NULL, OPT_VIEW },
+    { "mistake", required_argument, NULL, OPT_MISTAKE },
     { "background", required_argument, NULL, OPT_BACKGROUND },
     { "threads", required_argument, NULL, OPT_THREADS },
     { "search", required_argument, NULL, 'I' },      { "lenient", no_argument, NULL, OPT_LENIENT },
@@ -170,6 +175,7 @@ typedef struct options {
     int width, height, quality, png_level, lenient, strict, sandbox, quiet, verbose, axes, wireframe, reference;
     int explain, explain_x, explain_y;
     ff_view view;
+    ff_mistake mistake;
     int threads, threads_set, contiguous, skip_existing, y4m;
     unsigned long long max_texels, max_vertices;
     double time, fps, offset, range[3];
@@ -335,6 +341,12 @@ static int take_option(options *o, int c, const char *v)
         if ((o->view = ff_view_of(v)) == FF_VIEW_NONE)
             return usage_error("--view '%s' must be one of depth, normals, uv, mip, overdraw, triangles, "
                                "ambient, diffuse, specular, emission", v);
+        break;
+    case OPT_MISTAKE:
+        if ((o->mistake = ff_mistake_of(v)) == FF_MISTAKE_NONE)
+            return usage_error("--mistake '%s' must be one of affine-texturing, "
+                               "normals-no-inverse-transpose, normals-not-renormalised, wrong-winding, "
+                               "no-depth-test, texture-not-flipped, no-mipmaps", v);
         break;
     case OPT_EXPLAIN: {
         long x, y;
@@ -831,6 +843,7 @@ int main(int argc, char **argv)
     const long cores = sysconf(_SC_NPROCESSORS_ONLN);
     ff_set_threads(r.ctx, o->threads_set ? o->threads : (int)(cores > 0 ? (cores < 64 ? cores : 64) : 1));
     ff_set_reference(r.ctx, o->reference);
+    ff_set_mistake(r.ctx, o->mistake);
     if (o->view != FF_VIEW_NONE && ff_set_view(r.ctx, o->view, &err) != 0) {
         fprintf(stderr, "render-frame: %s\n", err.msg);
         free(skip);

@@ -123,3 +123,27 @@ void ff_view_legend(const ff_context *ctx, char *buf, size_t size)
     default: snprintf(buf, size, "the colour"); break;
     }
 }
+
+static const char *const mistake_names[] = {
+    "none", "affine-texturing", "normals-no-inverse-transpose", "normals-not-renormalised",
+    "wrong-winding", "no-depth-test", "texture-not-flipped", "no-mipmaps",
+};
+
+const char *ff_mistake_name(ff_mistake mistake)
+{
+    return (unsigned)mistake < sizeof mistake_names / sizeof mistake_names[0] ? mistake_names[mistake]
+                                                                               : "none";
+}
+
+ff_mistake ff_mistake_of(const char *name)
+{
+    for (unsigned k = 0; k < sizeof mistake_names / sizeof mistake_names[0]; k++)
+        if (!strcmp(name, mistake_names[k])) return (ff_mistake)k;
+    return FF_MISTAKE_NONE;
+}
+
+void ff_set_mistake(ff_context *ctx, ff_mistake mistake)
+{
+    ctx->mistake = mistake;
+    if (mistake != FF_MISTAKE_NONE) ctx->reference = 1;
+}

@@ -34,6 +34,7 @@ struct ff_context {
     ff__probe probe;            /* a pixel's history (ff_explain_pixel): probe.fn non-NULL */
     ff__explainer explainer;
     ff__views views;            /* a view of a stage (ff_set_view): views.view != FF_VIEW_NONE */
+    ff_mistake mistake;         /* a classic mistake made on purpose (ff_set_mistake) */
 
     /* GL state (state.c). */
     float clear_color[4];

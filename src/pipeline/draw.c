@@ -80,9 +80,10 @@ void ff_draw_triangles(ff_context *ctx, size_t count, const float *pos, const fl
         ff__bins_settle(&ctx->bins);
         ctx->explainer.draw_call++;
         ctx->views.draw_call = ctx->explainer.draw_call;
-        ff__reference_triangles(&ctx->fb, &vs, 3 * triangles, pos, nrm, uv,
-                                ctx->probe.fn ? &ctx->probe : NULL,
-                                ctx->views.view != FF_VIEW_NONE ? &ctx->views : NULL);
+        const ff__reference_options opt = { ctx->probe.fn ? &ctx->probe : NULL,
+                                            ctx->views.view != FF_VIEW_NONE ? &ctx->views : NULL,
+                                            ctx->mistake };
+        ff__reference_triangles(&ctx->fb, &vs, 3 * triangles, pos, nrm, uv, &opt);
         return;
     }
     /* A small draw call is drawn from its distinct vertices when it has few

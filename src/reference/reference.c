@@ -93,13 +93,16 @@ static plane plane_of(float a0, float a1, float a2, const float d[6], float inv_
 /* Facing, the box of pixels to test, and the planes; 0 when nothing is
 ** drawn (no area, a culled back face, no pixel in the box). */
 static int set_up(triangle *tri, const window_vertex *a, const window_vertex *b,
-                  const window_vertex *c, const ff_raster_state *rs)
+                  const window_vertex *c, const ff_raster_state *rs, ff_mistake mistake)
 {
     if (!(a->ok && b->ok && c->ok)) return 0;
     const int64_t area2 = (b->X - a->X) * (c->Y - a->Y) - (c->X - a->X) * (b->Y - a->Y);
     if (area2 == 0) return 0;
-    if (area2 < 0) {                            /* clockwise: a back face */
-        if (rs->cull_face) return 0;
+    /* Counter-clockwise (area2 > 0) is the front; GL_BACK culls the others
+    ** (the wrong-winding mistake culls the fronts instead). */
+    const int back = area2 < 0;
+    if (rs->cull_face && (mistake == FF_MISTAKE_WRONG_WINDING ? !back : back)) return 0;
+    if (back) {
         const window_vertex *swap = b;          /* drawn wound the other way */
         b = c;
         c = swap;
@@ -126,6 +129,16 @@ static int set_up(triangle *tri, const window_vertex *a, const window_vertex *b,
     const float area = d[0] * d[3] - d[2] * d[1];
     if (area == 0.0f) return 0;                 /* collinear in float */
     const float inv = 1.0f / area;
+    if (mistake == FF_MISTAKE_AFFINE) {
+        /* Every attribute linear in the window: planes of the values
+        ** themselves, and q = 1 everywhere. */
+        tri->q = (plane){ 1, 0, 0 };
+        tri->z = plane_of(a->z, b->z, c->z, d, inv);
+        for (int ch = 0; ch < 3; ch++) tri->color[ch] = plane_of(a->color[ch], b->color[ch], c->color[ch], d, inv);
+        tri->s = plane_of(a->s, b->s, c->s, d, inv);
+        tri->t = plane_of(a->t, b->t, c->t, d, inv);
+        return 1;
+    }
     tri->q = plane_of(a->q, b->q, c->q, d, inv);
     tri->z = plane_of(a->z, b->z, c->z, d, inv);
     for (int ch = 0; ch < 3; ch++)
@@ -244,7 +257,7 @@ static float fast_log2(float x)
 /* The texel for pixel (fx, fy): the level of detail from the texture
 ** coordinates at the four pixels of its quad, then the filter. */
 static uint32_t texture(const triangle *tri, const ff_sampler *smp, int fx, int fy,
-                        ff__fragment_trace *trace)
+                        ff__fragment_trace *trace, ff_mistake mistake)
 {
     const int qx = fx & ~1, qy = fy & ~1;
     float s[4], t[4];                           /* top-left, top-right, bottom-left, bottom-right */
@@ -278,6 +291,7 @@ static uint32_t texture(const triangle *tri, const ff_sampler *smp, int fx, int 
             }
         }
     }
+    if (mistake == FF_MISTAKE_NO_MIPMAPS) level_a = 0, level_b = -1;   /* level 0 always */
     /* This pixel's coordinates, wrapped once for both levels. */
     float ps = s[(fx - qx) + 2 * (fy - qy)], pt = t[(fx - qx) + 2 * (fy - qy)];
     if (smp->wrap_s == FF_REPEAT) ps -= floorf(ps);
@@ -334,14 +348,16 @@ static void weights_at(const triangle *tri, int fx, int fy, float w[3])
 
 static void draw_triangle(const ff_framebuffer *fb, const ff_raster_state *rs,
                           const ff_clipvert *a, const ff_clipvert *b, const ff_clipvert *c,
-                          const ff__probe *probe, ff__fragment_trace *trace, ff__views *views,
+                          const ff__reference_options *opt, ff__fragment_trace *trace,
                           size_t number)
 {
+    const ff__probe *probe = opt->probe;
+    ff__views *views = opt->views;
     const window_vertex w[3] = { divide_and_snap(a, fb->width, fb->height),
                                  divide_and_snap(b, fb->width, fb->height),
                                  divide_and_snap(c, fb->width, fb->height) };
     triangle tri;
-    if (!set_up(&tri, &w[0], &w[1], &w[2], rs)) return;
+    if (!set_up(&tri, &w[0], &w[1], &w[2], rs, opt->mistake)) return;
     for (int fy = tri.y0; fy < tri.y1; fy++)
         for (int fx = tri.x0; fx < tri.x1; fx++) {
             if (!covers(&tri, fx, fy, fb->height)) continue;
@@ -356,7 +372,8 @@ static void draw_triangle(const ff_framebuffer *fb, const ff_raster_state *rs,
             ff__fragment_trace seen;            /* what a view needs of the texture */
             seen.level_a = -1;
             if (passed && rs->sampler.image) {
-                const uint32_t texel = texture(&tri, &rs->sampler, fx, fy, tr ? tr : views ? &seen : NULL);
+                const uint32_t texel = texture(&tri, &rs->sampler, fx, fy, tr ? tr : views ? &seen : NULL,
+                                               opt->mistake);
                 if (tr) tr->texel = texel, seen = *tr;
                 if (!views)                     /* (a view shows its stage untextured) */
                     for (int ch = 0; ch < 3; ch++) {
@@ -392,13 +409,32 @@ static void draw_triangle(const ff_framebuffer *fb, const ff_raster_state *rs,
         }
 }
 
+ff_vertex_state ff__mistake_vertex_state(ff_mistake mistake, const ff_vertex_state *vs)
+{
+    ff_vertex_state out = *vs;
+    switch (mistake) {
+    case FF_MISTAKE_NORMALS_NO_INVERSE_TRANSPOSE:     /* the modelview's own 3x3 */
+        for (int c = 0; c < 3; c++)
+            for (int r = 0; r < 3; r++) out.normal_matrix[3 * c + r] = vs->modelview.m[4 * c + r];
+        break;
+    case FF_MISTAKE_NORMALS_NOT_RENORMALISED: out.normalize = 0; break;
+    case FF_MISTAKE_NO_DEPTH_TEST: out.raster.depth_test = 0; break;
+    default: break;
+    }
+    return out;
+}
+
 void ff__reference_triangles(const ff_framebuffer *fb, const ff_vertex_state *state, size_t count,
                              const float *pos, const float *nrm, const float *uv,
-                             const ff__probe *probe, ff__views *views)
+                             const ff__reference_options *opt)
 {
+    const ff__probe *probe = opt->probe;
+    ff__views *views = opt->views;
     ff__fragment_trace trace;
-    /* A view of one lighting term draws with the others taken out. */
-    const ff_vertex_state viewed = views ? ff__views_vertex_state(views, state) : *state;
+    /* A view of one lighting term draws with the others taken out; a
+    ** mistake, with the state an engine making it would have. */
+    const ff_vertex_state mistaken = ff__mistake_vertex_state(opt->mistake, state);
+    const ff_vertex_state viewed = views ? ff__views_vertex_state(views, &mistaken) : mistaken;
     const ff_vertex_state *vs = &viewed;
     for (size_t t = 0; t + 3 <= count; t += 3) {
         /* transform and light (doc/pipeline.md §1, §2) */
@@ -407,6 +443,7 @@ void ff__reference_triangles(const ff_framebuffer *fb, const ff_vertex_state *st
             const size_t j = t + (size_t)k;
             ff__vertex_run(vs, pos + 3 * j, nrm ? nrm + 3 * j : NULL, uv ? uv + 2 * j : NULL, &v[k]);
             if (views) ff__views_vertex(views, vs, nrm ? nrm + 3 * j : NULL, &v[k]);
+            if (opt->mistake == FF_MISTAKE_TEXTURE_NOT_FLIPPED) v[k].tex[1] = 1.0f - v[k].tex[1];
         }
         /* clip (doc/pipeline.md §3): the polygon left, as a fan */
         const ff_clipvert *in[3] = { &v[0], &v[1], &v[2] };
@@ -426,13 +463,12 @@ void ff__reference_triangles(const ff_framebuffer *fb, const ff_vertex_state *st
         }
         if (n == FF_CLIP_INSIDE) {
             trace.piece = 1;
-            draw_triangle(fb, &vs->raster, &v[0], &v[1], &v[2], probe, &trace, views, t / 3);
+            draw_triangle(fb, &vs->raster, &v[0], &v[1], &v[2], opt, &trace, t / 3);
             continue;
         }
         for (int k = 2; k < n; k++) {
             trace.piece = k - 1;
-            draw_triangle(fb, &vs->raster, &poly[k - 1], &poly[k], &poly[0], probe, &trace, views,
-                          t / 3);
+            draw_triangle(fb, &vs->raster, &poly[k - 1], &poly[k], &poly[0], opt, &trace, t / 3);
         }
     }
 }

@@ -47,13 +47,24 @@ typedef struct ff__probe {
 } ff__probe;
 
 struct ff__views;
+/* How the reference pipeline draws, besides the state: a pixel's history
+** (probe), a view of a stage instead of the colour (views, views.h), a
+** classic mistake made on purpose (mistake). All off: NULL, NULL, 0. */
+typedef struct ff__reference_options {
+    const ff__probe *probe;
+    struct ff__views *views;
+    ff_mistake mistake;
+} ff__reference_options;
+
 /* Draws count / 3 triangles (pos, and nrm and uv when not NULL, as
 ** ff_draw_triangles takes them) with the state vs into fb, which must hold
-** every pixel's colour and depth (no lazy clear pending). With a probe,
-** the fragments at its pixel are reported; with views, a view of a stage
-** is drawn instead of the colour (views.h). */
+** every pixel's colour and depth (no lazy clear pending). */
 void ff__reference_triangles(const ff_framebuffer *fb, const ff_vertex_state *vs, size_t count,
                              const float *pos, const float *nrm, const float *uv,
-                             const ff__probe *probe, struct ff__views *views);
+                             const ff__reference_options *options);
+
+/* The vertex state an engine making the mistake would have (the normal
+** matrix, renormalisation, the depth test). */
+ff_vertex_state ff__mistake_vertex_state(ff_mistake mistake, const ff_vertex_state *vs);
 
 #endif

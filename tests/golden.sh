@@ -38,44 +38,33 @@ done < golden/golden.txt
 [ "$update" = --update ] && exit 0
 # The thread count never changes a byte: every golden frame again with 0, 1, 2,
 # 3 and 8 threads (0: all on one thread; N: N drawing behind the caller).
-for threads in 0 1 2 3 8; do
+# every_frame LABEL SUFFIX OPTIONS...: every golden frame rendered again with
+# OPTIONS must be the golden bytes; one check in all.
+every_frame() {
+    label=$1 suffix=$2
+    shift 2
     same=1
     while read -r name scene time size opts; do
         case $name in ''|'#'*) continue ;; esac
         # shellcheck disable=SC2086
         $run "$build/render-frame" "scenes/$scene" --time "$time" --size "$size" $opts -q \
-            --threads "$threads" -o "$out/$name-t$threads.png" &&
-            $run "$build/ffcompare" -q --exact "$out/$name-t$threads.png" "golden/$name.png" || {
-                echo "golden: $name differs with --threads $threads"
+            "$@" -o "$out/$name-$suffix.png" &&
+            $run "$build/ffcompare" -q --exact "$out/$name-$suffix.png" "golden/$name.png" || {
+                echo "golden: $name differs $label"
                 same=0
             }
     done < golden/golden.txt
     if [ $same -eq 1 ]; then
-        echo "golden: every frame identical with --threads $threads"
+        echo "golden: every frame identical $label"
         pass=$((pass + 1))
     else
         fail=$((fail + 1))
     fi
-done
+}
+for threads in 0 1 2 3 8; do every_frame "with --threads $threads" "t$threads" --threads "$threads"; done
 # The reference pipeline (src/reference/) draws every golden frame to the
 # same bytes as the fast one.
-same=1
-while read -r name scene time size opts; do
-    case $name in ''|'#'*) continue ;; esac
-    # shellcheck disable=SC2086
-    $run "$build/render-frame" "scenes/$scene" --time "$time" --size "$size" $opts -q \
-        --reference -o "$out/$name-ref.png" &&
-        $run "$build/ffcompare" -q --exact "$out/$name-ref.png" "golden/$name.png" || {
-            echo "golden: $name differs drawn by the reference pipeline"
-            same=0
-        }
-done < golden/golden.txt
-if [ $same -eq 1 ]; then
-    echo "golden: every frame identical drawn by the reference pipeline (--reference)"
-    pass=$((pass + 1))
-else
-    fail=$((fail + 1))
-fi
+every_frame "drawn by the reference pipeline (--reference)" ref --reference
 # Both dialects of the Solar System give the same frame.
 if cmp -s golden/solar_t7.5.png golden/solar_scene_t7.5.png; then
     echo "golden: both dialects identical"

@@ -28,15 +28,7 @@ static void egl_read_rgb(mesa_backend *b, uint8_t *rgb)
     const egl_impl *e = b->impl;
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
     glReadPixels(0, 0, b->width, b->height, GL_RGBA, GL_UNSIGNED_BYTE, e->rgba);
-    for (int y = 0; y < b->height; y++) {
-        const uint8_t *src = e->rgba + 4 * (size_t)(b->height - 1 - y) * (size_t)b->width;
-        uint8_t *dst = rgb + 3 * (size_t)y * (size_t)b->width;
-        for (int x = 0; x < b->width; x++) {
-            dst[3 * x] = src[4 * x];
-            dst[3 * x + 1] = src[4 * x + 1];
-            dst[3 * x + 2] = src[4 * x + 2];
-        }
-    }
+    mesa_gl_flip_rgb(b, e->rgba, rgb);
 }
 
 static mesa_backend *fail(mesa_backend *b, const char *what)

@@ -179,6 +179,19 @@ static void m_read_rgb(void *s, uint8_t *rgb)
     b->read_rgb(b, rgb);
 }
 
+void mesa_gl_flip_rgb(const mesa_backend *b, const uint8_t *rgba, uint8_t *rgb)
+{
+    for (int y = 0; y < b->height; y++) {
+        const uint8_t *src = rgba + 4 * (size_t)(b->height - 1 - y) * (size_t)b->width;
+        uint8_t *dst = rgb + 3 * (size_t)y * (size_t)b->width;
+        for (int x = 0; x < b->width; x++) {
+            dst[3 * x] = src[4 * x];
+            dst[3 * x + 1] = src[4 * x + 1];
+            dst[3 * x + 2] = src[4 * x + 2];
+        }
+    }
+}
+
 void mesa_gl_fill(mesa_backend *b, ff_gl *gl)
 {
     const int width = b->width, height = b->height;

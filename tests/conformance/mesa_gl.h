@@ -17,6 +17,9 @@ struct mesa_backend {
     void *impl;                         /* the context maker's own */
 };
 
+/* RGBA rows bottom to top (as GL keeps them) to RGB rows top to bottom. */
+void mesa_gl_flip_rgb(const mesa_backend *b, const uint8_t *rgba, uint8_t *rgb);
+
 /* Fills gl with the table of GL calls on b (whose context is current),
 ** and sets the viewport to b's size. */
 void mesa_gl_fill(mesa_backend *b, ff_gl *gl);

@@ -19,15 +19,7 @@ typedef struct osmesa_impl {
 static void osmesa_read_rgb(mesa_backend *b, uint8_t *rgb)
 {
     const osmesa_impl *o = b->impl;
-    for (int y = 0; y < b->height; y++) {
-        const uint8_t *src = o->buffer + 4 * (size_t)(b->height - 1 - y) * (size_t)b->width;
-        uint8_t *dst = rgb + 3 * (size_t)y * (size_t)b->width;
-        for (int x = 0; x < b->width; x++) {
-            dst[3 * x] = src[4 * x];
-            dst[3 * x + 1] = src[4 * x + 1];
-            dst[3 * x + 2] = src[4 * x + 2];
-        }
-    }
+    mesa_gl_flip_rgb(b, o->buffer, rgb);
 }
 
 mesa_backend *mesa_backend_create(int width, int height, ff_gl *gl)

@@ -178,13 +178,36 @@ static void test_uv(void **state)
     ff_context_destroy(ctx);
 }
 
+/* The tiles view (the fast pipeline's): with no threads, the tiles a
+** square reaches are this thread's red, the others black. */
+static void test_tiles(void **state)
+{
+    (void)state;
+    ff_error err;
+    ff_context *ctx;
+    assert_int_equal(ff_context_create(&ctx, 256, 128, &err), 0);
+    assert_int_equal(ff_set_view(ctx, FF_VIEW_TILES, &err), 0);
+    ff_clear(ctx);
+    const float left[18] = { -1, -1, 0, -0.1f, -1, 0, -0.1f, 1, 0, -1, -1, 0, -0.1f, 1, 0, -1, 1, 0 };
+    ff_draw_triangles(ctx, 6, left, NULL, NULL);
+    static uint8_t rgb[256 * 128 * 3];
+    ff_read_rgb(ctx, rgb);
+    const uint8_t *in = rgb + 3 * (32 * 256 + 32), *out = rgb + 3 * (32 * 256 + 224);
+    assert_true(in[0] > 150 && in[1] < 100 && in[2] < 100);     /* red, bright */
+    assert_int_equal(out[0] + out[1] + out[2], 0);
+    char legend[512];
+    ff_view_legend(ctx, legend, sizeof legend);
+    assert_non_null(strstr(legend, "1 thread(s) drew"));
+    ff_context_destroy(ctx);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_depth),     cmocka_unit_test(test_overdraw),
         cmocka_unit_test(test_normals),   cmocka_unit_test(test_mip),
         cmocka_unit_test(test_triangles), cmocka_unit_test(test_lighting_terms),
-        cmocka_unit_test(test_uv),
+        cmocka_unit_test(test_uv),        cmocka_unit_test(test_tiles),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

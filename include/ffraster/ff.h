@@ -95,6 +95,7 @@ typedef enum {
     FF_VIEW_DIFFUSE,
     FF_VIEW_SPECULAR,
     FF_VIEW_EMISSION,
+    FF_VIEW_TILES,              /* the fast pipeline's screen tiles, coloured by the thread that drew each */
 } ff_view;
 
 /* ---- context and framebuffer ------------------------------------------ */

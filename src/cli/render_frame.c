@@ -82,8 +82,9 @@ static const char usage_more[] =
     "                       there are cores. The output is the same bytes for any N\n"
     "      --view NAME      a stage instead of the colour: depth, normals, uv, mip,\n"
     "                       overdraw, triangles, ambient, diffuse, specular,\n"
-    "                       emission (drawn by the reference pipeline; the legend\n"
-    "                       on standard error)\n"
+    "                       emission (drawn by the reference pipeline), tiles (the\n"
+    "                       fast one's tiles and threads); the legend on standard\n"
+    "                       error\n"
     "      --mistake NAME   draw as an engine with a classic mistake would:\n"
     "                       affine-texturing, normals-no-inverse-transpose,\n"
     "                       normals-not-renormalised, wrong-winding, no-depth-test,\n"
@@ -340,7 +341,7 @@ static int take_option(options *o, int c, const char *v)
     case OPT_VIEW:
         if ((o->view = ff_view_of(v)) == FF_VIEW_NONE)
             return usage_error("--view '%s' must be one of depth, normals, uv, mip, overdraw, triangles, "
-                               "ambient, diffuse, specular, emission", v);
+                               "ambient, diffuse, specular, emission, tiles", v);
         break;
     case OPT_MISTAKE:
         if ((o->mistake = ff_mistake_of(v)) == FF_MISTAKE_NONE)

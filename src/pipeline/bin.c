@@ -82,8 +82,17 @@ int ff__bins_init(ff_bins *b, ff_framebuffer fb, int wide)
     return 0;
 }
 
+int ff__bins_record(ff_bins *b, int on)
+{
+    ff__bins_finish(b);
+    free(b->record);
+    b->record = on ? calloc((size_t)b->tiles_x * (size_t)b->tiles_y, sizeof *b->record) : NULL;
+    return on && !b->record ? -1 : 0;
+}
+
 void ff__bins_free(ff_bins *b)
 {
+    free(b->record);
     const size_t tiles = (size_t)b->tiles_x * (size_t)b->tiles_y;
     set_free(&b->set[0], tiles);
     set_free(&b->set[1], tiles);
@@ -207,6 +216,12 @@ static void raster_tile(const flush_job *job, int item)
     }
     job->blocks_written[tile] = target.blocks_written;
     job->stale[tile] = target.stale;
+    if (job->bins->record) {    /* the tiles view: who drew it (this thread alone touches it) */
+        ff__tile_record *r = &job->bins->record[tile];
+        r->thread = pthread_self();
+        r->triangles += list->count;
+        r->drawn = 1;
+    }
 }
 
 /* Tiles a thread takes at a time: neighbours in the list (in a row when
@@ -279,6 +294,7 @@ void ff__bins_clear(ff_bins *b, uint32_t rgba)
     }
     b->any_stale = 1;
     b->clear_rgba = rgba;
+    if (b->record) memset(b->record, 0, (size_t)b->tiles_x * (size_t)b->tiles_y * sizeof *b->record);
 }
 
 void ff__bins_settle(ff_bins *b)

@@ -7,6 +7,7 @@
 #ifndef FF_PIPELINE_BIN_H
 #define FF_PIPELINE_BIN_H
 
+#include <pthread.h>
 #include <stddef.h>
 #include "raster.h"
 #include "stages.h"
@@ -27,6 +28,14 @@ typedef struct ff_bin_set {
     uint64_t *used;             /* the tiles its flush draws, (~count << 32) | tile */
     int used_count;
 } ff_bin_set;
+
+/* What the tiles view shows of a tile (ff__bins_record): who drew it last,
+** and how many triangles it was given since the clear. */
+typedef struct ff__tile_record {
+    pthread_t thread;
+    uint32_t triangles;
+    int drawn;
+} ff__tile_record;
 
 struct ff_flush_job;
 struct ff_workers;
@@ -55,6 +64,7 @@ typedef struct ff_bins {
     uint32_t *depth_max;
     uint32_t *blocks_written;
     unsigned char *rows_in_flight;  /* per tile row, for the read-back */
+    ff__tile_record *record;    /* per tile, for the tiles view; NULL: not kept */
 } ff_bins;
 
 /* Bins for fb (which they do not own); wide chooses the fragment stage's
@@ -65,6 +75,10 @@ void ff__bins_free(ff_bins *b);
 /* The threads that draw the tiles from now on (NULL: none); what is queued
 ** is drawn first. */
 void ff__bins_use_workers(ff_bins *b, struct ff_workers *workers);
+
+/* Keeps (on) or stops keeping a record of who drew each tile, for the
+** tiles view; -1 when out of memory. Cleared with the frame. */
+int ff__bins_record(ff_bins *b, int on);
 
 /* Queues a set-up triangle in two steps, so that set-up writes the record
 ** in place (a copy of a record just written costs store-forwarding stalls):

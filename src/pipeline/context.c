@@ -6,6 +6,7 @@
 #include "context.h"
 #include "workers.h"
 
+#include <pthread.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -97,10 +98,14 @@ int ff_set_view(ff_context *ctx, ff_view view, ff_error *err)
         if (!(ctx->views.value = calloc(n, sizeof *ctx->views.value)))
             return ff_fail(err, "out of memory for the %s view", ff_view_name(view));
     }
+    /* The tiles view is the fast pipeline's: its bins keep who drew each tile. */
+    if (ff__bins_record(&ctx->bins, view == FF_VIEW_TILES) != 0)
+        return ff_fail(err, "out of memory for the tiles view");
     ctx->views.view = view;
     ctx->views.width = ctx->fb.width;
     ctx->views.height = ctx->fb.height;
-    if (view != FF_VIEW_NONE) ctx->reference = 1;
+    ctx->views.caller = pthread_self();
+    if (view != FF_VIEW_NONE) ctx->reference = view != FF_VIEW_TILES;
     return 0;
 }
 
@@ -117,6 +122,9 @@ void ff_view_legend(const ff_context *ctx, char *buf, size_t size)
     case FF_VIEW_MIP: snprintf(buf, size, "mip: level 0 red, 1 orange, 2 yellow, 3 green, 4 cyan, 5 blue, 6 violet, 7+ white, blended as sampled; grey: untextured"); break;
     case FF_VIEW_OVERDRAW: snprintf(buf, size, "overdraw: fragments a pixel (depth test passed or not): 0 black, 1 blue, 2 green, 3 yellow, 4 orange, 5 red, 6+ white; at most %.0f here", (double)v->hi); break;
     case FF_VIEW_TRIANGLES: snprintf(buf, size, "triangles: each triangle of each draw call a colour of its own"); break;
+    case FF_VIEW_TILES:
+        snprintf(buf, size, "tiles: each %dx%d tile in the colour of the thread that drew it (this one red, then green, blue, yellow, violet, cyan), brighter with more triangles; black: none; %.0f thread(s) drew", FF_TILE, FF_TILE, (double)v->hi);
+        break;
     case FF_VIEW_AMBIENT: case FF_VIEW_DIFFUSE: case FF_VIEW_SPECULAR: case FF_VIEW_EMISSION:
         snprintf(buf, size, "%s: that term of the lighting equation alone, per vertex, untextured (unlit models keep their colour)", ff_view_name(v->view));
         break;

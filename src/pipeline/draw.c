@@ -81,7 +81,8 @@ void ff_draw_triangles(ff_context *ctx, size_t count, const float *pos, const fl
         ctx->explainer.draw_call++;
         ctx->views.draw_call = ctx->explainer.draw_call;
         const ff__reference_options opt = { ctx->probe.fn ? &ctx->probe : NULL,
-                                            ctx->views.view != FF_VIEW_NONE ? &ctx->views : NULL,
+                                            ctx->views.view != FF_VIEW_NONE &&
+                                                    ctx->views.view != FF_VIEW_TILES ? &ctx->views : NULL,
                                             ctx->mistake };
         ff__reference_triangles(&ctx->fb, &vs, 3 * triangles, pos, nrm, uv, &opt);
         return;

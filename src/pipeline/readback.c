@@ -7,6 +7,8 @@
 #include "context.h"
 #include "workers.h"
 
+#include <math.h>
+#include <pthread.h>
 #include <stdint.h>
 #include <string.h>
 
@@ -144,6 +146,44 @@ static void read_band(void *arg, int item)
 #endif
 }
 
+/* The tiles view: each tile in the colour of the thread that drew it (the
+** calling thread first, then the pool's in the order first met), brighter
+** the more triangles it was given; tile borders dark grey; a tile no
+** triangle reached black. */
+static void tiles_view(ff_context *ctx, uint8_t *rgb)
+{
+    static const uint8_t colour[6][3] = { { 230, 60, 50 }, { 60, 200, 80 }, { 60, 110, 240 },
+                                          { 240, 210, 50 }, { 200, 80, 220 }, { 60, 220, 220 } };
+    const ff_bins *b = &ctx->bins;
+    const int tiles = b->tiles_x * b->tiles_y;
+    pthread_t seen[6];
+    int count = 1;
+    seen[0] = ctx->views.caller;
+    uint32_t most = 1;
+    for (int t = 0; t < tiles; t++) most = b->record[t].triangles > most ? b->record[t].triangles : most;
+    for (int t = 0; t < tiles; t++) {
+        const ff__tile_record *r = &b->record[t];
+        int who = 0;
+        if (r->drawn) {
+            while (who < count && !pthread_equal(seen[who], r->thread)) who++;
+            if (who == count && count < 6) seen[count++] = r->thread;
+            if (who >= 6) who = 5;
+        }
+        /* Brightness from a third to full with the share of triangles. */
+        const float k = r->drawn ? 0.35f + 0.65f * (float)r->triangles / (float)most : 0.0f;
+        const int x0 = (t % b->tiles_x) * FF_TILE, y0 = (t / b->tiles_x) * FF_TILE;
+        for (int y = y0; y < y0 + FF_TILE && y < ctx->fb.height; y++)
+            for (int x = x0; x < x0 + FF_TILE && x < ctx->fb.width; x++) {
+                uint8_t *p = rgb + 3 * ((size_t)y * (size_t)ctx->fb.width + (size_t)x);
+                const int border = x == x0 || y == y0;
+                for (int c = 0; c < 3; c++)
+                    p[c] = border ? 70 : (uint8_t)rintf((float)colour[who][c] * k);
+            }
+    }
+    ctx->views.lo = 0;
+    ctx->views.hi = (float)count;
+}
+
 /* The last flush is started, and while it is drawn the bands it does not
 ** draw in are read: the pool's threads take the flush's tiles first, then
 ** bands beside the caller. At the end of a frame that flush is often small
@@ -160,5 +200,6 @@ void ff_read_rgb(ff_context *ctx, uint8_t *rgb)
     ff__workers_wait(ctx->workers);
     job.after = 1;
     ff__workers_run(ctx->workers, read_band, &job, bands);
-    if (ctx->views.view != FF_VIEW_NONE) ff__views_finish(&ctx->views, rgb);
+    if (ctx->views.view == FF_VIEW_TILES) tiles_view(ctx, rgb);
+    else if (ctx->views.view != FF_VIEW_NONE) ff__views_finish(&ctx->views, rgb);
 }

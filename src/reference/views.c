@@ -11,7 +11,8 @@
 #include <string.h>
 
 static const char *const names[] = { "none", "depth", "normals", "uv", "mip", "overdraw",
-                                     "triangles", "ambient", "diffuse", "specular", "emission" };
+                                     "triangles", "ambient", "diffuse", "specular", "emission",
+                                     "tiles" };
 
 const char *ff_view_name(ff_view view)
 {

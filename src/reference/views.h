@@ -6,6 +6,7 @@
 #ifndef FF_REFERENCE_VIEWS_H
 #define FF_REFERENCE_VIEWS_H
 
+#include <pthread.h>
 #include "ff.h"
 #include "../pipeline/stages.h"
 #include "../pipeline/vertex.h"
@@ -16,6 +17,7 @@ typedef struct ff__views {
     int width, height;
     unsigned long draw_call;    /* this draw call's number, for the triangles view */
     float lo, hi;               /* after ff__views_finish: the range shown */
+    pthread_t caller;           /* the tiles view: the thread that set it, shown first */
 } ff__views;
 
 /* What a view needs of one fragment. */

@@ -1,7 +1,8 @@
 #!/bin/sh
 # structure.sh BUILD: the pipeline's structure rule (src/pipeline/stages.h)
-# holds: no two files of src/pipeline call each other, directly or round a
-# circle, and its headers include each other without a circle. The calls
+# holds: no two files of src/pipeline and src/reference call each other,
+# directly or round a circle, and the pipeline's headers include each
+# other without a circle. The calls
 # are read from the objects (nm: what each defines, what each needs), the
 # includes from the sources; tsort finds any circle. Prints the order the
 # files call each other in, top first.
@@ -9,7 +10,7 @@ set -u
 name=structure
 . "$(dirname "$0")/report.sh"
 build=$1
-objs=$(ls "$build"/src/pipeline/*.o 2>/dev/null)
+objs=$(ls "$build"/src/pipeline/*.o "$build"/src/reference/*.o 2>/dev/null)
 [ -n "$objs" ] || { echo "structure: no objects in $build/src/pipeline (build first)"; exit 1; }
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
@@ -27,7 +28,7 @@ for o in $objs; do
 done | sort -u > "$tmp/calls"
 
 if order=$(tsort "$tmp/calls" 2>"$tmp/err") && [ ! -s "$tmp/err" ]; then
-    ok "no circle among the calls between src/pipeline files ($(wc -l < "$tmp/calls") caller-callee pairs)"
+    ok "no circle among the calls between src/pipeline and src/reference files ($(wc -l < "$tmp/calls") caller-callee pairs)"
     echo "structure: call order: $(echo $order)"
 else
     bad "the calls between src/pipeline files go round a circle:"

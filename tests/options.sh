@@ -9,17 +9,19 @@ rm -rf "$work"
 mkdir -p "$work"
 pass=0
 fail=0
-# The README's section of a program: from its "## " heading (or, for
-# ffcompare, the grading section) to the next "## ".
+# The README's section of a program: from its "## " heading to the next
+# "## " (ffcompare and ffgrade share the grading section, in prose: their
+# --help and man page are compared with each other).
 readme_section() {
     awk -v h="$1" 'index($0, "## ") == 1 { on = index($0, h) > 0; next } on' README.md
 }
 longs() { grep -o -- '--[a-z][a-z0-9-]*' | grep -v -- '--$' | sort -u; }
-for prog in render-frame generator ffcompare; do
-    "$build/$prog" --help | longs > "$work/$prog.help"
-    sed 's/\\-/-/g' "doc/$prog.1" | longs > "$work/$prog.man"
+for prog in render-frame generator ffcompare ffgrade; do
+    if [ "$prog" = ffgrade ]; then sh scripts/ffgrade --help; else "$build/$prog" --help; fi | longs > "$work/$prog.help"
+    # (the man page up to its examples: those may show another program's options)
+    sed '/^\.SH EXAMPLE/,$d; s/\\-/-/g' "doc/$prog.1" | longs > "$work/$prog.man"
     lists="help man"
-    if [ "$prog" != ffcompare ]; then
+    if [ "$prog" != ffcompare ] && [ "$prog" != ffgrade ]; then
         readme_section "$prog" | grep '^| `' | longs > "$work/$prog.readme"
         lists="help man readme"
     fi

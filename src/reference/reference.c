@@ -346,13 +346,54 @@ static void weights_at(const triangle *tri, int fx, int fy, float w[3])
     for (int k = 0; k < 3; k++) w[k] = sum != 0.0f ? area[k] / sum : 0.0f;
 }
 
+/* GL_MODULATE (the colour times the texel) or GL_REPLACE (the texel). */
+static void apply_texel(float rgb[3], uint32_t texel, ff_tex_env env)
+{
+    for (int ch = 0; ch < 3; ch++) {
+        const float tc = (float)(texel >> (8 * ch) & 255) / 255.0f;
+        rgb[ch] = env == FF_REPLACE ? tc : rgb[ch] * tc;
+    }
+}
+
+/* A view of a stage (views.c) in place of the fragment's colour. */
+static void apply_view(ff__views *views, const triangle *tri, int fx, int fy, int passed,
+                       const ff__fragment_trace *look, size_t number, float rgb[3])
+{
+    const int lane = (fx & 1) + 2 * (fy & 1), textured = look->level_a >= 0;
+    const ff__view_fragment f = {
+        fx, fy, passed, 1.0f / interpolate(&tri->q, fx, fy),
+        textured ? look->s[lane] : perspective(&tri->s, &tri->q, fx, fy),
+        textured ? look->t[lane] : perspective(&tri->t, &tri->q, fx, fy),
+        look->level_a, look->level_b, look->blend, number };
+    ff__views_fragment(views, &f, rgb);
+}
+
+/* The rest of a pixel's history, after the texture's part (explain.c). */
+static void report(const ff__probe *probe, ff__fragment_trace *tr, const triangle *tri,
+                   const window_vertex w[3], const ff_clipvert *v[3], int fx, int fy,
+                   const ff_raster_state *rs, int passed, const float rgb[3], uint32_t written)
+{
+    for (int k = 0; k < 3; k++) {
+        tr->drawn[k] = *v[k];
+        tr->window[k][0] = w[k].x, tr->window[k][1] = w[k].y, tr->window[k][2] = w[k].z;
+        tr->snapped[k][0] = w[k].X, tr->snapped[k][1] = w[k].Y;
+    }
+    weights_at(tri, fx, fy, tr->weights);
+    tr->z = interpolate(&tri->z, fx, fy);
+    tr->depth_tested = rs->depth_test;
+    tr->passed = passed;
+    tr->q = interpolate(&tri->q, fx, fy);
+    memcpy(tr->rgb, rgb, sizeof tr->rgb);
+    tr->textured = rs->sampler.image != NULL;
+    tr->written = written;
+    probe->fn(probe->user, tr);
+}
+
 static void draw_triangle(const ff_framebuffer *fb, const ff_raster_state *rs,
                           const ff_clipvert *a, const ff_clipvert *b, const ff_clipvert *c,
                           const ff__reference_options *opt, ff__fragment_trace *trace,
                           size_t number)
 {
-    const ff__probe *probe = opt->probe;
-    ff__views *views = opt->views;
     const window_vertex w[3] = { divide_and_snap(a, fb->width, fb->height),
                                  divide_and_snap(b, fb->width, fb->height),
                                  divide_and_snap(c, fb->width, fb->height) };
@@ -362,49 +403,27 @@ static void draw_triangle(const ff_framebuffer *fb, const ff_raster_state *rs,
         for (int fx = tri.x0; fx < tri.x1; fx++) {
             if (!covers(&tri, fx, fy, fb->height)) continue;
             /* A pixel whose history is asked for is traced. */
+            const ff__probe *probe = opt->probe;
             ff__fragment_trace *tr = probe && fx == probe->x && fy == probe->y ? trace : NULL;
             const size_t pixel = (size_t)fy * (size_t)fb->width + (size_t)fx;
-            const float z = interpolate(&tri.z, fx, fy);
-            const int passed = !rs->depth_test || depth_test(fb, pixel, z, tr);
+            const int passed =
+                !rs->depth_test || depth_test(fb, pixel, interpolate(&tri.z, fx, fy), tr);
             float rgb[3];
             for (int ch = 0; ch < 3; ch++) rgb[ch] = perspective(&tri.color[ch], &tri.q, fx, fy);
-            if (tr) memcpy(tr->rgb, rgb, sizeof rgb);
-            ff__fragment_trace seen;            /* what a view needs of the texture */
-            seen.level_a = -1;
+            float lit[3];                       /* before texturing, for a history */
+            memcpy(lit, rgb, sizeof lit);
+            ff__fragment_trace scratch;         /* the texture's numbers, when not traced */
+            ff__fragment_trace *look = tr ? tr : &scratch;
+            look->level_a = look->level_b = -1, look->blend = 0;
             if (passed && rs->sampler.image) {
-                const uint32_t texel = texture(&tri, &rs->sampler, fx, fy, tr ? tr : views ? &seen : NULL,
-                                               opt->mistake);
-                if (tr) tr->texel = texel, seen = *tr;
-                if (!views)                     /* (a view shows its stage untextured) */
-                    for (int ch = 0; ch < 3; ch++) {
-                        const float tc = (float)(texel >> (8 * ch) & 255) / 255.0f;
-                        rgb[ch] = rs->tex_env == FF_REPLACE ? tc : rgb[ch] * tc;  /* MODULATE */
-                    }
+                look->texel = texture(&tri, &rs->sampler, fx, fy, look, opt->mistake);
+                if (!opt->views) apply_texel(rgb, look->texel, rs->tex_env);
             }
-            if (views) {                        /* a view of a stage instead of the colour */
-                const int qx = fx & ~1, qy = fy & ~1;
-                const ff__view_fragment f = {
-                    fx, fy, passed, 1.0f / interpolate(&tri.q, fx, fy),
-                    seen.level_a >= 0 ? seen.s[(fx - qx) + 2 * (fy - qy)] : perspective(&tri.s, &tri.q, fx, fy),
-                    seen.level_a >= 0 ? seen.t[(fx - qx) + 2 * (fy - qy)] : perspective(&tri.t, &tri.q, fx, fy),
-                    seen.level_a, seen.level_b, seen.blend, number };
-                ff__views_fragment(views, &f, rgb);
-            }
+            if (opt->views) apply_view(opt->views, &tri, fx, fy, passed, look, number, rgb);
             if (passed) write(fb, pixel, rgb);
             if (tr) {
-                tr->drawn[0] = *a, tr->drawn[1] = *b, tr->drawn[2] = *c;
-                for (int k = 0; k < 3; k++) {
-                    tr->window[k][0] = w[k].x, tr->window[k][1] = w[k].y, tr->window[k][2] = w[k].z;
-                    tr->snapped[k][0] = w[k].X, tr->snapped[k][1] = w[k].Y;
-                }
-                weights_at(&tri, fx, fy, tr->weights);
-                tr->z = z;
-                tr->depth_tested = rs->depth_test;
-                tr->passed = passed;
-                tr->q = interpolate(&tri.q, fx, fy);
-                tr->textured = rs->sampler.image != NULL;
-                tr->written = passed ? fb->color[pixel] : 0;
-                probe->fn(probe->user, tr);
+                const ff_clipvert *v[3] = { a, b, c };
+                report(probe, tr, &tri, w, v, fx, fy, rs, passed, lit, passed ? fb->color[pixel] : 0);
             }
         }
 }

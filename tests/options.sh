@@ -37,5 +37,19 @@ for prog in render-frame generator ffcompare ffgrade; do
         fi
     done
 done
+# The one version (include/ffraster/ff.h) is the one each man page and
+# each program's --version report.
+version=$(sed -n 's/^#define FF_VERSION_STRING "\(.*\)"/\1/p' include/ffraster/ff.h)
+for prog in render-frame generator ffcompare ffgrade; do
+    if [ "$prog" = ffgrade ]; then said=$(sh scripts/ffgrade --ffcompare "$build/ffcompare" --version)
+    else said=$("$build/$prog" --version); fi
+    if grep -q "^\.TH .*\"ffraster $version\"" "doc/$prog.1" && echo "$said" | grep -q "$version"; then
+        pass=$((pass + 1))
+    else
+        echo "options: FAIL $prog: the man page's header or --version does not say ffraster $version"
+        fail=$((fail + 1))
+    fi
+done
+[ "$fail" -eq 0 ] && echo "options: every man page and --version says ffraster $version"
 echo "$pass passed, $fail failed"
 [ "$fail" -eq 0 ]

@@ -179,10 +179,11 @@ static float interpolate(const plane *p, int fx, int fy)
     return base + (p->dx * (float)(fx - qx) + p->dy * (float)(fy - qy));
 }
 
-/* A perspective-correct attribute: plane(a q) / plane(q). */
-static float perspective(const plane *aq, const plane *q, int fx, int fy)
+/* A perspective-correct attribute: plane(a q) / plane(q), with q the
+** value of plane(q) at the pixel (found once for all its attributes). */
+static float perspective(const plane *aq, float q, int fx, int fy)
 {
-    return interpolate(aq, fx, fy) / interpolate(q, fx, fy);
+    return interpolate(aq, fx, fy) / q;
 }
 
 /* ---- texture (doc/pipeline.md §6) ----------------------------------------------------- */
@@ -262,8 +263,10 @@ static uint32_t texture(const triangle *tri, const ff_sampler *smp, int fx, int 
     const int qx = fx & ~1, qy = fy & ~1;
     float s[4], t[4];                           /* top-left, top-right, bottom-left, bottom-right */
     for (int k = 0; k < 4; k++) {
-        s[k] = perspective(&tri->s, &tri->q, qx + (k & 1), qy + (k >> 1));
-        t[k] = perspective(&tri->t, &tri->q, qx + (k & 1), qy + (k >> 1));
+        const int px = qx + (k & 1), py = qy + (k >> 1);
+        const float q = interpolate(&tri->q, px, py);
+        s[k] = perspective(&tri->s, q, px, py);
+        t[k] = perspective(&tri->t, q, px, py);
     }
     const ff_texture *tex = smp->image;
     const float w0 = (float)tex->level[0].width, h0 = (float)tex->level[0].height;
@@ -360,10 +363,11 @@ static void apply_view(ff__views *views, const triangle *tri, int fx, int fy, in
                        const ff__fragment_trace *look, size_t number, float rgb[3])
 {
     const int lane = (fx & 1) + 2 * (fy & 1), textured = look->level_a >= 0;
+    const float q = interpolate(&tri->q, fx, fy);
     const ff__view_fragment f = {
-        fx, fy, passed, 1.0f / interpolate(&tri->q, fx, fy),
-        textured ? look->s[lane] : perspective(&tri->s, &tri->q, fx, fy),
-        textured ? look->t[lane] : perspective(&tri->t, &tri->q, fx, fy),
+        fx, fy, passed, 1.0f / q,
+        textured ? look->s[lane] : perspective(&tri->s, q, fx, fy),
+        textured ? look->t[lane] : perspective(&tri->t, q, fx, fy),
         look->level_a, look->level_b, look->blend, number };
     ff__views_fragment(views, &f, rgb);
 }
@@ -409,7 +413,8 @@ static void draw_triangle(const ff_framebuffer *fb, const ff_raster_state *rs,
             const int passed =
                 !rs->depth_test || depth_test(fb, pixel, interpolate(&tri.z, fx, fy), tr);
             float rgb[3];
-            for (int ch = 0; ch < 3; ch++) rgb[ch] = perspective(&tri.color[ch], &tri.q, fx, fy);
+            const float q = interpolate(&tri.q, fx, fy);
+            for (int ch = 0; ch < 3; ch++) rgb[ch] = perspective(&tri.color[ch], q, fx, fy);
             float lit[3];                       /* before texturing, for a history */
             memcpy(lit, rgb, sizeof lit);
             ff__fragment_trace scratch;         /* the texture's numbers, when not traced */

@@ -31,6 +31,10 @@ ff_view ff_view_of(const char *name)
 ff_vertex_state ff__views_vertex_state(const ff__views *v, const ff_vertex_state *vs)
 {
     ff_vertex_state out = *vs;
+    /* The normals view needs the normal matrix, made once a draw call
+    ** (the vertex stage makes it only when lighting). */
+    if (v->view == FF_VIEW_NORMALS && !vs->lighting)
+        ff_mat4_normal_matrix(&out.modelview, out.normal_matrix);      /* doc/pipeline.md §1 */
     if (!vs->lighting || v->view < FF_VIEW_AMBIENT) return out;
     /* One term of doc/pipeline.md §2 alone: the material's other colours
     ** (and the light model's ambient, which only the ambient term uses)
@@ -50,8 +54,8 @@ void ff__views_vertex(const ff__views *v, const ff_vertex_state *vs, const float
     if (v->view != FF_VIEW_NORMALS) return;
     static const float z_axis[3] = { 0, 0, 1 };
     const float *n = nrm ? nrm : z_axis;
-    float N[9], e[3];
-    ff_mat4_normal_matrix(&vs->modelview, N);       /* doc/pipeline.md §1 */
+    const float *N = vs->normal_matrix;     /* (ff__views_vertex_state) */
+    float e[3];
     for (int r = 0; r < 3; r++) e[r] = N[r] * n[0] + N[3 + r] * n[1] + N[6 + r] * n[2];
     const float len = sqrtf(e[0] * e[0] + e[1] * e[1] + e[2] * e[2]);
     for (int r = 0; r < 3; r++) out->color[r] = len > 0 ? 0.5f * (e[r] / len) + 0.5f : 0.0f;
